@@ -1,0 +1,97 @@
+//! One error type for every bad input: each names the field, the value and the allowed range.
+
+use std::fmt;
+
+/// A parameter or input outside its allowed range.
+///
+/// `field` is the user-facing name (a scenario path such as `nose.beta_deg`, an FMU variable, a
+/// CLI flag), `value` what was given, `allowed` the range in words.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InvalidParameter {
+    pub field: String,
+    pub value: String,
+    pub allowed: String,
+}
+
+impl fmt::Display for InvalidParameter {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "invalid {}: {} (allowed: {})",
+            self.field, self.value, self.allowed
+        )
+    }
+}
+
+/// Everything the core can refuse.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error("{0}")]
+    Invalid(InvalidParameter),
+    #[error("scenario file: {0}")]
+    Parse(String),
+    #[error("solver: {0}")]
+    Solver(String),
+}
+
+impl From<InvalidParameter> for Error {
+    fn from(e: InvalidParameter) -> Self {
+        Error::Invalid(e)
+    }
+}
+
+pub type Result<T> = std::result::Result<T, Error>;
+
+/// Build the error for `field = value`, allowed `allowed`.
+pub fn invalid(
+    field: impl Into<String>,
+    value: impl fmt::Display,
+    allowed: impl Into<String>,
+) -> Error {
+    Error::Invalid(InvalidParameter {
+        field: field.into(),
+        value: value.to_string(),
+        allowed: allowed.into(),
+    })
+}
+
+/// Range checks shared by the scenario, the FMUs and the rapier plugin.
+pub mod check {
+    use super::{Result, invalid};
+
+    /// A finite number.
+    pub fn finite(field: &str, v: f64) -> Result<f64> {
+        if v.is_finite() {
+            Ok(v)
+        } else {
+            Err(invalid(field, v, "a finite number"))
+        }
+    }
+
+    /// A finite number > 0.
+    pub fn positive(field: &str, v: f64) -> Result<f64> {
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(invalid(field, v, "a finite number > 0"))
+        }
+    }
+
+    /// A finite number >= 0.
+    pub fn non_negative(field: &str, v: f64) -> Result<f64> {
+        if v.is_finite() && v >= 0.0 {
+            Ok(v)
+        } else {
+            Err(invalid(field, v, "a finite number >= 0"))
+        }
+    }
+
+    /// A finite number strictly inside (lo, hi).
+    pub fn open_interval(field: &str, v: f64, lo: f64, hi: f64) -> Result<f64> {
+        if v.is_finite() && v > lo && v < hi {
+            Ok(v)
+        } else {
+            Err(invalid(field, v, format!("a number in ({lo}, {hi})")))
+        }
+    }
+}

@@ -1,0 +1,283 @@
+//! The water-entry force law: added mass, unsteady drag, steady drag and buoyancy (SPEC 3).
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Result, check};
+use crate::fits::Fits;
+use crate::nose::{self, Nose};
+
+/// Water properties.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Water {
+    /// Density `rho` (kg/m^3).
+    pub rho: f64,
+    /// Gravity `g` (m/s^2), positive downward.
+    pub g: f64,
+}
+
+impl Default for Water {
+    fn default() -> Self {
+        Water {
+            rho: 1000.0,
+            g: 9.81,
+        }
+    }
+}
+
+impl Water {
+    pub fn validate(&self, prefix: &str) -> Result<()> {
+        check::positive(&format!("{prefix}.rho"), self.rho)?;
+        check::non_negative(&format!("{prefix}.g"), self.g)?;
+        Ok(())
+    }
+}
+
+/// Everything the law gives at one depth and velocity (SI units, forces positive upward).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
+pub struct HydroForces {
+    /// Added mass `m_a(S)` (kg).
+    pub added_mass: f64,
+    /// Its slope `dm/dS` (kg/m).
+    pub dm_ds: f64,
+    /// Unsteady force `F_u = dm/dS v max(v, 0)` (N).
+    pub unsteady: f64,
+    /// Steady drag `F_d = rho C_ds A_b v |v| / 2` (N).
+    pub drag: f64,
+    /// Buoyancy `F_b = rho g V_s` (N).
+    pub buoyancy: f64,
+    /// `F_h = F_u + F_d + F_b` (N).
+    pub hydro: f64,
+    /// The paper's total drag coefficient `C_d(S) = 2 dm/dS / (rho A_b) + C_ds` (-), 0 out of the water.
+    pub drag_coefficient: f64,
+    /// Projected wetted area `A_b` (m^2).
+    pub wetted_area: f64,
+    /// Submerged volume `V_s` (m^3).
+    pub submerged_volume: f64,
+}
+
+/// The law for one nose in one water, with its constants computed once.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WaterEntryLaw {
+    nose: Nose,
+    fits: Fits,
+    water: Water,
+    tan2: f64,
+    cone_height: f64,
+    /// `kappa = k tan^3(beta)` (Errata E1).
+    kappa: f64,
+    peak_depth: f64,
+    /// `rho kappa L_p^3`, the added mass at the peak depth.
+    peak_added_mass: f64,
+    /// `3 rho kappa L_p^2`, `dm/dS` at the peak depth.
+    peak_slope: f64,
+    /// `1 / L_p`, `6 / tau^2` and `6 kappa / (pi tan^2 beta)`: divisions done once.
+    inv_peak_depth: f64,
+    six_over_tau2: f64,
+    cone_unsteady_cd: f64,
+}
+
+impl WaterEntryLaw {
+    /// Build the law; fails with the field name when a value is out of range.
+    pub fn new(nose: Nose, fits: Fits, water: Water) -> Result<Self> {
+        nose.validate("nose")?;
+        fits.validate("nose.fit")?;
+        water.validate("water")?;
+        let t = nose.tan_beta();
+        let h = nose.cone_height();
+        let kappa = fits.added_mass_coefficient * t * t * t;
+        let lp = fits.peak_depth_ratio * h;
+        Ok(WaterEntryLaw {
+            nose,
+            fits,
+            water,
+            tan2: t * t,
+            cone_height: h,
+            kappa,
+            peak_depth: lp,
+            peak_added_mass: water.rho * kappa * lp * lp * lp,
+            peak_slope: 3.0 * water.rho * kappa * lp * lp,
+            inv_peak_depth: 1.0 / lp,
+            six_over_tau2: 6.0 / (fits.decay * fits.decay),
+            cone_unsteady_cd: 6.0 * kappa / (std::f64::consts::PI * t * t),
+        })
+    }
+
+    /// The law with the paper's fits for this nose.
+    pub fn paper(nose: Nose, water: Water) -> Result<Self> {
+        Self::new(nose, Fits::paper(nose.beta_deg), water)
+    }
+
+    pub fn nose(&self) -> &Nose {
+        &self.nose
+    }
+    pub fn fits(&self) -> &Fits {
+        &self.fits
+    }
+    pub fn water(&self) -> &Water {
+        &self.water
+    }
+    /// `kappa = k tan^3(beta)` (-).
+    pub fn kappa(&self) -> f64 {
+        self.kappa
+    }
+    /// Depth of the added-mass peak `L_p` (m).
+    pub fn peak_depth(&self) -> f64 {
+        self.peak_depth
+    }
+    /// Cone height `h` (m).
+    pub fn cone_height(&self) -> f64 {
+        self.cone_height
+    }
+    /// Depth of full submersion `h + h_body` (m).
+    pub fn full_depth(&self) -> f64 {
+        self.cone_height + self.nose.body_length
+    }
+
+    /// Added mass and its slope `(m_a, dm/dS)` at depth `S` (SPEC 3).
+    #[inline]
+    pub fn added_mass(&self, depth: f64) -> (f64, f64) {
+        let rho = self.water.rho;
+        if depth <= 0.0 {
+            (0.0, 0.0)
+        } else if depth < self.peak_depth {
+            // SPEC 3, S < L_p: m_a = rho kappa S^3
+            let s2 = depth * depth;
+            (rho * self.kappa * s2 * depth, 3.0 * rho * self.kappa * s2)
+        } else {
+            // SPEC 3, S >= L_p: u = sqrt(S/L_p - 1), dm/dS = 3 rho kappa L_p^2 exp(-tau u),
+            // m_a = rho kappa L_p^3 [1 + (6/tau^2)(1 - exp(-tau u)(tau u + 1))]
+            // max(0): S * (1/L_p) can round below 1 at S = L_p.
+            let tu = self.fits.decay * (depth * self.inv_peak_depth - 1.0).max(0.0).sqrt();
+            let ex = (-tu).exp();
+            let m = self.peak_added_mass * (1.0 + self.six_over_tau2 * (1.0 - ex * (tu + 1.0)));
+            (m, self.peak_slope * ex)
+        }
+    }
+
+    /// Submerged volume `V_s(S)` (m^3).
+    #[inline]
+    pub fn submerged_volume(&self, depth: f64) -> f64 {
+        nose::submerged_volume(depth, self.tan2, self.cone_height, self.nose.body_length)
+    }
+
+    /// Projected wetted area `A_b(S)` (m^2).
+    #[inline]
+    pub fn wetted_area(&self, depth: f64) -> f64 {
+        let r2 = depth.clamp(0.0, self.cone_height).powi(2) * self.tan2;
+        std::f64::consts::PI * r2
+    }
+
+    /// The whole law at depth `S` (m, down positive) and velocity `v = dS/dt` (m/s).
+    ///
+    /// Out of the water (`S <= 0`) every force is zero.
+    #[inline]
+    pub fn evaluate(&self, depth: f64, velocity: f64) -> HydroForces {
+        if depth <= 0.0 {
+            return HydroForces::default();
+        }
+        let (added_mass, dm_ds) = self.added_mass(depth);
+        let rho = self.water.rho;
+        let area = self.wetted_area(depth);
+        let volume = self.submerged_volume(depth);
+        // SPEC 3: F_u = dm/dS v max(v, 0), zero while the nose moves up.
+        let unsteady = dm_ds * velocity * velocity.max(0.0);
+        // SPEC 3: F_d = 0.5 rho C_ds A_b v |v|
+        let drag = 0.5 * rho * self.fits.drag_coefficient * area * velocity * velocity.abs();
+        // SPEC 3: F_b = rho g V_s
+        let buoyancy = rho * self.water.g * volume;
+        // Paper eq. 2.4: C_d = 2 dm/dS / (rho A_b) + C_ds. For S < min(h, L_p) the ratio
+        // dm/dS / A_b is the constant 3 kappa / (pi tan^2 beta): use it so S -> 0 is exact.
+        let unsteady_cd = if depth < self.cone_height.min(self.peak_depth) {
+            self.cone_unsteady_cd
+        } else {
+            2.0 * dm_ds / (rho * area)
+        };
+        HydroForces {
+            added_mass,
+            dm_ds,
+            unsteady,
+            drag,
+            buoyancy,
+            hydro: unsteady + drag + buoyancy,
+            drag_coefficient: unsteady_cd + self.fits.drag_coefficient,
+            wetted_area: area,
+            submerged_volume: volume,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn law(beta: f64) -> WaterEntryLaw {
+        WaterEntryLaw::paper(Nose::paper(beta), Water::default()).unwrap()
+    }
+
+    #[test]
+    fn no_force_above_the_water() {
+        let l = law(60.0);
+        for s in [-1.0, -1e-9, 0.0] {
+            assert_eq!(l.evaluate(s, 3.0), HydroForces::default());
+        }
+    }
+
+    #[test]
+    fn added_mass_is_the_integral_of_its_slope() {
+        for beta in [10.0, 45.0, 80.0] {
+            let l = law(beta);
+            let top = 3.0 * l.peak_depth();
+            let n = 200_000;
+            let ds = top / n as f64;
+            let mut m = 0.0;
+            // midpoint rule on dm/dS, error O(ds^2)
+            for i in 0..n {
+                m += l.added_mass((i as f64 + 0.5) * ds).1 * ds;
+            }
+            let exact = l.added_mass(top).0;
+            assert!(
+                (m - exact).abs() < 1e-6 * exact,
+                "beta {beta}: {m} vs {exact}"
+            );
+        }
+    }
+
+    #[test]
+    fn slope_is_continuous_at_the_peak_depth() {
+        let l = law(45.0);
+        let lp = l.peak_depth();
+        let (m0, d0) = l.added_mass(lp * (1.0 - 1e-12));
+        let (m1, d1) = l.added_mass(lp * (1.0 + 1e-12));
+        assert!((m0 - m1).abs() < 1e-9 * m0);
+        assert!((d0 - d1).abs() < 1e-5 * d0);
+    }
+
+    #[test]
+    fn added_mass_tends_to_its_limit() {
+        let l = law(60.0);
+        let tau = l.fits().decay;
+        let lim = 1000.0 * l.kappa() * l.peak_depth().powi(3) * (1.0 + 6.0 / (tau * tau));
+        let m = l.added_mass(1e6 * l.peak_depth()).0;
+        assert!((m - lim).abs() < 1e-9 * lim);
+    }
+
+    #[test]
+    fn drag_coefficient_matches_its_definition() {
+        let l = law(30.0);
+        for s in [0.001, 0.02, 0.04, 0.2] {
+            let f = l.evaluate(s, 2.0);
+            let cd = 2.0 * f.dm_ds / (1000.0 * f.wetted_area) + l.fits().drag_coefficient;
+            assert!((f.drag_coefficient - cd).abs() < 1e-12 * cd, "S {s}");
+            // F_u + F_d = 0.5 rho C_d A_b v^2 while moving down.
+            let fcd = 0.5 * 1000.0 * f.drag_coefficient * f.wetted_area * 4.0;
+            assert!((f.unsteady + f.drag - fcd).abs() < 1e-12 * fcd);
+        }
+    }
+
+    #[test]
+    fn unsteady_force_vanishes_moving_up() {
+        let f = law(60.0).evaluate(0.01, -1.0);
+        assert_eq!(f.unsteady, 0.0);
+        assert!(f.drag < 0.0, "drag opposes upward motion");
+    }
+}

@@ -1,0 +1,45 @@
+//! # gannet-core
+//!
+//! The water-entry force law of a conical nose (Boom, Truscott, Fish & Habtour, "Tuning body
+//! shape and stiffness to mitigate water-entry forces"), as pinned down by the project's SPEC:
+//! a depth-dependent added mass, the unsteady drag of its growth, a steady drag and a
+//! three-stage buoyancy ([`law`]); the N-segment spring-damper chain it drives ([`chain`],
+//! [`projectile`]); an event-locating Dormand-Prince solver ([`ode`]); and every quantity the paper
+//! reports ([`simulate`]).
+//!
+//! ```
+//! use gannet_core::prelude::*;
+//!
+//! let beta = 80.0;
+//! let law = WaterEntryLaw::paper(Nose::paper(beta), Water::default()).unwrap();
+//! let chain = presets::prototype(beta, Spring::Rigid, presets::PAPER_DAMPING).unwrap();
+//! let p = Projectile::new(chain, law).unwrap();
+//! let m = simulate(&p, Entry::Speed(2.2), &RunOptions::default()).unwrap();
+//! assert!((m.c_max_body.unwrap() - 14.919).abs() < 0.02 * 14.919);
+//! ```
+
+pub mod chain;
+pub mod error;
+pub mod fits;
+pub mod law;
+pub mod nose;
+pub mod ode;
+pub mod presets;
+pub mod projectile;
+pub mod scenario;
+pub mod simulate;
+
+pub use error::{Error, InvalidParameter, Result};
+
+/// The names most users need.
+pub mod prelude {
+    pub use crate::chain::Chain;
+    pub use crate::error::{Error, Result};
+    pub use crate::fits::{FitOverrides, Fits};
+    pub use crate::law::{HydroForces, Water, WaterEntryLaw};
+    pub use crate::nose::Nose;
+    pub use crate::ode::Tolerances;
+    pub use crate::presets::{self, Spring};
+    pub use crate::projectile::{Energy, Projectile};
+    pub use crate::simulate::{Entry, Metrics, RunOptions, Simulation, simulate};
+}

@@ -1,0 +1,142 @@
+//! Geometry of the conical nose and the cylindrical body behind it (SPEC 2).
+
+use serde::{Deserialize, Serialize};
+use std::f64::consts::PI;
+
+use crate::error::{Result, check};
+
+/// A cone of half-angle `beta` and base diameter `d`, followed by a cylinder of length `h_body`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Nose {
+    /// Cone half-angle (degrees), in (0, 90).
+    pub beta_deg: f64,
+    /// Base diameter `d` (m).
+    pub diameter: f64,
+    /// Length of the cylindrical body behind the cone (m); SPEC 5 default 0.25 m.
+    pub body_length: f64,
+}
+
+/// The paper's nose diameter, 52 mm (SPEC 5).
+pub const PAPER_DIAMETER: f64 = 0.052;
+/// SPEC 5: `h_body` is not given by the paper; 0.25 m by default.
+pub const DEFAULT_BODY_LENGTH: f64 = 0.25;
+
+impl Nose {
+    pub fn new(beta_deg: f64, diameter: f64, body_length: f64) -> Self {
+        Nose {
+            beta_deg,
+            diameter,
+            body_length,
+        }
+    }
+
+    /// The paper's 52 mm cone with the default body length.
+    pub fn paper(beta_deg: f64) -> Self {
+        Self::new(beta_deg, PAPER_DIAMETER, DEFAULT_BODY_LENGTH)
+    }
+
+    /// Check the ranges; `prefix` names the fields (e.g. `nose`).
+    pub fn validate(&self, prefix: &str) -> Result<()> {
+        check::open_interval(&format!("{prefix}.beta_deg"), self.beta_deg, 0.0, 90.0)?;
+        check::positive(&format!("{prefix}.diameter"), self.diameter)?;
+        check::non_negative(&format!("{prefix}.h_body"), self.body_length)?;
+        Ok(())
+    }
+
+    /// Base radius `R = d/2` (m).
+    pub fn radius(&self) -> f64 {
+        0.5 * self.diameter
+    }
+
+    pub fn tan_beta(&self) -> f64 {
+        self.beta_deg.to_radians().tan()
+    }
+
+    /// Cone height `h = R / tan(beta)` (m), SPEC 2.
+    pub fn cone_height(&self) -> f64 {
+        self.radius() / self.tan_beta()
+    }
+
+    /// Base area `A = pi R^2` (m^2), the reference area of the force coefficients.
+    pub fn base_area(&self) -> f64 {
+        PI * self.radius() * self.radius()
+    }
+
+    /// Wetted radius `r(S) = min(S, h) tan(beta)` (m), zero out of the water.
+    pub fn wetted_radius(&self, depth: f64) -> f64 {
+        depth.clamp(0.0, self.cone_height()) * self.tan_beta()
+    }
+
+    /// Projected wetted area `A_b(S) = pi r(S)^2` (m^2), SPEC 2.
+    pub fn wetted_area(&self, depth: f64) -> f64 {
+        let r = self.wetted_radius(depth);
+        PI * r * r
+    }
+
+    /// Submerged volume `V_s(S)` (m^3), SPEC 2 with Errata E2.
+    pub fn submerged_volume(&self, depth: f64) -> f64 {
+        let t2 = self.tan_beta().powi(2);
+        let h = self.cone_height();
+        submerged_volume(depth, t2, h, self.body_length)
+    }
+}
+
+/// `V_s(S)` from `tan^2(beta)`, `h` and `h_body` (SPEC 2, Errata E2): the law caches these.
+#[inline]
+pub(crate) fn submerged_volume(depth: f64, tan2: f64, h: f64, body_length: f64) -> f64 {
+    if depth <= 0.0 {
+        0.0
+    } else if depth < h {
+        PI * tan2 * depth * depth * depth / 3.0
+    } else {
+        let s = depth.min(h + body_length);
+        PI * tan2 * (s * h * h - 2.0 * h * h * h / 3.0)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cone_heights_match_table_1() {
+        // Table 1 lists h in mm to 0.1 mm.
+        for (beta, h_mm) in [(10.0, 147.4), (45.0, 26.0), (60.0, 15.0), (80.0, 4.6)] {
+            let h = Nose::paper(beta).cone_height() * 1e3;
+            assert!((h - h_mm).abs() < 0.06, "beta {beta}: {h} mm");
+        }
+    }
+
+    #[test]
+    fn volume_is_continuous_at_both_stages() {
+        let n = Nose::paper(30.0);
+        let h = n.cone_height();
+        let e = 1e-12;
+        for s in [h, h + n.body_length] {
+            let (a, b) = (n.submerged_volume(s - e), n.submerged_volume(s + e));
+            // Over 2e-12 m the slope pi R^2 moves V_s by ~4e-15 m^3 (~1e-10 relative): a jump would be far larger.
+            assert!((a - b).abs() < 1e-9 * a, "{a} vs {b} at {s}");
+        }
+        // Fully submerged: cone plus cylinder.
+        let full = n.base_area() * (h / 3.0 + n.body_length);
+        assert!((n.submerged_volume(1.0) - full).abs() < 1e-15);
+        assert_eq!(n.submerged_volume(-0.1), 0.0);
+    }
+
+    #[test]
+    fn bad_geometry_names_the_field() {
+        let e = Nose::new(95.0, 0.05, 0.2)
+            .validate("nose")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("nose.beta_deg") && e.contains("95") && e.contains("(0, 90)"),
+            "{e}"
+        );
+        let e = Nose::new(45.0, -1.0, 0.2)
+            .validate("nose")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("nose.diameter") && e.contains("-1"), "{e}");
+    }
+}

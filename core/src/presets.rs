@@ -1,0 +1,152 @@
+//! The paper's prototypes (SPEC 5, Tables 1 and 2).
+
+use serde::{Deserialize, Serialize};
+
+use crate::chain::Chain;
+use crate::error::{Result, check, invalid};
+
+/// Cone half-angles of the paper's prototypes (degrees).
+pub const CONE_ANGLES: [f64; 10] = [10.0, 12.0, 25.0, 30.0, 40.0, 45.0, 50.0, 60.0, 70.0, 80.0];
+/// Cone masses (kg) for [`CONE_ANGLES`] (Table 1).
+pub const CONE_MASSES: [f64; 10] = [
+    0.0458, 0.0436, 0.0312, 0.0283, 0.0321, 0.0301, 0.0307, 0.0300, 0.0280, 0.0257,
+];
+/// Rear body (kg), Table 2.
+pub const BODY_MASS: f64 = 0.5228;
+/// Linear bearing, carried by the cone (kg).
+pub const BEARING_MASS: f64 = 0.03428;
+/// The rigid piece that replaces the spring (kg).
+pub const RIGID_PIECE_MASS: f64 = 0.0025;
+/// The paper's damper (N s/m), damping ratio about 0.2.
+pub const PAPER_DAMPING: f64 = 10.0;
+/// The paper's impact speeds (m/s).
+pub const IMPACT_SPEEDS: [f64; 3] = [2.2, 3.1, 5.4];
+
+/// The coupling between nose and body.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Spring {
+    /// No spring: one rigid body.
+    Rigid,
+    /// 8.16 N/mm, 4.0 g (Errata E5).
+    Firm,
+    /// 1.74 N/mm, 1.5 g (Errata E5).
+    Soft,
+    /// A custom stiffness (N/m); the spring weighs as the firm one (4.0 g).
+    Custom(f64),
+}
+
+impl Spring {
+    /// Stiffness (N/m) and the spring's own mass (kg), carried by the rear body.
+    pub fn stiffness_and_mass(&self) -> Option<(f64, f64)> {
+        match *self {
+            Spring::Rigid => None,
+            Spring::Firm => Some((8160.0, 0.0040)),
+            Spring::Soft => Some((1740.0, 0.0015)),
+            Spring::Custom(k) => Some((k, 0.0040)),
+        }
+    }
+
+    /// Parse `rigid`, `firm`, `soft` or a stiffness in N/m.
+    pub fn parse(field: &str, s: &str) -> Result<Self> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "rigid" => Ok(Spring::Rigid),
+            "firm" => Ok(Spring::Firm),
+            "soft" => Ok(Spring::Soft),
+            other => match other.parse::<f64>() {
+                Ok(k) => Ok(Spring::Custom(check::non_negative(field, k)?)),
+                Err(_) => Err(invalid(
+                    field,
+                    format!("{s:?}"),
+                    "rigid, firm, soft or a stiffness in N/m >= 0",
+                )),
+            },
+        }
+    }
+
+    pub fn label(&self) -> String {
+        match self {
+            Spring::Rigid => "rigid".into(),
+            Spring::Firm => "firm".into(),
+            Spring::Soft => "soft".into(),
+            Spring::Custom(k) => format!("{k}"),
+        }
+    }
+}
+
+/// The cone mass (kg) of the prototype with half-angle `beta_deg` (Table 1).
+///
+/// Between the paper's angles it is interpolated linearly (for design sweeps); outside
+/// 10..80 degrees there is no prototype and this is an error.
+pub fn cone_mass(field: &str, beta_deg: f64) -> Result<f64> {
+    let (lo, hi) = (CONE_ANGLES[0], CONE_ANGLES[CONE_ANGLES.len() - 1]);
+    if !(beta_deg.is_finite() && (lo..=hi).contains(&beta_deg)) {
+        return Err(invalid(
+            field,
+            beta_deg,
+            format!("[{lo}, {hi}] degrees for a paper prototype (give the masses for other cones)"),
+        ));
+    }
+    let i = CONE_ANGLES
+        .iter()
+        .rposition(|&b| b <= beta_deg)
+        .unwrap_or(0);
+    if i + 1 == CONE_ANGLES.len() || CONE_ANGLES[i] == beta_deg {
+        return Ok(CONE_MASSES[i]);
+    }
+    let w = (beta_deg - CONE_ANGLES[i]) / (CONE_ANGLES[i + 1] - CONE_ANGLES[i]);
+    Ok(CONE_MASSES[i] + w * (CONE_MASSES[i + 1] - CONE_MASSES[i]))
+}
+
+/// The paper's prototype chain for a cone and a spring (SPEC 5):
+/// rigid `M = body + rigid piece + cone + bearing`; sprung `m1 = body + spring`,
+/// `m2 = cone + bearing`, damper `damping` (N s/m).
+pub fn prototype(beta_deg: f64, spring: Spring, damping: f64) -> Result<Chain> {
+    let cone = cone_mass("nose.beta_deg", beta_deg)?;
+    check::non_negative("projectile.damping", damping)?;
+    Ok(match spring.stiffness_and_mass() {
+        None => Chain::rigid(BODY_MASS + RIGID_PIECE_MASS + cone + BEARING_MASS),
+        Some((k, ms)) => Chain {
+            masses: vec![BODY_MASS + ms, cone + BEARING_MASS],
+            stiffness: vec![k],
+            damping: vec![damping],
+        },
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn prototypes_add_up_as_spec_5_says() {
+        let r = prototype(60.0, Spring::Rigid, 10.0).unwrap();
+        assert!((r.masses[0] - (0.5228 + 0.0025 + 0.0300 + 0.03428)).abs() < 1e-15);
+        let f = prototype(60.0, Spring::Firm, 10.0).unwrap();
+        assert_eq!(f.masses, vec![0.5228 + 0.004, 0.03 + 0.03428]);
+        assert_eq!(f.stiffness, vec![8160.0]);
+        let s = prototype(80.0, Spring::Soft, 10.0).unwrap();
+        assert_eq!(s.stiffness, vec![1740.0]);
+        assert_eq!(s.masses[1], 0.0257 + 0.03428);
+    }
+
+    #[test]
+    fn cone_mass_interpolates_between_prototypes_only() {
+        assert_eq!(cone_mass("c", 45.0).unwrap(), 0.0301);
+        assert!((cone_mass("c", 55.0).unwrap() - 0.03035).abs() < 1e-12);
+        let e = cone_mass("nose.beta_deg", 85.0).unwrap_err().to_string();
+        assert!(e.contains("nose.beta_deg") && e.contains("85"), "{e}");
+    }
+
+    #[test]
+    fn springs_parse() {
+        assert_eq!(Spring::parse("s", "Firm").unwrap(), Spring::Firm);
+        assert_eq!(Spring::parse("s", "5000").unwrap(), Spring::Custom(5000.0));
+        assert!(
+            Spring::parse("--spring", "bouncy")
+                .unwrap_err()
+                .to_string()
+                .contains("--spring")
+        );
+        assert!(Spring::parse("--spring", "-3").is_err());
+    }
+}

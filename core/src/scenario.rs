@@ -1,0 +1,570 @@
+//! Scenario and sweep files (TOML): what to drop, into what, how, and for how long.
+//!
+//! Every field is checked; an error names the field, the value and the allowed range. A sweep
+//! varies any field by its dotted path (`nose.beta_deg`, `projectile.spring`, `entry.speed`).
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::chain::Chain;
+use crate::error::{Error, Result, check, invalid};
+use crate::fits::{FitOverrides, Fits};
+use crate::law::{Water, WaterEntryLaw};
+use crate::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
+use crate::ode::Tolerances;
+use crate::presets::{self, PAPER_DAMPING, Spring};
+use crate::projectile::Projectile;
+use crate::simulate::{Entry, RunOptions};
+
+/// One number for every link, or one per link.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum PerLink {
+    All(f64),
+    Each(Vec<f64>),
+}
+
+impl PerLink {
+    fn expand(&self, links: usize) -> Vec<f64> {
+        match self {
+            PerLink::All(v) => vec![*v; links],
+            PerLink::Each(v) => v.clone(),
+        }
+    }
+}
+
+/// `[projectile]`: a paper prototype (`spring`) or a custom chain (`masses`, rear first).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProjectileSpec {
+    /// `rigid`, `firm`, `soft` or a stiffness in N/m: the paper's prototype for `nose.beta_deg`.
+    pub spring: Option<String>,
+    /// Segment masses (kg), rear body first, nose last: a custom projectile.
+    pub masses: Option<Vec<f64>>,
+    /// Link stiffness (N/m), one value or one per link (custom projectiles).
+    pub stiffness: Option<PerLink>,
+    /// Link damping (N s/m), one value or one per link; the paper's 10 N s/m for a prototype,
+    /// 0 for a custom projectile.
+    pub damping: Option<PerLink>,
+}
+
+/// `[nose]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoseSpec {
+    /// Cone half-angle (degrees), in (0, 90).
+    pub beta_deg: f64,
+    /// Base diameter (m); 0.052 by default.
+    #[serde(default = "default_diameter")]
+    pub diameter: f64,
+    /// Cylindrical body length behind the cone (m); 0.25 by default.
+    #[serde(default = "default_body_length")]
+    pub h_body: f64,
+    /// Your own fit values, replacing the paper's polynomials.
+    #[serde(default)]
+    pub fit: FitOverrides,
+}
+
+fn default_diameter() -> f64 {
+    PAPER_DIAMETER
+}
+fn default_body_length() -> f64 {
+    DEFAULT_BODY_LENGTH
+}
+
+/// `[water]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaterSpec {
+    #[serde(default = "default_rho")]
+    pub rho: f64,
+    #[serde(default = "default_g")]
+    pub g: f64,
+}
+
+impl Default for WaterSpec {
+    fn default() -> Self {
+        WaterSpec {
+            rho: default_rho(),
+            g: default_g(),
+        }
+    }
+}
+fn default_rho() -> f64 {
+    1000.0
+}
+fn default_g() -> f64 {
+    9.81
+}
+
+/// `[entry]`: exactly one of `speed` (m/s) and `height` (m).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EntrySpec {
+    pub speed: Option<f64>,
+    pub height: Option<f64>,
+}
+
+/// `[run]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSpec {
+    /// Time simulated after impact (s); 0.1 by default.
+    #[serde(default = "default_duration")]
+    pub duration: f64,
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+    #[serde(default = "default_max_step")]
+    pub max_step: f64,
+    /// Interval of the CSV time series (s).
+    #[serde(default = "default_output_interval")]
+    pub output_interval: f64,
+}
+
+impl Default for RunSpec {
+    fn default() -> Self {
+        RunSpec {
+            duration: default_duration(),
+            rtol: default_rtol(),
+            atol: default_atol(),
+            max_step: default_max_step(),
+            output_interval: default_output_interval(),
+        }
+    }
+}
+fn default_duration() -> f64 {
+    0.1
+}
+fn default_rtol() -> f64 {
+    Tolerances::default().rtol
+}
+fn default_atol() -> f64 {
+    Tolerances::default().atol
+}
+fn default_max_step() -> f64 {
+    Tolerances::default().max_step
+}
+fn default_output_interval() -> f64 {
+    1e-4
+}
+
+/// A whole scenario file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSpec {
+    #[serde(default)]
+    pub projectile: ProjectileSpec,
+    pub nose: NoseSpec,
+    #[serde(default)]
+    pub water: WaterSpec,
+    pub entry: EntrySpec,
+    #[serde(default)]
+    pub run: RunSpec,
+}
+
+/// A checked scenario, ready to run.
+#[derive(Debug, Clone)]
+pub struct Scenario {
+    pub projectile: Projectile,
+    pub entry: Entry,
+    pub run: RunOptions,
+    pub output_interval: f64,
+    /// The spring preset, when the projectile is a paper prototype.
+    pub spring: Option<Spring>,
+}
+
+impl ScenarioSpec {
+    /// Parse TOML text.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))
+    }
+
+    /// Parse a TOML table (after a sweep set some of its fields).
+    pub fn from_table(t: toml::Table) -> Result<Self> {
+        Self::deserialize(toml::Value::Table(t)).map_err(|e| Error::Parse(e.to_string()))
+    }
+
+    /// Check every field and build the projectile.
+    pub fn build(&self) -> Result<Scenario> {
+        let n = &self.nose;
+        let nose = Nose::new(n.beta_deg, n.diameter, n.h_body);
+        nose.validate("nose")?;
+        let water = Water {
+            rho: self.water.rho,
+            g: self.water.g,
+        };
+        for (name, v) in [
+            ("nose.fit.drag_coefficient", n.fit.drag_coefficient),
+            ("nose.fit.peak_depth_ratio", n.fit.peak_depth_ratio),
+            (
+                "nose.fit.added_mass_coefficient",
+                n.fit.added_mass_coefficient,
+            ),
+            ("nose.fit.decay", n.fit.decay),
+        ] {
+            if let Some(v) = v {
+                check::finite(name, v)?;
+            }
+        }
+        let law = WaterEntryLaw::new(nose, Fits::paper_with(n.beta_deg, &n.fit), water)?;
+        let (chain, spring) = self.chain()?;
+        let projectile = Projectile::new(chain, law)?;
+        let entry = match (self.entry.speed, self.entry.height) {
+            (Some(u), None) => Entry::Speed(u),
+            (None, Some(h)) => Entry::Height(h),
+            (s, h) => {
+                return Err(invalid(
+                    "entry",
+                    format!("speed = {s:?}, height = {h:?}"),
+                    "exactly one of entry.speed (m/s) and entry.height (m)",
+                ));
+            }
+        };
+        entry.validate()?;
+        let r = &self.run;
+        let run = RunOptions {
+            duration: r.duration,
+            tolerances: Tolerances {
+                rtol: r.rtol,
+                atol: r.atol,
+                max_step: r.max_step,
+            },
+        };
+        run.validate()?;
+        if !(r.rtol < 1.0) {
+            return Err(invalid("run.rtol", r.rtol, "a number in (0, 1)"));
+        }
+        check::positive("run.output_interval", r.output_interval)?;
+        Ok(Scenario {
+            projectile,
+            entry,
+            run,
+            output_interval: r.output_interval,
+            spring,
+        })
+    }
+
+    fn chain(&self) -> Result<(Chain, Option<Spring>)> {
+        let p = &self.projectile;
+        match (&p.masses, &p.spring) {
+            (Some(_), Some(s)) => Err(invalid(
+                "projectile.spring",
+                format!("{s:?}"),
+                "absent when projectile.masses is given (a custom projectile takes stiffness and damping)",
+            )),
+            (Some(masses), None) => {
+                let links = masses.len().saturating_sub(1);
+                let stiffness = match (&p.stiffness, links) {
+                    (_, 0) => vec![],
+                    (Some(k), _) => k.expand(links),
+                    (None, _) => {
+                        return Err(invalid(
+                            "projectile.stiffness",
+                            "missing",
+                            format!("N - 1 = {links} values in N/m (or one for every link)"),
+                        ));
+                    }
+                };
+                let damping = p
+                    .damping
+                    .as_ref()
+                    .map_or(vec![0.0; links], |c| c.expand(links));
+                let chain = Chain {
+                    masses: masses.clone(),
+                    stiffness,
+                    damping,
+                };
+                chain.validate("projectile")?;
+                Ok((chain, None))
+            }
+            (None, s) => {
+                if p.stiffness.is_some() {
+                    return Err(invalid(
+                        "projectile.stiffness",
+                        "given without projectile.masses",
+                        "use projectile.spring = <N/m> for a prototype, or give masses",
+                    ));
+                }
+                let spring = Spring::parse("projectile.spring", s.as_deref().unwrap_or("rigid"))?;
+                let damping = match &p.damping {
+                    None => PAPER_DAMPING,
+                    Some(PerLink::All(c)) => *c,
+                    Some(PerLink::Each(c)) if c.len() == 1 => c[0],
+                    Some(PerLink::Each(c)) => {
+                        return Err(invalid(
+                            "projectile.damping",
+                            format!("{} values", c.len()),
+                            "one value (N s/m) for a two-segment prototype",
+                        ));
+                    }
+                };
+                let chain = presets::prototype(self.nose.beta_deg, spring, damping)?;
+                Ok((chain, Some(spring)))
+            }
+        }
+    }
+}
+
+/// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
+pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<()> {
+    let mut parts: Vec<&str> = path.split('.').collect();
+    let last = parts.pop().filter(|s| !s.is_empty()).ok_or_else(|| {
+        invalid(
+            "sweep key",
+            format!("{path:?}"),
+            "a dotted path such as nose.beta_deg",
+        )
+    })?;
+    let mut t = table;
+    for p in parts {
+        let entry = t
+            .entry(p.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        t = entry.as_table_mut().ok_or_else(|| {
+            invalid(
+                "sweep key",
+                format!("{path:?}"),
+                format!("{p} is not a table"),
+            )
+        })?;
+    }
+    t.insert(last.to_string(), value);
+    Ok(())
+}
+
+/// A sweep file: a base scenario and the fields to vary.
+///
+/// ```toml
+/// [base]                      # a scenario, as in a scenario file
+/// nose = { beta_deg = 60 }
+/// entry = { speed = 3.1 }
+///
+/// [grid]                      # every combination
+/// "nose.beta_deg" = [45, 60, 80]
+/// "projectile.spring" = ["rigid", "firm", "soft"]
+///
+/// [[cases]]                   # and/or a list of single runs, each over the grid's base
+/// "entry.speed" = 5.4
+/// ```
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    #[serde(default)]
+    pub base: toml::Table,
+    #[serde(default)]
+    pub grid: BTreeMap<String, Vec<toml::Value>>,
+    #[serde(default)]
+    pub cases: Vec<BTreeMap<String, toml::Value>>,
+}
+
+/// One run of a sweep: the values it set, and its scenario.
+#[derive(Debug, Clone)]
+pub struct SweepRun {
+    pub settings: Vec<(String, toml::Value)>,
+    pub scenario: Scenario,
+}
+
+impl SweepSpec {
+    pub fn from_toml(text: &str) -> Result<Self> {
+        toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))
+    }
+
+    /// Every run: the grid's combinations (the base alone if there is no grid) followed by
+    /// each case applied over them. Fails on the first invalid run, naming it.
+    pub fn expand(&self) -> Result<Vec<SweepRun>> {
+        let mut combos: Vec<Vec<(String, toml::Value)>> = vec![vec![]];
+        for (key, values) in &self.grid {
+            if values.is_empty() {
+                return Err(invalid(format!("grid.{key}"), "[]", "at least one value"));
+            }
+            combos = combos
+                .into_iter()
+                .flat_map(|c| {
+                    values.iter().map(move |v| {
+                        let mut c = c.clone();
+                        c.push((key.clone(), v.clone()));
+                        c
+                    })
+                })
+                .collect();
+        }
+        if !self.cases.is_empty() {
+            combos = combos
+                .into_iter()
+                .flat_map(|c| {
+                    self.cases.iter().map(move |case| {
+                        let mut c = c.clone();
+                        c.extend(case.iter().map(|(k, v)| (k.clone(), v.clone())));
+                        c
+                    })
+                })
+                .collect();
+        }
+        combos
+            .into_iter()
+            .map(|settings| {
+                let mut t = self.base.clone();
+                for (k, v) in &settings {
+                    set_path(&mut t, k, v.clone())?;
+                }
+                let label = settings
+                    .iter()
+                    .map(|(k, v)| format!("{k}={v}"))
+                    .collect::<Vec<_>>()
+                    .join(", ");
+                let scenario = ScenarioSpec::from_table(t)
+                    .and_then(|s| s.build())
+                    .map_err(|e| Error::Parse(format!("run [{label}]: {e}")))?;
+                Ok(SweepRun { settings, scenario })
+            })
+            .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const BASE: &str = "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3.1\n";
+
+    fn err(text: &str) -> String {
+        match ScenarioSpec::from_toml(text).and_then(|s| s.build()) {
+            Ok(_) => panic!("accepted:\n{text}"),
+            Err(e) => e.to_string(),
+        }
+    }
+
+    #[test]
+    fn a_minimal_scenario_is_the_rigid_prototype() {
+        let s = ScenarioSpec::from_toml(BASE).unwrap().build().unwrap();
+        assert_eq!(s.projectile.segments(), 1);
+        assert_eq!(s.entry, Entry::Speed(3.1));
+        assert_eq!(s.run.duration, 0.1);
+    }
+
+    #[test]
+    fn a_custom_chain_broadcasts_its_links() {
+        let s = ScenarioSpec::from_toml(&format!(
+            "{BASE}[projectile]\nmasses = [0.5, 0.1, 0.1, 0.05]\nstiffness = 5000\ndamping = [1, 2, 3]\n"
+        ))
+        .unwrap()
+        .build()
+        .unwrap();
+        let c = s.projectile.chain();
+        assert_eq!(c.stiffness, vec![5000.0; 3]);
+        assert_eq!(c.damping, vec![1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn every_bad_field_is_named() {
+        let cases = [
+            (
+                "[nose]\nbeta_deg = 95\n[entry]\nspeed = 3\n",
+                &["nose.beta_deg", "95", "(0, 90)"][..],
+            ),
+            (
+                "[nose]\nbeta_deg = 0\n[entry]\nspeed = 3\n",
+                &["nose.beta_deg", "(0, 90)"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\ndiameter = -0.05\n[entry]\nspeed = 3\n",
+                &["nose.diameter", "-0.05", "> 0"],
+            ),
+            (
+                "[nose]\nbeta_deg = nan\n[entry]\nspeed = 3\n",
+                &["nose.beta_deg", "NaN"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = inf\n",
+                &["entry.speed", "inf"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\nheight = 1\n",
+                &["entry", "exactly one"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\n",
+                &["entry", "exactly one"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = 0\n",
+                &["run.duration", "0", "> 0"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = -1\n",
+                &["run.duration", "-1"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = []\n",
+                &["N >= 1"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, -2]\nstiffness = 1\n",
+                &["projectile.masses[1]", "-2", "> 0"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = -1\n",
+                &["projectile.stiffness[0]", "-1", ">= 0"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = 1\ndamping = -3\n",
+                &["projectile.damping[0]", "-3"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"squishy\"\n",
+                &["projectile.spring", "squishy"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"firm\"\ndamping = -1\n",
+                &["projectile.damping", "-1"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\ncolour = 1\n[entry]\nspeed = 3\n",
+                &["unknown field", "colour"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[nose.fit]\ndecay = -1\n",
+                &["nose.fit.decay", "-1"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[water]\nrho = 0\n[entry]\nspeed = 3\n",
+                &["water.rho", "0"],
+            ),
+            (
+                "[nose]\nbeta_deg = 60\n[entry]\nheight = -1\n",
+                &["entry.height", "-1"],
+            ),
+        ];
+        for (text, needles) in cases {
+            let e = err(text);
+            for n in needles {
+                assert!(
+                    e.contains(n),
+                    "error for\n{text}\nshould contain {n:?}: {e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_sweep_expands_its_grid_and_cases() {
+        let s = SweepSpec::from_toml(&format!(
+            "[base]\nnose = {{ beta_deg = 60 }}\nentry = {{ speed = 3.1 }}\n[grid]\n\"nose.beta_deg\" = [45, 80]\n\"projectile.spring\" = [\"rigid\", \"firm\", \"soft\"]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n"
+        ))
+        .unwrap();
+        let runs = s.expand().unwrap();
+        assert_eq!(runs.len(), 2 * 3 * 2);
+        assert!(runs.iter().any(
+            |r| r.scenario.entry == Entry::Speed(5.4) && r.scenario.projectile.segments() == 2
+        ));
+        let bad = SweepSpec::from_toml("[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 120]\n").unwrap();
+        let e = bad.expand().unwrap_err().to_string();
+        assert!(
+            e.contains("nose.beta_deg=120") && e.contains("(0, 90)"),
+            "{e}"
+        );
+    }
+}
