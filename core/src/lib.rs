@@ -24,6 +24,7 @@ pub mod fits;
 pub mod law;
 pub mod nose;
 pub mod ode;
+pub mod paper;
 pub mod presets;
 pub mod projectile;
 pub mod scenario;

@@ -567,7 +567,7 @@ impl Simulation {
             jerk_star_body: jerk_body.map(|j| j * m1 / jerk_scale),
             jerk_star_nose: jerk_nose.map(|j| j * mn / jerk_scale),
             impulse_body: impulse,
-            impulse_per_mass: impulse.map(|i| i / p.chain().total_mass()),
+            impulse_per_mass: impulse.map(|i| i / m1),
             omega0,
             omega0_h_over_u0: omega0 * h / u0,
             eigenfrequencies: p.chain().eigenfrequencies(),
@@ -629,7 +629,8 @@ pub struct Metrics {
     pub jerk_star_nose: Option<f64>,
     /// `int_0^0.1s m_1 f_1 dt` (N s).
     pub impulse_body: Option<f64>,
-    /// The impulse over the total mass (m/s).
+    /// The impulse per unit mass of the body it acts on, `I / m_1` (m/s): the body's change
+    /// of velocity less gravity's, comparable between rigid and sprung designs.
     pub impulse_per_mass: Option<f64>,
     /// Lowest eigenfrequency (rad/s), 0 when rigid.
     pub omega0: f64,

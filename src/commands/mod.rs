@@ -1,0 +1,4 @@
+pub mod paper;
+pub mod simulate;
+pub mod sweep;
+pub mod table;

@@ -1,0 +1,106 @@
+//! `gannet sweep`: a design sweep run in parallel, one CSV row per run, and the paper's figures.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use gannet_core::scenario::SweepSpec;
+
+use crate::args::DEFAULT_SCENARIO;
+use crate::study;
+
+#[derive(Debug, Args)]
+pub struct SweepArgs {
+    /// Sweep file (TOML: [base] scenario, [grid] of dotted keys to lists, [[cases]]).
+    #[arg(value_name = "FILE")]
+    pub file: Option<PathBuf>,
+    /// Cone half-angles to sweep, degrees, comma-separated (sets nose.beta_deg).
+    #[arg(long, value_name = "DEG,..", value_delimiter = ',')]
+    pub cone: Vec<f64>,
+    /// Springs to sweep: rigid, firm, soft or N/m, comma-separated (sets projectile.spring).
+    #[arg(long, value_name = "S,..", value_delimiter = ',')]
+    pub spring: Vec<String>,
+    /// Impact speeds to sweep, m/s, comma-separated (sets entry.speed).
+    #[arg(long, value_name = "m/s,..", value_delimiter = ',')]
+    pub speed: Vec<f64>,
+    /// Any scenario field: --set nose.h_body=0.1,0.25 (repeatable).
+    #[arg(long, value_name = "KEY=V,..")]
+    pub set: Vec<String>,
+    /// Output folder for results.csv and the figures.
+    #[arg(long, value_name = "DIR", default_value = "sweep")]
+    pub out: PathBuf,
+    /// Skip the figures.
+    #[arg(long)]
+    pub no_plots: bool,
+}
+
+fn value(s: &str) -> toml::Value {
+    let s = s.trim();
+    match s.parse::<f64>() {
+        Ok(v) => v.into(),
+        Err(_) => s.to_string().into(),
+    }
+}
+
+pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
+    let mut spec = match &a.file {
+        Some(f) => {
+            let text = std::fs::read_to_string(f)
+                .with_context(|| format!("reading sweep {}", f.display()))?;
+            SweepSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
+        }
+        None => SweepSpec {
+            base: toml::from_str(DEFAULT_SCENARIO)?,
+            ..Default::default()
+        },
+    };
+    if !a.cone.is_empty() {
+        spec.grid.insert(
+            "nose.beta_deg".into(),
+            a.cone.iter().map(|&c| c.into()).collect(),
+        );
+    }
+    if !a.spring.is_empty() {
+        spec.grid.insert(
+            "projectile.spring".into(),
+            a.spring.iter().map(|s| s.clone().into()).collect(),
+        );
+    }
+    if !a.speed.is_empty() {
+        spec.grid.insert(
+            "entry.speed".into(),
+            a.speed.iter().map(|&u| u.into()).collect(),
+        );
+        if let Some(e) = spec.base.get_mut("entry").and_then(|e| e.as_table_mut()) {
+            e.remove("height");
+        }
+    }
+    for s in &a.set {
+        let Some((k, vs)) = s.split_once('=') else {
+            bail!("--set {s:?}: expected KEY=V1,V2,.. such as nose.h_body=0.1,0.25");
+        };
+        spec.grid
+            .insert(k.trim().to_string(), vs.split(',').map(value).collect());
+    }
+    Ok(spec)
+}
+
+pub fn run(a: &SweepArgs) -> Result<()> {
+    let runs = spec(a)?.expand()?;
+    let n = runs.len();
+    let t = std::time::Instant::now();
+    let results = study::run_all(runs)?;
+    let csv = a.out.join("results.csv");
+    study::write_csv(&results, &csv)?;
+    println!(
+        "{n} runs in {:.2} s -> {}",
+        t.elapsed().as_secs_f64(),
+        csv.display()
+    );
+    if !a.no_plots {
+        for f in study::figures(&results, &a.out)? {
+            println!("figure {}", f.display());
+        }
+    }
+    Ok(())
+}
