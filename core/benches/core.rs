@@ -1,1 +1,113 @@
-fn main() {}
+//! Criterion benchmarks of the core: `cargo bench -p gannet-core`.
+
+use std::hint::black_box;
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use gannet_core::chain::Chain;
+use gannet_core::ode::OdeSystem;
+use gannet_core::paper;
+use gannet_core::prelude::*;
+use gannet_core::presets::{CONE_ANGLES, IMPACT_SPEEDS};
+
+/// A neck of `n` segments: the paper's rear body and 60 deg nose, with 50 g of neck between
+/// them, the firm spring's 8.16 N/mm shared out in series (each link `(n - 1)` times stiffer),
+/// each link damped at 5 % of the critical damping of a neck segment on it. The explicit solver's
+/// step is bounded by the highest mode, `~2 sqrt(k_j / m_j)`, so the cost grows faster than N.
+fn neck(n: usize) -> Projectile {
+    let law = WaterEntryLaw::paper(Nose::paper(60.0), Water::default()).unwrap();
+    let inner = n - 2;
+    let mut masses = vec![0.5268];
+    masses.extend(std::iter::repeat_n(0.05 / inner as f64, inner));
+    masses.push(0.06428);
+    let links = n - 1;
+    let k = 8160.0 * links as f64;
+    let c = 0.1 * (k * 0.05 / inner as f64).sqrt();
+    let chain = Chain {
+        masses,
+        stiffness: vec![k; links],
+        damping: vec![c; links],
+    };
+    Projectile::new(chain, law).unwrap()
+}
+
+fn law(c: &mut Criterion) {
+    let law = WaterEntryLaw::paper(Nose::paper(80.0), Water::default()).unwrap();
+    let mut i = 0u32;
+    c.bench_function("law evaluation", |b| {
+        b.iter(|| {
+            i = i.wrapping_add(1);
+            // Depths on both sides of L_p (4.9 mm for 80 deg) and past the cone.
+            let s = 1e-4 + (i % 128) as f64 * 1e-4;
+            black_box(law.evaluate(black_box(s), black_box(5.0)))
+        })
+    });
+}
+
+fn drops(c: &mut Criterion) {
+    let opts = RunOptions::default();
+    for spring in [Spring::Rigid, Spring::Firm] {
+        let p = paper::prototype(80.0, spring).unwrap();
+        c.bench_function(&format!("0.1 s drop, 80 deg {spring:?}, 5.4 m/s"), |b| {
+            b.iter(|| black_box(simulate(&p, Entry::Speed(5.4), &opts).unwrap()))
+        });
+    }
+    let study: Vec<(Projectile, f64)> = CONE_ANGLES
+        .iter()
+        .flat_map(|&beta| {
+            [Spring::Rigid, Spring::Firm, Spring::Soft]
+                .into_iter()
+                .flat_map(move |s| {
+                    IMPACT_SPEEDS
+                        .iter()
+                        .map(move |&u| (paper::prototype(beta, s).unwrap(), u))
+                })
+        })
+        .collect();
+    let mut g = c.benchmark_group("paper study");
+    g.sample_size(20);
+    g.bench_function("90 runs, one thread", |b| {
+        b.iter(|| {
+            for (p, u) in &study {
+                black_box(simulate(p, Entry::Speed(*u), &opts).unwrap());
+            }
+        })
+    });
+    g.finish();
+}
+
+fn chains(c: &mut Criterion) {
+    let mut g = c.benchmark_group("chain drop, 10 ms at 3.1 m/s");
+    g.sample_size(10);
+    let opts = RunOptions {
+        duration: 0.01,
+        ..Default::default()
+    };
+    for n in [100usize, 1000] {
+        let p = neck(n);
+        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| {
+            b.iter(|| black_box(simulate(p, Entry::Speed(3.1), &opts).unwrap()))
+        });
+    }
+    g.finish();
+    let mut g = c.benchmark_group("right-hand side per segment count");
+    for n in [2usize, 10, 100, 1000] {
+        let p = if n == 2 {
+            paper::prototype(60.0, Spring::Firm).unwrap()
+        } else {
+            neck(n)
+        };
+        let mut y = p.impact_state(3.1);
+        y[n - 1] = 0.01;
+        let mut dy = vec![0.0; y.len()];
+        g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, _| {
+            b.iter(|| {
+                p.rhs(0.0, black_box(&y), &mut dy);
+                black_box(dy[0])
+            })
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, law, drops, chains);
+criterion_main!(benches);

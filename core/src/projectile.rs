@@ -28,6 +28,8 @@ pub mod work {
 pub struct Projectile {
     chain: Chain,
     law: WaterEntryLaw,
+    /// The chain's natural frequencies, computed once (a dense eigen-decomposition, O(N^3)).
+    eigenfrequencies: Vec<f64>,
 }
 
 /// The energy terms of SPEC 4 at one instant (J).
@@ -72,7 +74,12 @@ impl Projectile {
     /// Validates the chain (`projectile.*` fields) and joins it to the law.
     pub fn new(chain: Chain, law: WaterEntryLaw) -> Result<Self> {
         chain.validate("projectile")?;
-        Ok(Projectile { chain, law })
+        let eigenfrequencies = chain.eigenfrequencies();
+        Ok(Projectile {
+            chain,
+            law,
+            eigenfrequencies,
+        })
     }
 
     pub fn chain(&self) -> &Chain {
@@ -80,6 +87,14 @@ impl Projectile {
     }
     pub fn law(&self) -> &WaterEntryLaw {
         &self.law
+    }
+    /// The non-zero natural frequencies of the chain (rad/s), ascending.
+    pub fn eigenfrequencies(&self) -> &[f64] {
+        &self.eigenfrequencies
+    }
+    /// The fundamental `omega0` (rad/s), 0 for a rigid projectile.
+    pub fn omega0(&self) -> f64 {
+        self.eigenfrequencies.first().copied().unwrap_or(0.0)
     }
     /// Number of segments N.
     pub fn segments(&self) -> usize {

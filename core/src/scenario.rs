@@ -234,7 +234,7 @@ impl ScenarioSpec {
             },
         };
         run.validate()?;
-        if !(r.rtol < 1.0) {
+        if r.rtol >= 1.0 {
             return Err(invalid("run.rtol", r.rtol, "a number in (0, 1)"));
         }
         check::positive("run.output_interval", r.output_interval)?;
@@ -551,9 +551,9 @@ mod tests {
 
     #[test]
     fn a_sweep_expands_its_grid_and_cases() {
-        let s = SweepSpec::from_toml(&format!(
-            "[base]\nnose = {{ beta_deg = 60 }}\nentry = {{ speed = 3.1 }}\n[grid]\n\"nose.beta_deg\" = [45, 80]\n\"projectile.spring\" = [\"rigid\", \"firm\", \"soft\"]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n"
-        ))
+        let s = SweepSpec::from_toml(
+            "[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 80]\n\"projectile.spring\" = [\"rigid\", \"firm\", \"soft\"]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n",
+        )
         .unwrap();
         let runs = s.expand().unwrap();
         assert_eq!(runs.len(), 2 * 3 * 2);

@@ -181,6 +181,9 @@ impl PeakTracker {
     }
 }
 
+/// An output request: the sampling interval (s) and the sink.
+pub type SampleOutput<'a> = (f64, &'a mut dyn FnMut(&Sample));
+
 /// One solution point handed to an output sink.
 pub struct Sample<'a> {
     /// Time (s, 0 at impact).
@@ -309,11 +312,7 @@ impl Simulation {
 
     /// Advance to `t_end`, stopping exactly on every event; `sink` gets the solution every
     /// `every` seconds on the grid `k * every` (from the start time), interpolated.
-    pub fn advance_to(
-        &mut self,
-        t_end: f64,
-        mut output: Option<(f64, &mut dyn FnMut(&Sample))>,
-    ) -> Result<()> {
+    pub fn advance_to(&mut self, t_end: f64, mut output: Option<SampleOutput<'_>>) -> Result<()> {
         if !t_end.is_finite() {
             return Err(Error::Solver(format!("cannot advance to t = {t_end}")));
         }
@@ -541,7 +540,7 @@ impl Simulation {
         } else {
             nose_f.map(|b| (b.value - self.f_impact[1]) / b.t)
         };
-        let omega0 = p.chain().omega0();
+        let omega0 = p.omega0();
         let e0 = p.initial_energy(u0);
         let energy = self.energy();
         let impulse = self
@@ -570,7 +569,7 @@ impl Simulation {
             impulse_per_mass: impulse.map(|i| i / m1),
             omega0,
             omega0_h_over_u0: omega0 * h / u0,
-            eigenfrequencies: p.chain().eigenfrequencies(),
+            eigenfrequencies: p.eigenfrequencies().to_vec(),
             depth_end: p.depth(self.solver.y()),
             energy_end_over_e0: energy.mechanical() / e0,
             ledger_max_residual: self.ledger_max,

@@ -11,8 +11,10 @@ use crate::study;
 
 #[derive(Debug, Args)]
 pub struct SweepArgs {
-    /// Sweep file (TOML: [base] scenario, [grid] of dotted keys to lists, [[cases]]).
-    #[arg(value_name = "FILE")]
+    #[arg(
+        value_name = "FILE",
+        help = "Sweep file (TOML: [base] scenario, [grid] of dotted keys to lists, [[cases]])"
+    )]
     pub file: Option<PathBuf>,
     /// Cone half-angles to sweep, degrees, comma-separated (sets nose.beta_deg).
     #[arg(long, value_name = "DEG,..", value_delimiter = ',')]

@@ -33,8 +33,8 @@ pub fn text(rows: &[Table3Result]) -> String {
     );
     let _ = writeln!(
         s,
-        "{:>6} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | {}",
-        "beta", "C_max", "paper", "dev", "exp.", "t*_max", "paper", "dev", "exp.", "SPEC 6"
+        "{:>6} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | SPEC 6",
+        "beta", "C_max", "paper", "dev", "exp.", "t*_max", "paper", "dev", "exp."
     );
     for r in rows {
         let e = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.3}"));

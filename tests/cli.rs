@@ -1,0 +1,247 @@
+//! Smoke tests of every `gannet` subcommand, as a user runs them.
+
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn gannet(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gannet"))
+        .args(args)
+        .output()
+        .expect("gannet runs")
+}
+
+fn ok(args: &[&str]) -> String {
+    let o = gannet(args);
+    assert!(
+        o.status.success(),
+        "gannet {args:?} failed: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    String::from_utf8(o.stdout).unwrap()
+}
+
+fn fails(args: &[&str]) -> String {
+    let o = gannet(args);
+    assert_eq!(
+        o.status.code(),
+        Some(2),
+        "gannet {args:?} should fail cleanly; stdout {}",
+        String::from_utf8_lossy(&o.stdout)
+    );
+    String::from_utf8(o.stderr).unwrap()
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("gannet-cli-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn is_png(p: &std::path::Path) -> bool {
+    std::fs::read(p)
+        .map(|b| b.len() > 1000 && b.starts_with(b"\x89PNG"))
+        .unwrap_or(false)
+}
+
+#[test]
+fn every_subcommand_has_help() {
+    for sub in ["simulate", "table", "sweep", "paper"] {
+        let out = ok(&[sub, "--help"]);
+        assert!(out.contains("Usage: gannet"), "{sub}: {out}");
+    }
+    assert!(ok(&["simulate", "--help"]).contains("--cone"));
+}
+
+#[test]
+fn simulate_json_has_the_paper_keys() {
+    let out = ok(&[
+        "simulate", "--cone", "80", "--spring", "rigid", "--speed", "2.2", "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    for key in [
+        "c_max_body",
+        "t_star_max_body",
+        "c_max_nose",
+        "t_star_max_nose",
+        "jerk_body",
+        "jerk_nose",
+        "jerk_star_body",
+        "impulse_body",
+        "omega0",
+        "c_global_max_body",
+    ] {
+        assert!(v[key].is_number(), "{key} missing in {out}");
+    }
+    let c = v["c_max_body"].as_f64().unwrap();
+    assert!((c - 14.919).abs() < 0.02 * 14.919, "{c}");
+    assert_eq!(v["c_max_nose"], v["c_max_body"], "rigid: nose = body");
+    assert_eq!(v["omega0"].as_f64().unwrap(), 0.0);
+
+    let firm = ok(&[
+        "simulate", "--cone", "60", "--spring", "firm", "--speed", "3.1", "--json",
+    ]);
+    let v: serde_json::Value = serde_json::from_str(firm.trim()).unwrap();
+    let w = (8160.0f64 * (0.5268 + 0.06428) / (0.5268 * 0.06428)).sqrt();
+    assert!((v["omega0"].as_f64().unwrap() - w).abs() < 1e-9 * w);
+    assert!(v["c_max_nose"].as_f64().unwrap() > v["c_max_body"].as_f64().unwrap());
+}
+
+#[test]
+fn simulate_writes_csv_and_plot() {
+    let d = scratch("simulate");
+    let (csv, png) = (d.join("run.csv"), d.join("run.png"));
+    let out = ok(&[
+        "simulate",
+        "--height",
+        "0.5",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--plot",
+        png.to_str().unwrap(),
+    ]);
+    assert!(out.contains("C_max body"), "{out}");
+    let text = std::fs::read_to_string(&csv).unwrap();
+    let head = text.lines().next().unwrap();
+    for col in [
+        "t",
+        "x_1",
+        "x_2",
+        "v_2",
+        "f_1",
+        "f_2",
+        "C_body",
+        "C_nose",
+        "F_u",
+        "F_d",
+        "F_b",
+        "m_a",
+        "E_kinetic",
+        "E_spring",
+        "W_drag",
+    ] {
+        assert!(
+            head.split(',').any(|c| c == col),
+            "column {col} missing: {head}"
+        );
+    }
+    assert!(
+        text.lines().count() > 1000,
+        "0.32 s of fall + 0.1 s at 1e-4 s"
+    );
+    assert!(is_png(&png));
+}
+
+#[test]
+fn table_json_reproduces_table_3() {
+    let v: serde_json::Value = serde_json::from_str(&ok(&["table", "--json"])).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 10);
+    for r in rows {
+        assert!(r["beta_deg"].is_number() && r["c_max"].is_number() && r["t_star_max"].is_number());
+        if r["checked"].as_bool().unwrap() {
+            assert!(r["c_max_deviation"].as_f64().unwrap().abs() < 0.02, "{r}");
+        }
+    }
+    assert!(ok(&["table"]).contains("within 2 %"));
+}
+
+#[test]
+fn sweep_over_flags_and_over_a_file() {
+    let d = scratch("sweep");
+    let out = ok(&[
+        "sweep",
+        "--cone",
+        "45,80",
+        "--spring",
+        "rigid,firm",
+        "--speed",
+        "2.2,5.4",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert!(out.contains("8 runs"), "{out}");
+    let csv = std::fs::read_to_string(d.join("results.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 9);
+    for f in [
+        "fig7a_cmax_vs_omega.png",
+        "fig10a_jerk_vs_speed.png",
+        "fig9_impulse_vs_speed.png",
+        "fig8b_energy_vs_depth.png",
+    ] {
+        assert!(is_png(&d.join(f)), "{f}");
+    }
+    let file = d.join("sweep.toml");
+    std::fs::write(
+        &file,
+        "[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.h_body\" = [0.1, 0.3]\n[[cases]]\n\"projectile.spring\" = \"soft\"\n",
+    )
+    .unwrap();
+    let out = ok(&[
+        "sweep",
+        file.to_str().unwrap(),
+        "--set",
+        "nose.diameter=0.04,0.052",
+        "--out",
+        d.join("f").to_str().unwrap(),
+        "--no-plots",
+    ]);
+    assert!(out.contains("4 runs"), "{out}");
+}
+
+#[test]
+fn paper_writes_the_study() {
+    let d = scratch("paper");
+    ok(&["paper", "--out", d.to_str().unwrap()]);
+    for f in [
+        "table3.txt",
+        "table3.json",
+        "study.csv",
+        "summary.txt",
+        "claims.json",
+    ] {
+        assert!(d.join(f).exists(), "{f}");
+    }
+    assert_eq!(
+        std::fs::read_to_string(d.join("study.csv"))
+            .unwrap()
+            .lines()
+            .count(),
+        91
+    );
+    for f in [
+        "force_time_body.png",
+        "force_time_nose.png",
+        "fig7a_cmax_vs_omega.png",
+        "fig8b_energy_vs_depth.png",
+    ] {
+        assert!(is_png(&d.join(f)), "{f}");
+    }
+}
+
+#[test]
+fn bad_input_is_a_clear_error() {
+    let e = fails(&["simulate", "--cone", "95"]);
+    assert!(
+        e.contains("nose.beta_deg") && e.contains("95") && e.contains("(0, 90)"),
+        "{e}"
+    );
+    let e = fails(&["simulate", "--speed", "-2"]);
+    assert!(e.contains("entry.speed") && e.contains("-2"), "{e}");
+    let e = fails(&["simulate", "--spring", "bouncy"]);
+    assert!(
+        e.contains("projectile.spring") && e.contains("bouncy"),
+        "{e}"
+    );
+    let e = fails(&["simulate", "--duration", "0"]);
+    assert!(e.contains("run.duration"), "{e}");
+    let d = scratch("bad");
+    let f = d.join("s.toml");
+    std::fs::write(&f, "[nose]\nbeta_deg = 60\nangle = 3\n[entry]\nspeed = 3\n").unwrap();
+    let e = fails(&["simulate", "--scenario", f.to_str().unwrap()]);
+    assert!(e.contains("angle") && e.contains("s.toml"), "{e}");
+    let e = fails(&["sweep", "--cone", "45,100", "--out", d.to_str().unwrap()]);
+    assert!(e.contains("nose.beta_deg") && e.contains("100"), "{e}");
+    let e = fails(&["simulate", "--scenario", "/nonexistent/x.toml"]);
+    assert!(e.contains("/nonexistent/x.toml"), "{e}");
+}
