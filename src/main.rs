@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 
 mod args;
 mod commands;
+mod fmu_package;
 mod plot;
 mod series;
 mod study;
@@ -27,6 +28,8 @@ enum Command {
     Table(commands::table::TableArgs),
     /// Run a design sweep in parallel: one CSV row per run, and the paper's figures.
     Sweep(commands::sweep::SweepArgs),
+    /// Package the FMI 2.0 FMUs (WaterEntryForce, SegmentedProjectile), ME and CS.
+    Fmu(commands::fmu::FmuArgs),
     /// The paper's study in one command: table, 90-run study, force-time plots, figures, summary.
     Paper(commands::paper::PaperArgs),
 }
@@ -37,6 +40,7 @@ fn main() -> ExitCode {
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Table(a) => commands::table::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
+        Command::Fmu(a) => commands::fmu::run(a),
         Command::Paper(a) => commands::paper::run(a),
     };
     match r {

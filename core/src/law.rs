@@ -56,7 +56,7 @@ pub struct HydroForces {
 }
 
 /// The law for one nose in one water, with its constants computed once.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WaterEntryLaw {
     nose: Nose,
     fits: Fits,

@@ -82,7 +82,7 @@ const D6: f64 = -1453857185.0 / 822651844.0;
 const D7: f64 = 69997945.0 / 29380423.0;
 
 /// The 4th-order continuous extension of one step, valid on `[t0, t0 + h]`.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, serde::Serialize, serde::Deserialize)]
 pub struct DenseStep {
     pub t0: f64,
     pub h: f64,
@@ -135,7 +135,7 @@ impl DenseStep {
 }
 
 /// Counters of the work done.
-#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Stats {
     pub accepted: usize,
     pub rejected: usize,
@@ -143,7 +143,7 @@ pub struct Stats {
 }
 
 /// The integrator's whole state: cloning it snapshots the solve.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Dopri5 {
     tol: Tolerances,
     t: f64,

@@ -24,7 +24,7 @@ pub mod work {
 ///
 /// The state is `[x_1..x_N, v_1..v_N, W_drag, W_buoyancy, W_dampers, D_unsteady]`, downward
 /// positive, `x_i` the displacement since impact (so `S = x_N`).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
 pub struct Projectile {
     chain: Chain,
     law: WaterEntryLaw,

@@ -65,7 +65,7 @@ impl RunOptions {
 pub const IMPULSE_WINDOW: f64 = 0.1;
 
 /// A depth the law changes form at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum EventKind {
     /// `S = 0`: the nose touches the water.
@@ -79,7 +79,7 @@ pub enum EventKind {
 }
 
 /// An event located on the solution.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct EventRecord {
     pub kind: EventKind,
     /// Time (s, 0 at impact).
@@ -88,7 +88,7 @@ pub struct EventRecord {
     pub downward: bool,
 }
 
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, Serialize, serde::Deserialize)]
 struct Level {
     kind: EventKind,
     depth: f64,
@@ -97,7 +97,7 @@ struct Level {
 }
 
 /// A local maximum of a quantity: its time (s, 0 at impact) and value.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
 pub struct Peak {
     pub t: f64,
     pub value: f64,
@@ -127,7 +127,7 @@ impl Observable {
 }
 
 /// Follows one observable along the step ends and finds its first and largest local maxima.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, Serialize, serde::Deserialize)]
 struct PeakTracker {
     /// The last two samples (t, value), oldest first.
     last: [(f64, f64); 2],
@@ -195,7 +195,7 @@ pub struct Sample<'a> {
 /// A drop in progress: the projectile, its solver, the events and the peak trackers.
 ///
 /// Cloning it snapshots the whole run.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct Simulation {
     p: Projectile,
     solver: Dopri5,

@@ -1,3 +1,4 @@
+pub mod fmu;
 pub mod paper;
 pub mod simulate;
 pub mod sweep;

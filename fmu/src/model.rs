@@ -1,0 +1,68 @@
+//! What a model implements: its declaration and its equations. Everything else (the FMI state
+//! machine, the exports, logging, FMU states) is written once in `instance` and `exports`.
+
+use crate::variables::Variable;
+
+/// The start, stop, tolerance and step that fit the model's typical run.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct DefaultExperiment {
+    pub start: f64,
+    pub stop: f64,
+    pub tolerance: f64,
+    pub step: f64,
+}
+
+/// The static description of a model.
+#[derive(Debug, Clone)]
+pub struct ModelInfo {
+    /// `modelIdentifier`: the FMU's and the binary's name.
+    pub identifier: &'static str,
+    pub description: String,
+    /// Value reference = index.
+    pub variables: Vec<Variable>,
+    /// Value references of the continuous states, in state-vector order.
+    pub states: Vec<usize>,
+    /// Value references of their derivatives, in the same order.
+    pub derivatives: Vec<usize>,
+    pub event_indicators: usize,
+    pub experiment: DefaultExperiment,
+    /// Text for documentation/index.html: what the model is, beyond its variables.
+    pub documentation: String,
+}
+
+impl ModelInfo {
+    pub fn index(&self, name: &str) -> Option<usize> {
+        self.variables.iter().position(|v| v.name == name)
+    }
+}
+
+/// A model's equations, on the value vector `v` (indexed by value reference).
+///
+/// The layer calls [`Model::initialize`] at `fmi2ExitInitializationMode` (parameters are fixed
+/// from then on), [`Model::evaluate`] whenever an output, a derivative or an event indicator is
+/// read after something changed, and [`Model::do_step`] for co-simulation.
+pub trait Model: Send + Sync {
+    fn info(&self) -> &ModelInfo;
+
+    /// Check the parameters and build what the equations need; set the calculated states.
+    /// The error names the variable and its allowed range.
+    fn initialize(&mut self, v: &mut [f64], t0: f64, tolerance: Option<f64>) -> Result<(), String>;
+
+    /// Compute outputs and derivatives from parameters, inputs and states at time `t`.
+    fn evaluate(&mut self, v: &mut [f64], t: f64);
+
+    /// Event indicators: continuous residuals, never a bare sign.
+    fn event_indicators(&mut self, v: &[f64], out: &mut [f64]);
+
+    /// Advance the states from `t` by `h` (co-simulation); the outputs are evaluated after.
+    fn do_step(&mut self, v: &mut [f64], t: f64, h: f64) -> Result<(), String>;
+
+    /// A copy, for fmi2GetFMUstate.
+    fn box_clone(&self) -> Box<dyn Model>;
+
+    /// The internal state (beyond the value vector) as JSON, for fmi2SerializeFMUstate.
+    fn save(&self) -> serde_json::Value;
+
+    /// Restore what [`Model::save`] wrote.
+    fn restore(&mut self, s: &serde_json::Value) -> Result<(), String>;
+}

@@ -1,0 +1,7 @@
+//! `SegmentedProjectile`: the paper's N-segment projectile (SPEC 3) entering the water.
+
+mod equations;
+mod variables;
+
+pub use equations::SegmentedProjectile;
+pub use variables::Layout;

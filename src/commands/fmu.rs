@@ -1,0 +1,41 @@
+//! `gannet fmu`: package WaterEntryForce.fmu and SegmentedProjectile.fmu.
+
+use std::path::PathBuf;
+
+use anyhow::Result;
+use clap::Args;
+
+use crate::fmu_package;
+
+#[derive(Debug, Args)]
+pub struct FmuArgs {
+    /// Output folder for WaterEntryForce.fmu and SegmentedProjectile.fmu.
+    #[arg(long, value_name = "DIR", default_value = "out/fmu")]
+    pub out: PathBuf,
+    /// Segments of SegmentedProjectile (1 = rigid; 2 = the paper's nose and body).
+    #[arg(long, value_name = "N", default_value_t = 2)]
+    pub segments: usize,
+    /// The shared library to ship [default: libgannet_fmu.so built beside gannet].
+    #[arg(long, value_name = "PATH")]
+    pub library: Option<PathBuf>,
+    /// Instead, write the N = 2 modelDescription.xml files into DIR/<model>/ (the checked-in copies).
+    #[arg(long, value_name = "DIR")]
+    pub descriptions: Option<PathBuf>,
+}
+
+pub fn run(a: &FmuArgs) -> Result<()> {
+    if let Some(d) = &a.descriptions {
+        for f in fmu_package::write_descriptions(d)? {
+            println!("wrote {}", f.display());
+        }
+        return Ok(());
+    }
+    let lib = match &a.library {
+        Some(l) => l.clone(),
+        None => fmu_package::default_library()?,
+    };
+    for f in fmu_package::package(&a.out, a.segments, &lib)? {
+        println!("wrote {}", f.display());
+    }
+    Ok(())
+}
