@@ -1,0 +1,92 @@
+//! The checked-in modelDescription.xml files are what the generator writes, and GUIDs follow
+//! the description.
+
+use gannet_fmu::description::guid;
+use gannet_fmu::models::{self, shipped};
+
+#[test]
+fn checked_in_descriptions_match_the_generator() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription");
+    for m in shipped(2).unwrap() {
+        let path = format!("{root}/{}/modelDescription.xml", m.identifier());
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            on_disk == m.model_description(),
+            "{path} differs from the generator: run `cargo run --release -- fmu --descriptions modelDescription` and commit"
+        );
+    }
+}
+
+#[test]
+fn guid_is_a_stable_hash_of_the_description() {
+    let a = models::segmented_projectile(2);
+    let b = models::segmented_projectile(2);
+    assert_eq!(
+        guid(a.info(), Some(2)),
+        guid(b.info(), Some(2)),
+        "same FMU, same GUID"
+    );
+    let c = models::segmented_projectile(5);
+    assert_ne!(
+        guid(a.info(), Some(2)),
+        guid(c.info(), Some(5)),
+        "changed FMU, new GUID"
+    );
+    assert_ne!(
+        guid(a.info(), Some(2)),
+        guid(models::water_entry_force().info(), None)
+    );
+    // The binary recognises its own GUIDs and nothing else.
+    for n in [1, 2, 5, 50] {
+        let m = models::segmented_projectile(n);
+        let g = guid(m.info(), Some(n));
+        assert_eq!(
+            models::from_guid(&g).map(|m| m.info().variables.len()),
+            Some(m.info().variables.len())
+        );
+        let mut bad = g.clone();
+        bad.replace_range(g.len() - 3..g.len() - 1, "00");
+        assert!(models::from_guid(&bad).is_none() || bad == g);
+    }
+    assert!(models::from_guid("{not-ours}").is_none());
+    assert!(models::from_guid("{gannet-SegmentedProjectile-N0-00}").is_none());
+}
+
+#[test]
+fn descriptions_declare_what_fmpy_checks() {
+    for n in [1, 2, 5] {
+        for m in shipped(n).unwrap() {
+            let x = m.model_description();
+            // XSD element order.
+            let order = [
+                "<ModelExchange",
+                "<CoSimulation",
+                "<UnitDefinitions",
+                "<LogCategories",
+                "<DefaultExperiment",
+                "<ModelVariables",
+                "<ModelStructure",
+            ];
+            let pos: Vec<usize> = order
+                .iter()
+                .map(|e| x.find(e).unwrap_or_else(|| panic!("{e} missing")))
+                .collect();
+            assert!(pos.windows(2).all(|w| w[0] < w[1]), "element order {pos:?}");
+            // Every unit used is defined.
+            for u in x
+                .split("unit=\"")
+                .skip(1)
+                .map(|s| &s[..s.find('"').unwrap()])
+            {
+                assert!(
+                    x.contains(&format!("<Unit name=\"{u}\">")),
+                    "unit {u} undefined"
+                );
+            }
+            assert!(
+                x.contains("canGetAndSetFMUstate=\"true\"")
+                    && x.contains("canSerializeFMUstate=\"true\"")
+            );
+        }
+    }
+}
