@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Every test of the project, from nothing: formatting, lints, docs, unit and integration tests.
+# Every test of the project, from nothing: formatting, lints, docs, the Rust tests, then the
+# FMUs in fmpy (pinned, in a venv made here).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -7,3 +8,13 @@ cargo fmt --all --check
 cargo clippy --workspace --all-targets --locked -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
 cargo test --workspace --release --locked
+
+# fmpy, pinned in tests/fmpy/requirements.txt.
+python3 -m venv .venv
+.venv/bin/pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt
+cargo build --release --locked
+for n in 1 2 5; do
+  target/release/gannet fmu --segments "$n" --out "target/fmu-test/n$n" >/dev/null
+done
+GANNET_BIN="$PWD/target/release/gannet" GANNET_FMU_DIR="$PWD/target/fmu-test" \
+  .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider

@@ -28,6 +28,8 @@ enum Command {
     Table(commands::table::TableArgs),
     /// Run a design sweep in parallel: one CSV row per run, and the paper's figures.
     Sweep(commands::sweep::SweepArgs),
+    /// Evaluate the force law on a grid of depths and velocities.
+    Law(commands::law::LawArgs),
     /// Package the FMI 2.0 FMUs (WaterEntryForce, SegmentedProjectile), ME and CS.
     Fmu(commands::fmu::FmuArgs),
     /// The paper's study in one command: table, 90-run study, force-time plots, figures, summary.
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
         Command::Table(a) => commands::table::run(a),
         Command::Sweep(a) => commands::sweep::run(a),
         Command::Fmu(a) => commands::fmu::run(a),
+        Command::Law(a) => commands::law::run(a),
         Command::Paper(a) => commands::paper::run(a),
     };
     match r {

@@ -180,7 +180,11 @@ impl WaterEntryLaw {
         let area = self.wetted_area(depth);
         let volume = self.submerged_volume(depth);
         // SPEC 3: F_u = dm/dS v max(v, 0), zero while the nose moves up.
-        let unsteady = dm_ds * velocity * velocity.max(0.0);
+        let unsteady = if velocity > 0.0 {
+            dm_ds * velocity * velocity
+        } else {
+            0.0
+        };
         // SPEC 3: F_d = 0.5 rho C_ds A_b v |v|
         let drag = 0.5 * rho * self.fits.drag_coefficient * area * velocity * velocity.abs();
         // SPEC 3: F_b = rho g V_s

@@ -18,7 +18,7 @@ pub struct FmuArgs {
     /// The shared library to ship [default: libgannet_fmu.so built beside gannet].
     #[arg(long, value_name = "PATH")]
     pub library: Option<PathBuf>,
-    /// Instead, write the N = 2 modelDescription.xml files into DIR/<model>/ (the checked-in copies).
+    /// Instead, write the N = 2 modelDescription.xml files into DIR/MODEL/ (the checked-in copies).
     #[arg(long, value_name = "DIR")]
     pub descriptions: Option<PathBuf>,
 }

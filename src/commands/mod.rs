@@ -1,4 +1,5 @@
 pub mod fmu;
+pub mod law;
 pub mod paper;
 pub mod simulate;
 pub mod sweep;
