@@ -68,8 +68,12 @@ fn water_entry_force_in_me_and_cs_is_the_core_law() {
     {
         let me = RefCell::new(me);
         check(
-            &mut |r, o| drop(me.borrow_mut().get_real(r, o).unwrap()),
-            &mut |r, x| drop(me.borrow_mut().set_real(r, x).unwrap()),
+            &mut |r, o| {
+                let _ = me.borrow_mut().get_real(r, o).unwrap();
+            },
+            &mut |r, x| {
+                let _ = me.borrow_mut().set_real(r, x).unwrap();
+            },
         );
     }
     let mut cs = import.instantiate_cs("law-cs", false, true).unwrap();
@@ -80,8 +84,12 @@ fn water_entry_force_in_me_and_cs_is_the_core_law() {
     cs.do_step(0.0, 1e-3, true).unwrap();
     let cs = RefCell::new(cs);
     check(
-        &mut |r, o| drop(cs.borrow_mut().get_real(r, o).unwrap()),
-        &mut |r, x| drop(cs.borrow_mut().set_real(r, x).unwrap()),
+        &mut |r, o| {
+            let _ = cs.borrow_mut().get_real(r, o).unwrap();
+        },
+        &mut |r, x| {
+            let _ = cs.borrow_mut().set_real(r, x).unwrap();
+        },
     );
 }
 
