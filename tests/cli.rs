@@ -46,7 +46,7 @@ fn is_png(p: &std::path::Path) -> bool {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["simulate", "table", "sweep", "paper"] {
+    for sub in ["simulate", "table", "sweep", "paper", "fmu", "law"] {
         let out = ok(&[sub, "--help"]);
         assert!(out.contains("Usage: gannet"), "{sub}: {out}");
     }
@@ -244,4 +244,47 @@ fn bad_input_is_a_clear_error() {
     assert!(e.contains("nose.beta_deg") && e.contains("100"), "{e}");
     let e = fails(&["simulate", "--scenario", "/nonexistent/x.toml"]);
     assert!(e.contains("/nonexistent/x.toml"), "{e}");
+}
+
+#[test]
+fn fmu_packages_both_models() {
+    let d = scratch("fmu");
+    let out = ok(&["fmu", "--out", d.to_str().unwrap(), "--segments", "3"]);
+    assert!(out.contains("SegmentedProjectile.fmu"), "{out}");
+    for f in ["WaterEntryForce.fmu", "SegmentedProjectile.fmu"] {
+        let b = std::fs::read(d.join(f)).unwrap();
+        assert!(b.starts_with(b"PK"), "{f} is a zip");
+        let text = String::from_utf8_lossy(&b);
+        assert!(
+            text.contains("modelDescription.xml")
+                && text.contains("binaries/linux64/")
+                && text.contains("documentation/index.html")
+        );
+    }
+    let e = fails(&["fmu", "--out", d.to_str().unwrap(), "--segments", "0"]);
+    assert!(e.contains("segments") && e.contains("1..="), "{e}");
+}
+
+#[test]
+fn law_prints_the_force_law() {
+    let v: serde_json::Value = serde_json::from_str(&ok(&[
+        "law",
+        "--cone",
+        "80",
+        "--depth=0.003,-0.1",
+        "--velocity",
+        "5.4",
+        "--json",
+    ]))
+    .unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 2);
+    assert!(rows[0]["hydro"].as_f64().unwrap() > 100.0);
+    assert_eq!(
+        rows[1]["hydro"].as_f64().unwrap(),
+        0.0,
+        "no force above the water"
+    );
+    let e = fails(&["law", "--cone", "95", "--depth", "0.01", "--velocity", "1"]);
+    assert!(e.contains("nose.beta_deg") && e.contains("95"), "{e}");
 }

@@ -111,6 +111,17 @@ pub fn run(a: &PaperArgs) -> Result<()> {
         100.0 * c.impulse_per_mass_max_difference
     );
     std::fs::write(out.join("claims.json"), serde_json::to_string_pretty(&c)?)?;
+
+    // The FMUs, for fmpy and other FMI tools.
+    let fmus =
+        crate::fmu_package::package(&out.join("fmu"), 2, &crate::fmu_package::default_library()?)?;
+    let _ = writeln!(
+        summary,
+        "\nFMUs (FMI 2.0, model exchange and co-simulation):"
+    );
+    for f in &fmus {
+        let _ = writeln!(summary, "  {}", f.display());
+    }
     let _ = writeln!(summary, "\nFigures:");
     for f in &figures {
         let _ = writeln!(summary, "  {}", f.display());
