@@ -1,0 +1,374 @@
+//! The per-step force hook: call [`WaterEntryHook::apply`] before every `PhysicsPipeline::step`.
+
+use parry3d_f64::shape::TriMesh;
+use rapier3d_f64::dynamics::{IntegrationParameters, RigidBodyHandle, RigidBodySet};
+use rapier3d_f64::geometry::{ColliderHandle, ColliderSet, TypedShape};
+use rapier3d_f64::math::Vector;
+use rapier3d_f64::parry::mass_properties::MassProperties;
+use rapier3d_f64::pipeline::PhysicsWorld;
+
+use crate::error::{PluginError, Result};
+use crate::geometry::{self, Submerged};
+use crate::water::Water;
+use crate::wetted::WettedBody;
+use gannet_core::law::WaterEntryLaw;
+
+/// What the hook computed for one body at the last [`WaterEntryHook::apply`].
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Diagnostics {
+    /// Penetration `S` of the nose along its axis (m), negative above the water.
+    pub depth: f64,
+    /// Axial velocity `dS/dt` (m/s).
+    pub axial_velocity: f64,
+    /// Added mass `m_a(S)` (kg), set as the body's additional mass.
+    pub added_mass: f64,
+    /// Unsteady force `F_u` (N), along the axis against the entry.
+    pub unsteady: f64,
+    /// Steady drag `F_d` (N).
+    pub drag: f64,
+    /// Cross-flow drag magnitude (N), 0 unless enabled.
+    pub cross_flow: f64,
+    /// Buoyancy `F_b` (N), up.
+    pub buoyancy: f64,
+    /// Submerged volume (m^3) and the projected wetted area `A_b` (m^2).
+    pub submerged_volume: f64,
+    pub wetted_area: f64,
+    /// Whether the buoyancy came from parry's mesh clipping (else: exact geometry).
+    pub clipped: bool,
+}
+
+/// What was added to a body, to take exactly that back next step.
+#[derive(Debug, Clone, Copy, Default)]
+struct Applied {
+    force: Vector,
+    torque: Vector,
+}
+
+struct Tracked {
+    handle: RigidBodyHandle,
+    nose: Option<(WettedBody, WaterEntryLaw)>,
+    /// The body's own mass (from its colliders), before any added mass.
+    base_mass: f64,
+    applied: Applied,
+    diagnostics: Diagnostics,
+    /// Meshes of the colliders that have no exact buoyancy, for clipping.
+    meshes: Vec<(ColliderHandle, TriMesh)>,
+}
+
+/// The water and the bodies in it. One [`Self::apply`] per step does everything: it takes back
+/// what it applied last step (other forces stay), sets each nose's added mass with gravity
+/// compensation, applies the unsteady and steady drag along the nose axis at the tip, and every
+/// floating body's buoyancy at its centre of buoyancy.
+pub struct WaterEntryHook {
+    water: Water,
+    tracked: Vec<Tracked>,
+    warnings: Vec<String>,
+    warned_coarse: bool,
+}
+
+impl WaterEntryHook {
+    pub fn new(water: Water) -> Self {
+        WaterEntryHook {
+            water,
+            tracked: vec![],
+            warnings: vec![],
+            warned_coarse: false,
+        }
+    }
+
+    pub fn water(&self) -> &Water {
+        &self.water
+    }
+
+    /// Messages about the scene (a step too coarse for the impact, a raised velocity cap), each
+    /// given once; also printed to stderr when first raised.
+    pub fn warnings(&self) -> &[String] {
+        &self.warnings
+    }
+
+    fn warn(&mut self, m: String) {
+        eprintln!("gannet-rapier: {m}");
+        self.warnings.push(m);
+    }
+
+    fn track(
+        &mut self,
+        bodies: &mut RigidBodySet,
+        colliders: &ColliderSet,
+        handle: RigidBodyHandle,
+    ) -> Result<usize> {
+        self.water.validate()?;
+        let body = bodies
+            .get_mut(handle)
+            .ok_or(PluginError::UnknownBody(handle))?;
+        if !body.is_dynamic() {
+            return Err(PluginError::NotDynamic(handle));
+        }
+        if body.colliders().is_empty() {
+            return Err(PluginError::NoCollider(handle));
+        }
+        // The hook owns the additional mass of the bodies it tracks: what the colliders give now
+        // (with any additional mass set before) is the body's own mass.
+        body.recompute_mass_properties_from_colliders(colliders);
+        let base_mass = body.mass();
+        let mut meshes = vec![];
+        for &ch in body.colliders() {
+            let c = &colliders[ch];
+            let exact = matches!(
+                c.shape().as_typed_shape(),
+                TypedShape::Cone(_) | TypedShape::Ball(_)
+            );
+            if !exact {
+                let (v, i) = match c.shape().as_typed_shape() {
+                    TypedShape::Cylinder(s) => s.to_trimesh(128),
+                    TypedShape::Cuboid(s) => s.to_trimesh(),
+                    TypedShape::Capsule(s) => s.to_trimesh(64, 64),
+                    TypedShape::TriMesh(s) => (s.vertices().to_vec(), s.indices().to_vec()),
+                    TypedShape::ConvexPolyhedron(s) => s.to_trimesh(),
+                    _ => continue,
+                };
+                if let Some(m) = geometry::oriented_mesh(v, i) {
+                    meshes.push((ch, m));
+                }
+            }
+        }
+        if let Some(i) = self.tracked.iter().position(|t| t.handle == handle) {
+            self.tracked[i].meshes = meshes;
+            return Ok(i);
+        }
+        self.tracked.push(Tracked {
+            handle,
+            nose: None,
+            base_mass,
+            applied: Applied::default(),
+            diagnostics: Diagnostics::default(),
+            meshes,
+        });
+        Ok(self.tracked.len() - 1)
+    }
+
+    /// Give `handle` buoyancy from its colliders' submerged volume (exact for cones, upright
+    /// cylinders and balls, parry clipping otherwise).
+    pub fn float(
+        &mut self,
+        bodies: &mut RigidBodySet,
+        colliders: &ColliderSet,
+        handle: RigidBodyHandle,
+    ) -> Result<()> {
+        self.track(bodies, colliders, handle).map(|_| ())
+    }
+
+    /// Make `handle` a wetted body: the law on its nose, and buoyancy. `g` is the scene's gravity
+    /// magnitude (the law's buoyancy stages use it; the applied buoyancy comes from geometry).
+    pub fn attach(
+        &mut self,
+        bodies: &mut RigidBodySet,
+        colliders: &ColliderSet,
+        handle: RigidBodyHandle,
+        nose: WettedBody,
+        g: f64,
+    ) -> Result<()> {
+        let law = nose.law(self.water.density, g)?;
+        let i = self.track(bodies, colliders, handle)?;
+        self.tracked[i].nose = Some((
+            WettedBody {
+                axis: nose.axis.normalize(),
+                ..nose
+            },
+            law,
+        ));
+        Ok(())
+    }
+
+    /// [`Self::attach`] on a [`PhysicsWorld`].
+    pub fn attach_in(
+        &mut self,
+        world: &mut PhysicsWorld,
+        handle: RigidBodyHandle,
+        nose: WettedBody,
+    ) -> Result<()> {
+        let g = world.gravity.length();
+        self.attach(&mut world.bodies, &world.colliders, handle, nose, g)
+    }
+
+    /// The diagnostics of the last step for `handle`.
+    pub fn diagnostics(&self, handle: RigidBodyHandle) -> Option<Diagnostics> {
+        self.tracked
+            .iter()
+            .find(|t| t.handle == handle)
+            .map(|t| t.diagnostics)
+    }
+
+    /// One call per step, before `world.step()`.
+    pub fn apply(&mut self, world: &mut PhysicsWorld) -> Result<()> {
+        self.apply_to(
+            &mut world.bodies,
+            &world.colliders,
+            world.gravity,
+            &mut world.integration_parameters,
+        )
+    }
+
+    /// The same on the parts of a scene, for a hand-made `PhysicsPipeline::step`.
+    pub fn apply_to(
+        &mut self,
+        bodies: &mut RigidBodySet,
+        colliders: &ColliderSet,
+        gravity: Vector,
+        params: &mut IntegrationParameters,
+    ) -> Result<()> {
+        let water = self.water;
+        let g = gravity.length();
+        let up = water.up;
+        let mut notes = vec![];
+        for t in &mut self.tracked {
+            let body = bodies
+                .get_mut(t.handle)
+                .ok_or(PluginError::UnknownBody(t.handle))?;
+            // 1. Take back exactly what was applied last step.
+            body.add_force(-t.applied.force, false);
+            body.add_torque(-t.applied.torque, false);
+            let pose = *body.position();
+            let com = body.center_of_mass();
+            let (mut force, mut torque) = (Vector::ZERO, Vector::ZERO);
+            let mut d = Diagnostics::default();
+
+            // 2. Buoyancy of every collider, at its centre of buoyancy.
+            let mut total = Submerged::NONE;
+            let mut moment = Vector::ZERO;
+            for &ch in body.colliders() {
+                let c = &colliders[ch];
+                let cp = *c.position();
+                let sub = match c.shape().as_typed_shape() {
+                    TypedShape::Cone(s) => {
+                        let axis = cp.transform_vector(-Vector::Y);
+                        let apex = cp.transform_point(Vector::Y * s.half_height);
+                        let beta = (s.radius / (2.0 * s.half_height)).atan();
+                        geometry::cone(apex, axis, beta, 2.0 * s.half_height, &water)
+                    }
+                    TypedShape::Cylinder(s) => geometry::upright_cylinder(
+                        cp.translation,
+                        cp.transform_vector(Vector::Y),
+                        s.half_height,
+                        s.radius,
+                        &water,
+                    ),
+                    TypedShape::Ball(b) => Some(ball(cp.translation, b.radius, &water)),
+                    _ => None,
+                };
+                let sub = match sub {
+                    Some(s) => s,
+                    None => match t.meshes.iter().find(|(h, _)| *h == ch) {
+                        Some((_, m)) => {
+                            d.clipped = true;
+                            geometry::clipped(m, &cp, &water)
+                        }
+                        None => Submerged::NONE,
+                    },
+                };
+                total.volume += sub.volume;
+                moment += sub.centroid * sub.volume;
+            }
+            if total.volume > 0.0 {
+                let fb = up * (water.density * g * total.volume);
+                let cb = moment / total.volume;
+                force += fb;
+                torque += (cb - com).cross(fb);
+                d.buoyancy = fb.length();
+                d.submerged_volume = total.volume;
+            }
+
+            // 3. The nose: added mass, unsteady and steady drag along its axis.
+            if let Some((nose, law)) = &t.nose {
+                let tip = pose.transform_point(nose.tip);
+                let axis = pose.transform_vector(nose.axis);
+                let v_tip = body.velocity_at_point(tip);
+                // Penetration along the axis; for a tilted nose the tip depth over cos(tilt),
+                // with the tilt capped at 78 deg (beyond it the law is extrapolated).
+                let cos_t = (-axis.dot(up)).max(0.2);
+                d.depth = water.depth(tip) / cos_t;
+                d.axial_velocity = v_tip.dot(axis);
+                let f = law.evaluate(d.depth, d.axial_velocity);
+                let added = f.added_mass;
+                d.added_mass = f.added_mass;
+                d.unsteady = f.unsteady;
+                d.drag = f.drag;
+                d.wetted_area = f.wetted_area;
+                let fa = -axis * (f.unsteady + f.drag);
+                force += fa;
+                torque += (tip - com).cross(fa);
+                if nose.cross_flow_drag > 0.0 && d.depth > 0.0 {
+                    let vn = v_tip - axis * d.axial_velocity;
+                    let h = law.cone_height();
+                    let r = d.depth.min(h) * law.nose().tan_beta();
+                    let side = r * d.depth.min(h) + law.nose().diameter * (d.depth - h).max(0.0);
+                    let fc =
+                        -vn * (0.5 * water.density * nose.cross_flow_drag * side * vn.length());
+                    d.cross_flow = fc.length();
+                    force += fc;
+                    torque += (tip - com).cross(fc);
+                }
+                // A warning when the step cannot resolve the impact time h / U0.
+                let approach = (-v_tip.dot(up)).max(d.axial_velocity);
+                if approach > 0.0 && d.depth > -3.0 * law.cone_height() {
+                    let t_impact = law.cone_height() / approach;
+                    if params.dt > t_impact / 20.0 {
+                        notes.push(format!(
+                            "step dt = {:e} s is coarse for the impact time h/U0 = {:e} s of body {:?}: use dt <= {:e} s to resolve the slamming peak",
+                            params.dt,
+                            t_impact,
+                            t.handle,
+                            t_impact / 50.0
+                        ));
+                    }
+                }
+                // 4. The added mass at the centre of mass, without rotational inertia, and the
+                // gravity compensation of SPEC 9: gravity pulls the body's own mass only.
+                let local_com = body.mass_properties().local_mprops.local_com;
+                body.set_additional_mass_properties(
+                    MassProperties::new(local_com, added, Vector::ZERO),
+                    false,
+                );
+                body.set_gravity_scale(t.base_mass / (t.base_mass + added), false);
+            }
+            body.add_force(force, true);
+            body.add_torque(torque, true);
+            t.applied = Applied { force, torque };
+            t.diagnostics = d;
+            // Rapier caps linear speed per substep: keep the cap well above any tracked body.
+            let speed = body.linvel().length();
+            if speed > 0.5 * params.max_linear_velocity() {
+                params.normalized_max_linear_velocity = 4.0 * speed / params.length_unit;
+                notes.push(format!(
+                    "raised rapier's linear velocity cap to {} m/s for a body at {speed} m/s",
+                    params.max_linear_velocity()
+                ));
+            }
+        }
+        for n in notes {
+            let coarse = n.starts_with("step dt");
+            if coarse && self.warned_coarse {
+                continue;
+            }
+            self.warned_coarse |= coarse;
+            self.warn(n);
+        }
+        Ok(())
+    }
+}
+
+/// A ball's submerged cap, exactly.
+fn ball(center: Vector, r: f64, water: &Water) -> Submerged {
+    let d = water.depth(center); // > 0: centre under water
+    let h = (r + d).clamp(0.0, 2.0 * r); // height of the submerged cap
+    if h <= 0.0 {
+        return Submerged::NONE;
+    }
+    let volume = std::f64::consts::PI * h * h * (3.0 * r - h) / 3.0;
+    // Centroid of a cap of height h measured from the sphere's centre: 3 (2r - h)^2 / (4 (3r - h)).
+    let from_center = 3.0 * (2.0 * r - h).powi(2) / (4.0 * (3.0 * r - h));
+    Submerged {
+        volume,
+        centroid: center - water.up * from_center,
+    }
+}

@@ -1,0 +1,49 @@
+//! # gannet-rapier
+//!
+//! Water-entry forces for rapier3d scenes: the wetted nose of a rigid body gets the paper's
+//! depth-dependent added mass, unsteady and steady drag, and every floating body its buoyancy,
+//! from one call per step before `PhysicsPipeline::step`. And a builder for segmented
+//! projectiles (springs as multibody joints, N segments, bending necks).
+//!
+//! Built on `rapier3d-f64` and `parry3d-f64`: the slam happens over millimetres of penetration
+//! in a scene of metres, with forces that change by 10^3 within a millisecond, and the hook is
+//! compared against the core's f64 solver; f64 removes rounding from that comparison.
+//!
+//! ```no_run
+//! use gannet_rapier::prelude::*;
+//! use rapier3d_f64::prelude::*;
+//!
+//! let mut world = PhysicsWorld::default();
+//! world.integration_parameters.dt = 1e-5;
+//! let mut water = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+//! let projectile = SegmentedProjectileBuilder::paper(60.0, Spring::Firm)
+//!     .unwrap()
+//!     .tip_at(Vector::new(0.0, 0.0, 0.0))
+//!     .velocity(Vector::new(0.0, -3.1, 0.0))
+//!     .build(&mut world, &mut water)
+//!     .unwrap();
+//! for _ in 0..10_000 {
+//!     water.apply(&mut world).unwrap();
+//!     world.step();
+//! }
+//! let nose = water.diagnostics(projectile.nose).unwrap();
+//! println!("depth {} m, added mass {} kg", nose.depth, nose.added_mass);
+//! ```
+
+pub mod drop;
+pub mod error;
+pub mod geometry;
+pub mod hook;
+pub mod projectile;
+pub mod water;
+pub mod wetted;
+
+/// The names a scene needs.
+pub mod prelude {
+    pub use crate::error::PluginError;
+    pub use crate::hook::{Diagnostics, WaterEntryHook};
+    pub use crate::projectile::{SegmentedProjectile, SegmentedProjectileBuilder};
+    pub use crate::water::Water;
+    pub use crate::wetted::WettedBody;
+    pub use gannet_core::presets::Spring;
+}

@@ -1,0 +1,355 @@
+//! A segmented projectile in rapier: N bodies from the rear body to the conical nose, joined by
+//! axial spring-dampers (and optional bending springs), with the nose attached to the hook.
+//!
+//! Links are multibody joints whose motors use `MotorModel::ForceBased` with target position 0:
+//! the force is then `k e + c de/dt` in N, the physical spring of SPEC 3 (the default
+//! acceleration-based model would scale it by mass, SPEC 9). Multibody joints integrate the
+//! springs implicitly, which keeps stiff springs on light segments stable.
+
+use rapier3d_f64::dynamics::{
+    GenericJointBuilder, JointAxesMask, JointAxis, MotorModel, MultibodyJointHandle,
+    RigidBodyBuilder, RigidBodyHandle,
+};
+use rapier3d_f64::geometry::ColliderBuilder;
+use rapier3d_f64::math::{Pose, Rotation, Vector};
+use rapier3d_f64::pipeline::PhysicsWorld;
+
+use crate::error::Result;
+use crate::hook::WaterEntryHook;
+use crate::wetted::WettedBody;
+use gannet_core::error::{check, invalid};
+use gannet_core::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
+use gannet_core::presets::{self, PAPER_DAMPING, Spring};
+
+/// One segment behind the nose: its mass and length (a cylinder of the nose's diameter).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    pub mass: f64,
+    pub length: f64,
+}
+
+/// A link between two consecutive segments.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Link {
+    /// Axial stiffness (N/m) and damping (N s/m).
+    pub stiffness: f64,
+    pub damping: f64,
+    /// Bending stiffness (N m/rad) and damping (N m s/rad); `None`: the link does not bend.
+    pub bending: Option<(f64, f64)>,
+}
+
+/// Builds a [`SegmentedProjectile`], like rapier's own builders.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SegmentedProjectileBuilder {
+    beta_deg: f64,
+    diameter: f64,
+    nose_mass: f64,
+    /// Rear body first.
+    segments: Vec<Segment>,
+    /// `links[j]` joins element j and j + 1 of `segments ++ [nose]`; empty for a rigid projectile.
+    links: Vec<Link>,
+    tip: Vector,
+    direction: Vector,
+    velocity: Vector,
+    cross_flow_drag: f64,
+}
+
+/// The bodies and joints of a built projectile.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SegmentedProjectile {
+    /// Every body, rear body first, nose last.
+    pub segments: Vec<RigidBodyHandle>,
+    /// The links, rear first.
+    pub links: Vec<MultibodyJointHandle>,
+    /// The nose (attached to the hook).
+    pub nose: RigidBodyHandle,
+    /// The rear body (the accelerometer's).
+    pub rear: RigidBodyHandle,
+}
+
+impl SegmentedProjectileBuilder {
+    /// The paper's prototype for a cone and a spring (SPEC 5): rigid is one body (cone and 0.25 m
+    /// body), sprung is the rear body and the nose on a spring of the preset's stiffness with the
+    /// paper's 10 N s/m damper.
+    pub fn paper(beta_deg: f64, spring: Spring) -> Result<Self> {
+        let chain = presets::prototype(beta_deg, spring, PAPER_DAMPING)?;
+        let mut b = Self::new(beta_deg, PAPER_DIAMETER);
+        if chain.len() == 1 {
+            // Rigid: the nose body carries everything; the cone part weighs as cone + bearing.
+            let cone = presets::cone_mass("nose.beta_deg", beta_deg)? + presets::BEARING_MASS;
+            b.nose_mass = cone;
+            b.segments = vec![Segment {
+                mass: chain.masses[0] - cone,
+                length: DEFAULT_BODY_LENGTH,
+            }];
+            return Ok(b);
+        }
+        b.nose_mass = chain.masses[1];
+        b.segments = vec![Segment {
+            mass: chain.masses[0],
+            length: DEFAULT_BODY_LENGTH,
+        }];
+        b.links = vec![Link {
+            stiffness: chain.stiffness[0],
+            damping: chain.damping[0],
+            bending: None,
+        }];
+        Ok(b)
+    }
+
+    /// A custom projectile: a cone of half-angle `beta_deg` and base `diameter`; add segments
+    /// (rear first) and links.
+    pub fn new(beta_deg: f64, diameter: f64) -> Self {
+        SegmentedProjectileBuilder {
+            beta_deg,
+            diameter,
+            nose_mass: 0.06,
+            segments: vec![],
+            links: vec![],
+            tip: Vector::ZERO,
+            direction: -Vector::Y,
+            velocity: Vector::ZERO,
+            cross_flow_drag: 0.0,
+        }
+    }
+
+    /// The nose's mass (kg).
+    pub fn nose_mass(mut self, m: f64) -> Self {
+        self.nose_mass = m;
+        self
+    }
+    /// Add a segment behind the ones already given (the first is the rear body).
+    pub fn segment(mut self, mass: f64, length: f64) -> Self {
+        self.segments.push(Segment { mass, length });
+        self
+    }
+    /// Add an axial link (rear first).
+    pub fn link(mut self, stiffness: f64, damping: f64) -> Self {
+        self.links.push(Link {
+            stiffness,
+            damping,
+            bending: None,
+        });
+        self
+    }
+    /// Give every link a bending spring and damper (a 3-D neck).
+    pub fn bending(mut self, stiffness: f64, damping: f64) -> Self {
+        for l in &mut self.links {
+            l.bending = Some((stiffness, damping));
+        }
+        self
+    }
+    /// Where the nose tip starts (world).
+    pub fn tip_at(mut self, p: Vector) -> Self {
+        self.tip = p;
+        self
+    }
+    /// Where the nose points (world), [default: -Y, straight down].
+    pub fn direction(mut self, d: Vector) -> Self {
+        self.direction = d;
+        self
+    }
+    /// Initial velocity of every segment (world).
+    pub fn velocity(mut self, v: Vector) -> Self {
+        self.velocity = v;
+        self
+    }
+    /// Cross-flow drag coefficient on the nose (0: off).
+    pub fn cross_flow_drag(mut self, c: f64) -> Self {
+        self.cross_flow_drag = c;
+        self
+    }
+
+    fn validate(&self) -> Result<()> {
+        Nose::new(self.beta_deg, self.diameter, DEFAULT_BODY_LENGTH).validate("projectile")?;
+        check::positive("projectile.nose_mass", self.nose_mass)?;
+        for (i, s) in self.segments.iter().enumerate() {
+            check::positive(&format!("projectile.segments[{i}].mass"), s.mass)?;
+            check::positive(&format!("projectile.segments[{i}].length"), s.length)?;
+        }
+        let n = self.segments.len() + 1;
+        if !self.links.is_empty() && self.links.len() != n - 1 {
+            return Err(invalid(
+                "projectile.links",
+                format!("{} links", self.links.len()),
+                format!("0 (rigid) or N - 1 = {} for N = {n} bodies", n - 1),
+            )
+            .into());
+        }
+        for (j, l) in self.links.iter().enumerate() {
+            check::non_negative(&format!("projectile.links[{j}].stiffness"), l.stiffness)?;
+            check::non_negative(&format!("projectile.links[{j}].damping"), l.damping)?;
+            if let Some((k, c)) = l.bending {
+                check::non_negative(&format!("projectile.links[{j}].bending_stiffness"), k)?;
+                check::non_negative(&format!("projectile.links[{j}].bending_damping"), c)?;
+            }
+        }
+        if !(self.direction.is_finite() && self.direction.length() > 1e-12) {
+            return Err(invalid(
+                "projectile.direction",
+                format!("{:?}", self.direction),
+                "a finite non-zero direction",
+            )
+            .into());
+        }
+        if !(self.tip.is_finite() && self.velocity.is_finite()) {
+            return Err(invalid(
+                "projectile.tip/velocity",
+                format!("{:?} {:?}", self.tip, self.velocity),
+                "finite",
+            )
+            .into());
+        }
+        Ok(())
+    }
+
+    /// Insert the bodies, colliders and joints into `world`, and attach the nose to `hook` (every
+    /// segment floats).
+    pub fn build(
+        &self,
+        world: &mut PhysicsWorld,
+        hook: &mut WaterEntryHook,
+    ) -> Result<SegmentedProjectile> {
+        self.validate()?;
+        let dir = self.direction.normalize();
+        // Bodies are built along their local +Y, rotated so that +Y is where the nose points.
+        let rot = Rotation::from_rotation_arc(Vector::Y, dir);
+        let nose = Nose::new(self.beta_deg, self.diameter, DEFAULT_BODY_LENGTH);
+        let (h, r) = (nose.cone_height(), nose.radius());
+        let rigid = self.links.is_empty();
+        let mut handles = vec![];
+        let body_at = |center_back: f64| Pose::from_parts(self.tip - dir * center_back, rot);
+        // Segments behind the nose, from the nose backwards, then reversed to rear-first order.
+        let mut back = h; // distance from the tip to the back of the part placed last
+        let mut placed = vec![];
+        if rigid {
+            // One body: the cone at its origin and the segments as further colliders behind it.
+            let body = world.bodies.insert(
+                RigidBodyBuilder::dynamic()
+                    .pose(body_at(0.5 * h))
+                    .linvel(self.velocity)
+                    .ccd_enabled(false),
+            );
+            world.colliders.insert_with_parent(
+                ColliderBuilder::cone(0.5 * h, r).mass(self.nose_mass),
+                body,
+                &mut world.bodies,
+            );
+            let mut off = 0.5 * h;
+            for s in &self.segments {
+                let c = ColliderBuilder::cylinder(0.5 * s.length, r)
+                    .mass(s.mass)
+                    .translation(Vector::new(0.0, -(off + 0.5 * s.length), 0.0));
+                world
+                    .colliders
+                    .insert_with_parent(c, body, &mut world.bodies);
+                off += s.length;
+            }
+            hook.attach_in(world, body, self.wetted(h))?;
+            return Ok(SegmentedProjectile {
+                segments: vec![body],
+                links: vec![],
+                nose: body,
+                rear: body,
+            });
+        }
+        let nose_body = world.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .pose(body_at(0.5 * h))
+                .linvel(self.velocity),
+        );
+        world.colliders.insert_with_parent(
+            ColliderBuilder::cone(0.5 * h, r).mass(self.nose_mass),
+            nose_body,
+            &mut world.bodies,
+        );
+        for s in self.segments.iter().rev() {
+            let b = world.bodies.insert(
+                RigidBodyBuilder::dynamic()
+                    .pose(body_at(back + 0.5 * s.length))
+                    .linvel(self.velocity),
+            );
+            world.colliders.insert_with_parent(
+                ColliderBuilder::cylinder(0.5 * s.length, r).mass(s.mass),
+                b,
+                &mut world.bodies,
+            );
+            placed.push((b, s.length));
+            back += s.length;
+        }
+        placed.reverse();
+        handles.extend(placed.iter().map(|p| p.0));
+        handles.push(nose_body);
+        // Half-lengths along +Y of every body, rear first, to place the joint anchors.
+        let mut half: Vec<f64> = placed.iter().map(|p| 0.5 * p.1).collect();
+        half.push(0.5 * h);
+        let mut links = vec![];
+        for (j, l) in self.links.iter().enumerate() {
+            let (parent, child) = (handles[j], handles[j + 1]);
+            let locked = if l.bending.is_some() {
+                JointAxesMask::LIN_Y | JointAxesMask::LIN_Z | JointAxesMask::ANG_X
+            } else {
+                JointAxesMask::LOCKED_PRISMATIC_AXES
+            };
+            let mut jb = GenericJointBuilder::new(locked)
+                .local_axis1(Vector::Y)
+                .local_axis2(Vector::Y)
+                .local_anchor1(Vector::new(0.0, half[j], 0.0))
+                .local_anchor2(Vector::new(0.0, -half[j + 1], 0.0))
+                .contacts_enabled(false)
+                .motor_position(JointAxis::LinX, 0.0, l.stiffness, l.damping)
+                .motor_model(JointAxis::LinX, MotorModel::ForceBased);
+            if let Some((kb, cb)) = l.bending {
+                for ax in [JointAxis::AngY, JointAxis::AngZ] {
+                    jb = jb
+                        .motor_position(ax, 0.0, kb, cb)
+                        .motor_model(ax, MotorModel::ForceBased);
+                }
+            }
+            let handle = world
+                .multibody_joints
+                .insert(parent, child, jb.build(), true)
+                .ok_or_else(|| {
+                    gannet_core::Error::from(gannet_core::InvalidParameter {
+                        field: "projectile.links".into(),
+                        value: format!("link {j}"),
+                        allowed: "a tree of bodies (rapier refused the multibody joint)".into(),
+                    })
+                })?;
+            links.push(handle);
+        }
+        // A multibody keeps its velocity in generalized coordinates: the free root's first three
+        // are its linear velocity; every link starts at rest relative to it.
+        if let Some((mb, _)) = links
+            .first()
+            .and_then(|&l| world.multibody_joints.get_mut(l))
+        {
+            let mut gv = mb.generalized_velocity_mut();
+            gv.fill(0.0);
+            if gv.len() >= 3 {
+                gv[0] = self.velocity.x;
+                gv[1] = self.velocity.y;
+                gv[2] = self.velocity.z;
+            }
+        }
+        for &b in &handles[..handles.len() - 1] {
+            hook.float(&mut world.bodies, &world.colliders, b)?;
+        }
+        hook.attach_in(world, nose_body, self.wetted(h))?;
+        Ok(SegmentedProjectile {
+            rear: handles[0],
+            nose: nose_body,
+            segments: handles,
+            links,
+        })
+    }
+
+    fn wetted(&self, h: f64) -> WettedBody {
+        WettedBody::cone(self.beta_deg)
+            .diameter(self.diameter)
+            .tip(Vector::new(0.0, 0.5 * h, 0.0))
+            .axis(Vector::Y)
+            .body_length(self.segments.iter().map(|s| s.length).sum())
+            .cross_flow_drag(self.cross_flow_drag)
+    }
+}

@@ -1,0 +1,91 @@
+//! A wetted body: its nose described in the body's local frame, and the core's law for it.
+
+use rapier3d_f64::math::Vector;
+
+use crate::error::Result;
+use gannet_core::error::{check, invalid};
+use gannet_core::fits::{FitOverrides, Fits};
+use gannet_core::law::{Water as LawWater, WaterEntryLaw};
+use gannet_core::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
+
+/// The nose of a rigid body, in the body's local frame: where its tip is, where it points, and
+/// the law's geometry and fits (SPEC 2-3).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct WettedBody {
+    /// Nose tip (local frame).
+    pub tip: Vector,
+    /// Unit direction the nose points (local frame): from the base to the tip, into the water.
+    pub axis: Vector,
+    /// Cone half-angle (degrees), in (0, 90).
+    pub beta_deg: f64,
+    /// Base diameter (m).
+    pub diameter: f64,
+    /// Length of body behind the cone (m), for the law's buoyancy stages.
+    pub body_length: f64,
+    /// Your own fits, replacing the paper's polynomials.
+    pub fits: FitOverrides,
+    /// Cross-flow drag coefficient for velocity normal to the axis (an extension beyond the
+    /// paper, off when 0): `F_n = 0.5 rho C_n A_lat |v_n| v_n`, `A_lat` the wetted side area.
+    pub cross_flow_drag: f64,
+}
+
+impl WettedBody {
+    /// The paper's 52 mm cone of half-angle `beta_deg`, tip at the local origin, pointing along
+    /// local -Y (down for a body at rest in a Y-up scene).
+    pub fn cone(beta_deg: f64) -> Self {
+        WettedBody {
+            tip: Vector::ZERO,
+            axis: -Vector::Y,
+            beta_deg,
+            diameter: PAPER_DIAMETER,
+            body_length: DEFAULT_BODY_LENGTH,
+            fits: FitOverrides::default(),
+            cross_flow_drag: 0.0,
+        }
+    }
+
+    pub fn tip(mut self, local: Vector) -> Self {
+        self.tip = local;
+        self
+    }
+    pub fn axis(mut self, local: Vector) -> Self {
+        self.axis = local;
+        self
+    }
+    pub fn diameter(mut self, d: f64) -> Self {
+        self.diameter = d;
+        self
+    }
+    pub fn body_length(mut self, l: f64) -> Self {
+        self.body_length = l;
+        self
+    }
+    pub fn fits(mut self, f: FitOverrides) -> Self {
+        self.fits = f;
+        self
+    }
+    pub fn cross_flow_drag(mut self, c: f64) -> Self {
+        self.cross_flow_drag = c;
+        self
+    }
+
+    /// Check the description and build the core's law for `rho` and `g`.
+    pub fn law(&self, rho: f64, g: f64) -> Result<WaterEntryLaw> {
+        let nose = Nose::new(self.beta_deg, self.diameter, self.body_length);
+        nose.validate("wetted")?;
+        check::non_negative("wetted.cross_flow_drag", self.cross_flow_drag)?;
+        if !(self.tip.is_finite() && self.axis.is_finite() && self.axis.length() > 1e-12) {
+            return Err(invalid(
+                "wetted.axis",
+                format!("{:?}", self.axis),
+                "a finite non-zero direction",
+            )
+            .into());
+        }
+        Ok(WaterEntryLaw::new(
+            nose,
+            Fits::paper_with(self.beta_deg, &self.fits),
+            LawWater { rho, g },
+        )?)
+    }
+}

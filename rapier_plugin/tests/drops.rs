@@ -1,0 +1,321 @@
+//! The hook in rapier scenes against the core solver and against exact statics.
+
+use gannet_core::presets::{self, Spring};
+use gannet_rapier::drop::vertical_drop;
+use gannet_rapier::prelude::*;
+use rapier3d_f64::prelude::*;
+
+/// 1e-5 s resolves the 80 deg impact time h/U0 = 1.5 ms at 3.1 m/s in 150 steps: the rigid
+/// peaks are then within 0.3 % of the core (see `rigid_peak_converges_as_the_step_shrinks`).
+const DT: f64 = 1e-5;
+
+fn relative(a: Option<f64>, b: Option<f64>) -> f64 {
+    ((a.unwrap() - b.unwrap()) / b.unwrap()).abs()
+}
+
+#[test]
+fn vertical_drops_agree_with_the_core_solver() {
+    for beta in [60.0, 80.0] {
+        for spring in [Spring::Rigid, Spring::Firm, Spring::Soft] {
+            let chain = presets::prototype(beta, spring, presets::PAPER_DAMPING).unwrap();
+            let r = vertical_drop(
+                SegmentedProjectileBuilder::paper(beta, spring).unwrap(),
+                beta,
+                &chain.masses,
+                3.1,
+                DT,
+                0.03,
+            )
+            .unwrap();
+            let native = gannet_core::paper::run_prototype(beta, spring, 3.1).unwrap();
+            let (dc, dt) = (
+                relative(r.c_max_body, native.c_max_body),
+                relative(r.t_star_max_body, native.t_star_max_body),
+            );
+            assert!(
+                dc < 0.03 && dt < 0.03,
+                "{beta} deg {spring:?}: C_max off by {:.2} %, t*_max by {:.2} %",
+                100.0 * dc,
+                100.0 * dt
+            );
+            assert!(r.warnings.is_empty(), "{:?}", r.warnings);
+        }
+    }
+}
+
+#[test]
+fn rigid_peak_converges_as_the_step_shrinks() {
+    let chain = presets::prototype(80.0, Spring::Rigid, 10.0).unwrap();
+    let native = gannet_core::paper::run_prototype(80.0, Spring::Rigid, 3.1).unwrap();
+    let err = |dt| {
+        let r = vertical_drop(
+            SegmentedProjectileBuilder::paper(80.0, Spring::Rigid).unwrap(),
+            80.0,
+            &chain.masses,
+            3.1,
+            dt,
+            0.01,
+        )
+        .unwrap();
+        (relative(r.c_max_body, native.c_max_body), r.warnings)
+    };
+    let (e8, w8) = err(8e-5);
+    let (e4, _) = err(4e-5);
+    let (e2, _) = err(2e-5);
+    assert!(
+        e8 > e4 && e4 > e2,
+        "errors {e8} {e4} {e2} should shrink with the step"
+    );
+    assert!(
+        w8.iter().any(|w| w.contains("coarse for the impact time")),
+        "a coarse step is warned about: {w8:?}"
+    );
+}
+
+fn world(dt: f64) -> PhysicsWorld {
+    let mut w = PhysicsWorld::default();
+    w.integration_parameters.dt = dt;
+    w
+}
+
+#[test]
+fn free_fall_before_contact_is_exact() {
+    let mut w = world(1e-4);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let p = SegmentedProjectileBuilder::paper(45.0, Spring::Rigid)
+        .unwrap()
+        .tip_at(Vector::new(0.0, 1.0, 0.0))
+        .velocity(Vector::new(0.0, -1.0, 0.0))
+        .build(&mut w, &mut hook)
+        .unwrap();
+    for _ in 0..1000 {
+        hook.apply(&mut w).unwrap();
+        w.step();
+    }
+    let b = &w.bodies[p.nose];
+    let v = b.linvel().y;
+    assert!((v - (-1.0 - 9.81 * 0.1)).abs() < 1e-9, "v = {v}");
+    assert_eq!(b.gravity_scale(), 1.0);
+    let d = hook.diagnostics(p.nose).unwrap();
+    assert_eq!(
+        (d.added_mass, d.unsteady, d.drag, d.buoyancy),
+        (0.0, 0.0, 0.0, 0.0)
+    );
+    assert!(d.depth < 0.0);
+}
+
+#[test]
+fn a_light_body_floats_at_its_analytic_draft() {
+    // An upright cylinder (exact path) and a ball (exact path) at 40 % of water's density.
+    for shape in ["cylinder", "ball"] {
+        let mut w = world(1e-3);
+        let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+        let (r, hh) = (0.05, 0.1);
+        let (collider, volume) = match shape {
+            "cylinder" => (
+                ColliderBuilder::cylinder(hh, r),
+                std::f64::consts::PI * r * r * 2.0 * hh,
+            ),
+            _ => (
+                ColliderBuilder::ball(r),
+                4.0 / 3.0 * std::f64::consts::PI * r.powi(3),
+            ),
+        };
+        let m = 0.4 * 1000.0 * volume;
+        let b = w.bodies.insert(
+            RigidBodyBuilder::dynamic()
+                .translation(Vector::new(0.0, 0.02, 0.0))
+                .linear_damping(5.0)
+                .angular_damping(5.0),
+        );
+        w.colliders
+            .insert_with_parent(collider.mass(m), b, &mut w.bodies);
+        hook.float(&mut w.bodies, &w.colliders, b).unwrap();
+        for _ in 0..20_000 {
+            hook.apply(&mut w).unwrap();
+            w.step();
+        }
+        let y = w.bodies[b].translation().y;
+        let sub = hook.diagnostics(b).unwrap().submerged_volume;
+        assert!(
+            (sub - 0.4 * volume).abs() < 1e-3 * volume,
+            "{shape}: submerged {sub} vs {}",
+            0.4 * volume
+        );
+        if shape == "cylinder" {
+            // Draft 0.4 of the height: the centre 0.1 * 2 hh above the surface.
+            assert!(
+                (y - 0.1 * 2.0 * hh).abs() < 1e-3 * 2.0 * hh,
+                "cylinder centre at {y}"
+            );
+        }
+    }
+}
+
+#[test]
+fn forces_do_not_pile_up_and_other_forces_stay() {
+    let mut w = world(1e-5);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let p = SegmentedProjectileBuilder::paper(60.0, Spring::Rigid)
+        .unwrap()
+        .tip_at(Vector::new(0.0, -0.005, 0.0))
+        .velocity(Vector::new(0.0, -3.0, 0.0))
+        .build(&mut w, &mut hook)
+        .unwrap();
+    let mine = Vector::new(1.5, 0.0, 0.0);
+    w.bodies[p.nose].add_force(mine, true);
+    hook.apply(&mut w).unwrap();
+    let once = w.bodies[p.nose].user_force();
+    for _ in 0..5 {
+        hook.apply(&mut w).unwrap();
+    }
+    let again = w.bodies[p.nose].user_force();
+    assert!((once - again).length() < 1e-12, "{once:?} vs {again:?}");
+    let d = hook.diagnostics(p.nose).unwrap();
+    let water = Vector::new(0.0, d.unsteady + d.drag + d.buoyancy, 0.0);
+    assert!(
+        (again - mine - water).length() < 1e-9 * water.length(),
+        "the user's force stays: {again:?}"
+    );
+}
+
+#[test]
+fn a_long_run_with_springs_stays_finite_and_gains_no_energy() {
+    let mut w = world(1e-5);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let u0 = 5.4;
+    let b = SegmentedProjectileBuilder::paper(80.0, Spring::Soft)
+        .unwrap()
+        .tip_at(Vector::new(0.0, 1e-4, 0.0))
+        .velocity(Vector::new(0.0, -u0, 0.0));
+    let p = b.build(&mut w, &mut hook).unwrap();
+    let chain = presets::prototype(80.0, Spring::Soft, 10.0).unwrap();
+    let masses = chain.masses.clone();
+    let y0: Vec<f64> = p
+        .segments
+        .iter()
+        .map(|&h| w.bodies[h].translation().y)
+        .collect();
+    let energy = |w: &PhysicsWorld| {
+        let mut e = 0.0;
+        for (i, &h) in p.segments.iter().enumerate() {
+            let b = &w.bodies[h];
+            e += 0.5 * masses[i] * b.linvel().length_squared()
+                + masses[i] * 9.81 * (b.translation().y - y0[i]);
+        }
+        let ext =
+            (w.bodies[p.nose].translation().y - y0[1]) - (w.bodies[p.rear].translation().y - y0[0]);
+        e + 0.5 * chain.stiffness[0] * ext * ext
+    };
+    let e0 = energy(&w);
+    for k in 0..30_000 {
+        hook.apply(&mut w).unwrap();
+        w.step();
+        if k % 100 == 0 {
+            let e = energy(&w);
+            assert!(e.is_finite(), "step {k}: energy {e}");
+            // Water only takes energy (buoyancy's store is >= 0): mechanical energy never exceeds E0.
+            assert!(e <= e0 * (1.0 + 1e-3), "step {k}: energy {e} > E0 {e0}");
+        }
+    }
+    for &h in &p.segments {
+        assert!(w.bodies[h].translation().is_finite() && w.bodies[h].linvel().is_finite());
+    }
+}
+
+#[test]
+fn the_link_is_a_physical_spring() {
+    // Two free bodies on a firm link, no gravity, no water: stretched and released, they
+    // oscillate at omega0 = sqrt(k (m1 + m2) / (m1 m2)).
+    let mut w = world(1e-5);
+    w.gravity = Vector::ZERO;
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::new(0.0, -100.0, 0.0), Vector::Y));
+    let chain = presets::prototype(60.0, Spring::Firm, 10.0).unwrap();
+    // No damper, for a clean period.
+    let b = SegmentedProjectileBuilder::new(60.0, 0.052)
+        .nose_mass(chain.masses[1])
+        .segment(chain.masses[0], 0.25)
+        .link(chain.stiffness[0], 0.0)
+        .tip_at(Vector::new(0.0, 1.0, 0.0));
+    let p2 = b.build(&mut w, &mut hook).unwrap();
+    let gap0 = w.bodies[p2.nose].translation().y - w.bodies[p2.rear].translation().y;
+    // Kick the link's own degree of freedom (the last generalized velocity): the bodies then
+    // oscillate against each other about their common centre of mass.
+    let (mb, _) = w.multibody_joints.get_mut(p2.links[0]).unwrap();
+    let mut gv = mb.generalized_velocity_mut();
+    let n = gv.len();
+    gv[n - 1] = 0.1;
+    let mut crossings = vec![];
+    let mut last = 0.0;
+    for k in 0..20_000 {
+        w.step();
+        let e = w.bodies[p2.nose].translation().y - w.bodies[p2.rear].translation().y - gap0;
+        if k > 0 && last < 0.0 && e >= 0.0 {
+            crossings.push(k as f64 * 1e-5);
+        }
+        last = e;
+    }
+    assert!(crossings.len() >= 3, "no oscillation: {crossings:?}");
+    let period = (crossings[crossings.len() - 1] - crossings[0]) / (crossings.len() - 1) as f64;
+    let (m1, m2, k) = (chain.masses[0], chain.masses[1], chain.stiffness[0]);
+    let omega = (k * (m1 + m2) / (m1 * m2)).sqrt();
+    let expected = 2.0 * std::f64::consts::PI / omega;
+    assert!(
+        ((period - expected) / expected).abs() < 0.01,
+        "period {period} s vs {expected} s"
+    );
+}
+
+#[test]
+fn bad_configurations_are_errors() {
+    let mut w = world(1e-4);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let e = SegmentedProjectileBuilder::new(60.0, -0.05)
+        .segment(0.5, 0.25)
+        .build(&mut w, &mut hook)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("diameter") && e.contains("-0.05"), "{e}");
+    for beta in [0.0, 90.0, 120.0, f64::NAN] {
+        let e = SegmentedProjectileBuilder::new(beta, 0.05)
+            .build(&mut w, &mut hook)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("beta_deg") && e.contains("(0, 90)"), "{e}");
+    }
+    assert!(SegmentedProjectileBuilder::paper(85.0, Spring::Firm).is_err());
+    let e = SegmentedProjectileBuilder::new(60.0, 0.05)
+        .segment(0.5, 0.25)
+        .segment(0.1, 0.1)
+        .link(10.0, 1.0)
+        .build(&mut w, &mut hook)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("links"), "{e}");
+    // A handle not in the set.
+    let mut other = RigidBodySet::new();
+    let stray = other.insert(RigidBodyBuilder::dynamic());
+    let _ = other.insert(RigidBodyBuilder::dynamic());
+    let stray2 = other.insert(RigidBodyBuilder::dynamic());
+    let _ = stray;
+    let e = hook
+        .float(&mut w.bodies, &w.colliders, stray2)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("not in the RigidBodySet"), "{e}");
+    let e = hook
+        .attach_in(&mut w, stray2, WettedBody::cone(95.0))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("beta_deg") || e.contains("not in the RigidBodySet"),
+        "{e}"
+    );
+    let fixed = w.bodies.insert(RigidBodyBuilder::fixed());
+    assert!(
+        hook.float(&mut w.bodies, &w.colliders, fixed)
+            .unwrap_err()
+            .to_string()
+            .contains("not dynamic")
+    );
+}
