@@ -112,6 +112,14 @@ pub fn run(a: &PaperArgs) -> Result<()> {
     );
     std::fs::write(out.join("claims.json"), serde_json::to_string_pretty(&c)?)?;
 
+    // One drop in rapier3d with the water-entry hook, beside the core's.
+    let rapier = rapier_drop(out)?;
+    let _ = writeln!(
+        summary,
+        "\nrapier3d drop (60 deg, firm, 3.1 m/s, dt = 1e-5 s): {rapier}"
+    );
+    figures.push(out.join("rapier_drop.png"));
+
     // The FMUs, for fmpy and other FMI tools.
     let fmus =
         crate::fmu_package::package(&out.join("fmu"), 2, &crate::fmu_package::default_library()?)?;
@@ -130,6 +138,51 @@ pub fn run(a: &PaperArgs) -> Result<()> {
     std::fs::write(out.join("summary.txt"), &summary)?;
     print!("{}", &summary[text.len()..]);
     Ok(())
+}
+
+/// The paper's 60 deg firm prototype at 3.1 m/s in rapier, its C_body against the core's.
+fn rapier_drop(out: &Path) -> Result<String> {
+    let (beta, u0) = (60.0, 3.1);
+    let chain =
+        gannet_core::presets::prototype(beta, Spring::Firm, gannet_core::presets::PAPER_DAMPING)?;
+    let builder = gannet_rapier::prelude::SegmentedProjectileBuilder::paper(beta, Spring::Firm)?;
+    let r = gannet_rapier::drop::vertical_drop(builder, beta, &chain.masses, u0, 1e-5, 0.05)?;
+    let h = gannet_core::nose::Nose::paper(beta).cone_height();
+    let sc = ScenarioSpec::from_toml(&format!("[nose]\nbeta_deg = {beta}\n[projectile]\nspring = \"firm\"\n[entry]\nspeed = {u0}\n[run]\nduration = 0.05\noutput_interval = 1e-5\n"))?.build()?;
+    let ts = series::record(&sc, sc.output_interval)?;
+    let panel = Panel {
+        title: "rapier3d + hook vs core: 60 deg, firm, 3.1 m/s".into(),
+        x_label: "t* = t U0 / h (-)".into(),
+        y_label: "C_body (-)".into(),
+        series: vec![
+            Series {
+                label: "core (Dormand-Prince, events)".into(),
+                points: ts.xy("t_star", "C_body"),
+                mark: Mark::Line,
+                colour: 0,
+            },
+            Series {
+                label: "rapier3d-f64, dt = 1e-5 s".into(),
+                points: r.samples.iter().map(|s| (s.t * u0 / h, s.c_body)).collect(),
+                mark: Mark::Line,
+                colour: 1,
+            },
+        ],
+        ..Default::default()
+    };
+    plot::draw(&out.join("rapier_drop.png"), &[panel], 1, 1)?;
+    let m = &ts.metrics;
+    let dev = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) => format!("{:+.2} %", 100.0 * (a - b) / b),
+        _ => "-".into(),
+    };
+    Ok(format!(
+        "C_max body {:.4} ({} from the core), t*_max {:.4} ({})",
+        r.c_max_body.unwrap_or(f64::NAN),
+        dev(r.c_max_body, m.c_max_body),
+        r.t_star_max_body.unwrap_or(f64::NAN),
+        dev(r.t_star_max_body, m.t_star_max_body)
+    ))
 }
 
 /// Force against time for rigid/firm/soft at 45/60/80 deg and 2.2/3.1/5.4 m/s (Figs. 4 and 6):
