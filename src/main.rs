@@ -7,7 +7,6 @@ use clap::{Parser, Subcommand};
 mod args;
 mod commands;
 mod fmu_package;
-mod plot;
 mod series;
 mod study;
 

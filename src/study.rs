@@ -11,7 +11,7 @@ use gannet_core::simulate::{Metrics, Sample, simulate, simulate_sampled};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
-use crate::plot::{self, Mark, Panel, Series};
+use gannet::plot::{self, Mark, Panel, Series};
 
 /// One finished run.
 #[derive(Debug, Clone)]

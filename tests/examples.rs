@@ -49,3 +49,77 @@ fn rapier_drop_agrees_with_gannet_simulate() {
         .unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--spring"));
 }
+
+fn scratch(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("gannet-examples-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn is_png(p: &std::path::Path) -> bool {
+    std::fs::read(p)
+        .map(|b| b.len() > 1000 && b.starts_with(b"\x89PNG"))
+        .unwrap_or(false)
+}
+
+#[test]
+fn oblique_and_neck_examples_write_their_csv_and_plot() {
+    for (name, csv) in [
+        ("rapier_oblique", "rapier_oblique.csv"),
+        ("rapier_neck", "rapier_neck.csv"),
+    ] {
+        let d = scratch(name);
+        let o = Command::new(example(name))
+            .args(["--out", d.to_str().unwrap()])
+            .output()
+            .unwrap();
+        assert!(
+            o.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&o.stderr)
+        );
+        let text = std::fs::read_to_string(d.join(csv)).unwrap();
+        let rows: Vec<&str> = text.lines().collect();
+        assert!(rows.len() > 1000, "{name}: {} rows", rows.len());
+        assert!(
+            !text.contains("NaN") && !text.contains("inf"),
+            "{name}: non-finite values"
+        );
+        assert!(is_png(&d.join(csv.replace(".csv", ".png"))), "{name}: plot");
+        // The nose went under water and met the water's forces.
+        let head: Vec<&str> = rows[0].split(',').collect();
+        let col = head.iter().position(|c| *c == "added_mass").unwrap();
+        let max_ma = rows[1..]
+            .iter()
+            .map(|r| r.split(',').nth(col).unwrap().parse::<f64>().unwrap())
+            .fold(0.0, f64::max);
+        assert!(max_ma > 1e-3, "{name}: added mass {max_ma}");
+    }
+}
+
+#[test]
+fn rapier_fmu_agrees_with_the_native_hook() {
+    let d = scratch("fmu");
+    let ok = Command::new(env!("CARGO_BIN_EXE_gannet"))
+        .args(["fmu", "--out", d.to_str().unwrap()])
+        .status()
+        .unwrap();
+    assert!(ok.success());
+    let v = json(Command::new(example("rapier_fmu")).args([
+        "--fmu",
+        d.join("WaterEntryForce.fmu").to_str().unwrap(),
+        "--json",
+    ]));
+    let diff = v["relative_difference"].as_f64().unwrap();
+    assert!(diff.abs() < 1e-12, "FMU vs native hook: {diff}");
+    assert!(
+        v["c_max_body"].as_f64().unwrap() > 10.0,
+        "80 deg rigid slams: {v}"
+    );
+    let o = Command::new(example("rapier_fmu"))
+        .args(["--fmu", "/nonexistent/WaterEntryForce.fmu"])
+        .output()
+        .unwrap();
+    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("not found"));
+}

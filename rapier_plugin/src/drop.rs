@@ -8,6 +8,7 @@ use crate::error::Result;
 use crate::hook::WaterEntryHook;
 use crate::projectile::SegmentedProjectileBuilder;
 use crate::water::Water;
+use crate::wetted::ForceLaw;
 use gannet_core::nose::Nose;
 
 /// One sample of a drop.
@@ -51,6 +52,19 @@ pub fn vertical_drop(
     dt: f64,
     duration: f64,
 ) -> Result<DropResult> {
+    vertical_drop_with_law(builder, beta_deg, masses, u0, dt, duration, None)
+}
+
+/// [`vertical_drop`] with the nose's forces from `law` (an FMU of the law, say).
+pub fn vertical_drop_with_law(
+    builder: SegmentedProjectileBuilder,
+    beta_deg: f64,
+    masses: &[f64],
+    u0: f64,
+    dt: f64,
+    duration: f64,
+    law: Option<Box<dyn ForceLaw>>,
+) -> Result<DropResult> {
     let mut world = PhysicsWorld::default();
     world.integration_parameters.dt = dt;
     let g = 9.81;
@@ -63,7 +77,7 @@ pub fn vertical_drop(
         .tip_at(Vector::new(0.0, gap, 0.0))
         .direction(-Vector::Y)
         .velocity(Vector::new(0.0, -v_start, 0.0))
-        .build(&mut world, &mut hook)?;
+        .build_with_law(&mut world, &mut hook, law)?;
     let nose = Nose::paper(beta_deg);
     let q = 0.5 * 1000.0 * nose.base_area() * u0 * u0;
     let h = nose.cone_height();

@@ -10,8 +10,7 @@ use rapier3d_f64::pipeline::PhysicsWorld;
 use crate::error::{PluginError, Result};
 use crate::geometry::{self, Submerged};
 use crate::water::Water;
-use crate::wetted::WettedBody;
-use gannet_core::law::WaterEntryLaw;
+use crate::wetted::{ForceLaw, WettedBody};
 
 /// What the hook computed for one body at the last [`WaterEntryHook::apply`].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -46,7 +45,7 @@ struct Applied {
 
 struct Tracked {
     handle: RigidBodyHandle,
-    nose: Option<(WettedBody, WaterEntryLaw)>,
+    nose: Option<(WettedBody, Box<dyn ForceLaw>)>,
     /// The body's own mass (from its colliders), before any added mass.
     base_mass: f64,
     applied: Applied,
@@ -169,6 +168,20 @@ impl WaterEntryHook {
         g: f64,
     ) -> Result<()> {
         let law = nose.law(self.water.density, g)?;
+        self.attach_with_law(bodies, colliders, handle, nose, Box::new(law))
+    }
+
+    /// Attach with the nose's forces from another [`ForceLaw`] (an FMU of the law, say); the
+    /// description still gives the geometry.
+    pub fn attach_with_law(
+        &mut self,
+        bodies: &mut RigidBodySet,
+        colliders: &ColliderSet,
+        handle: RigidBodyHandle,
+        nose: WettedBody,
+        law: Box<dyn ForceLaw>,
+    ) -> Result<()> {
+        nose.law(self.water.density, 9.81)?; // validates the description
         let i = self.track(bodies, colliders, handle)?;
         self.tracked[i].nose = Some((
             WettedBody {
@@ -279,7 +292,7 @@ impl WaterEntryHook {
             }
 
             // 3. The nose: added mass, unsteady and steady drag along its axis.
-            if let Some((nose, law)) = &t.nose {
+            if let Some((nose, law)) = &mut t.nose {
                 let tip = pose.transform_point(nose.tip);
                 let axis = pose.transform_vector(nose.axis);
                 let v_tip = body.velocity_at_point(tip);
@@ -288,7 +301,8 @@ impl WaterEntryHook {
                 let cos_t = (-axis.dot(up)).max(0.2);
                 d.depth = water.depth(tip) / cos_t;
                 d.axial_velocity = v_tip.dot(axis);
-                let f = law.evaluate(d.depth, d.axial_velocity);
+                let f = law.forces(d.depth, d.axial_velocity);
+                let cone_h = nose.cone_height();
                 let added = f.added_mass;
                 d.added_mass = f.added_mass;
                 d.unsteady = f.unsteady;
@@ -299,9 +313,9 @@ impl WaterEntryHook {
                 torque += (tip - com).cross(fa);
                 if nose.cross_flow_drag > 0.0 && d.depth > 0.0 {
                     let vn = v_tip - axis * d.axial_velocity;
-                    let h = law.cone_height();
-                    let r = d.depth.min(h) * law.nose().tan_beta();
-                    let side = r * d.depth.min(h) + law.nose().diameter * (d.depth - h).max(0.0);
+                    let h = cone_h;
+                    let r = d.depth.min(h) * nose.beta_deg.to_radians().tan();
+                    let side = r * d.depth.min(h) + nose.diameter * (d.depth - h).max(0.0);
                     let fc =
                         -vn * (0.5 * water.density * nose.cross_flow_drag * side * vn.length());
                     d.cross_flow = fc.length();
@@ -310,8 +324,8 @@ impl WaterEntryHook {
                 }
                 // A warning when the step cannot resolve the impact time h / U0.
                 let approach = (-v_tip.dot(up)).max(d.axial_velocity);
-                if approach > 0.0 && d.depth > -3.0 * law.cone_height() {
-                    let t_impact = law.cone_height() / approach;
+                if approach > 0.0 && d.depth > -3.0 * cone_h {
+                    let t_impact = cone_h / approach;
                     if params.dt > t_impact / 20.0 {
                         notes.push(format!(
                             "step dt = {:e} s is coarse for the impact time h/U0 = {:e} s of body {:?}: use dt <= {:e} s to resolve the slamming peak",

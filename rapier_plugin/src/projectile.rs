@@ -16,7 +16,7 @@ use rapier3d_f64::pipeline::PhysicsWorld;
 
 use crate::error::Result;
 use crate::hook::WaterEntryHook;
-use crate::wetted::WettedBody;
+use crate::wetted::{ForceLaw, WettedBody};
 use gannet_core::error::{check, invalid};
 use gannet_core::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
 use gannet_core::presets::{self, PAPER_DAMPING, Spring};
@@ -210,6 +210,16 @@ impl SegmentedProjectileBuilder {
         world: &mut PhysicsWorld,
         hook: &mut WaterEntryHook,
     ) -> Result<SegmentedProjectile> {
+        self.build_with_law(world, hook, None)
+    }
+
+    /// [`Self::build`], with the nose's forces from `law` instead of the core's (an FMU, say).
+    pub fn build_with_law(
+        &self,
+        world: &mut PhysicsWorld,
+        hook: &mut WaterEntryHook,
+        law: Option<Box<dyn ForceLaw>>,
+    ) -> Result<SegmentedProjectile> {
         self.validate()?;
         let dir = self.direction.normalize();
         // Bodies are built along their local +Y, rotated so that +Y is where the nose points.
@@ -245,7 +255,7 @@ impl SegmentedProjectileBuilder {
                     .insert_with_parent(c, body, &mut world.bodies);
                 off += s.length;
             }
-            hook.attach_in(world, body, self.wetted(h))?;
+            attach(world, hook, body, self.wetted(h), law)?;
             return Ok(SegmentedProjectile {
                 segments: vec![body],
                 links: vec![],
@@ -286,8 +296,11 @@ impl SegmentedProjectileBuilder {
         let mut links = vec![];
         for (j, l) in self.links.iter().enumerate() {
             let (parent, child) = (handles[j], handles[j + 1]);
+            // A bending link frees all three rotations: rapier 0.36's multibody joints do not
+            // implement exactly two free angular axes (`todo!()` in MultibodyJoint::jacobian), so
+            // the twist gets a torsion spring as stiff as the bending one.
             let locked = if l.bending.is_some() {
-                JointAxesMask::LIN_Y | JointAxesMask::LIN_Z | JointAxesMask::ANG_X
+                JointAxesMask::LIN_Y | JointAxesMask::LIN_Z
             } else {
                 JointAxesMask::LOCKED_PRISMATIC_AXES
             };
@@ -300,7 +313,7 @@ impl SegmentedProjectileBuilder {
                 .motor_position(JointAxis::LinX, 0.0, l.stiffness, l.damping)
                 .motor_model(JointAxis::LinX, MotorModel::ForceBased);
             if let Some((kb, cb)) = l.bending {
-                for ax in [JointAxis::AngY, JointAxis::AngZ] {
+                for ax in [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ] {
                     jb = jb
                         .motor_position(ax, 0.0, kb, cb)
                         .motor_model(ax, MotorModel::ForceBased);
@@ -335,7 +348,7 @@ impl SegmentedProjectileBuilder {
         for &b in &handles[..handles.len() - 1] {
             hook.float(&mut world.bodies, &world.colliders, b)?;
         }
-        hook.attach_in(world, nose_body, self.wetted(h))?;
+        attach(world, hook, nose_body, self.wetted(h), law)?;
         Ok(SegmentedProjectile {
             rear: handles[0],
             nose: nose_body,
@@ -351,5 +364,18 @@ impl SegmentedProjectileBuilder {
             .axis(Vector::Y)
             .body_length(self.segments.iter().map(|s| s.length).sum())
             .cross_flow_drag(self.cross_flow_drag)
+    }
+}
+
+fn attach(
+    world: &mut PhysicsWorld,
+    hook: &mut WaterEntryHook,
+    body: RigidBodyHandle,
+    nose: WettedBody,
+    law: Option<Box<dyn ForceLaw>>,
+) -> Result<()> {
+    match law {
+        None => hook.attach_in(world, body, nose),
+        Some(l) => hook.attach_with_law(&mut world.bodies, &world.colliders, body, nose, l),
     }
 }

@@ -5,7 +5,7 @@ use rapier3d_f64::math::Vector;
 use crate::error::Result;
 use gannet_core::error::{check, invalid};
 use gannet_core::fits::{FitOverrides, Fits};
-use gannet_core::law::{Water as LawWater, WaterEntryLaw};
+use gannet_core::law::{HydroForces, Water as LawWater, WaterEntryLaw};
 use gannet_core::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
 
 /// The nose of a rigid body, in the body's local frame: where its tip is, where it points, and
@@ -87,5 +87,25 @@ impl WettedBody {
             Fits::paper_with(self.beta_deg, &self.fits),
             LawWater { rho, g },
         )?)
+    }
+}
+
+/// Where a nose's forces come from: the core's law, or anything that gives the same quantities
+/// (an FMU of the law, a user's own model).
+pub trait ForceLaw {
+    /// The law at penetration `depth` (m) and axial velocity `velocity` (m/s), forces up positive.
+    fn forces(&mut self, depth: f64, velocity: f64) -> HydroForces;
+}
+
+impl ForceLaw for WaterEntryLaw {
+    fn forces(&mut self, depth: f64, velocity: f64) -> HydroForces {
+        self.evaluate(depth, velocity)
+    }
+}
+
+impl WettedBody {
+    /// Cone height `h` (m).
+    pub fn cone_height(&self) -> f64 {
+        Nose::new(self.beta_deg, self.diameter, self.body_length).cone_height()
     }
 }

@@ -11,9 +11,9 @@ use gannet_core::scenario::{ScenarioSpec, SweepSpec};
 use rayon::prelude::*;
 
 use crate::commands::table;
-use crate::plot::{self, Mark, Panel, Series};
 use crate::series;
 use crate::study::{self, RunResult};
+use gannet::plot::{self, Mark, Panel, Series};
 
 #[derive(Debug, Args)]
 pub struct PaperArgs {

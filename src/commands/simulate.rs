@@ -6,8 +6,8 @@ use anyhow::Result;
 use clap::Args;
 
 use crate::args::DropArgs;
-use crate::plot::{self, Mark, Panel, Series};
 use crate::series::{self, TimeSeries};
+use gannet::plot::{self, Mark, Panel, Series};
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
