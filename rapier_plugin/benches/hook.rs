@@ -42,15 +42,14 @@ fn per_step(c: &mut Criterion) {
         let path = if tilted { "clipped" } else { "analytic" };
         let mut g = c.benchmark_group(format!("per step, {path} buoyancy"));
         for n in [1usize, 2, 20] {
-            let (mut world, mut hook) = scene(n, tilted);
+            let (mut world, _hook) = scene(n, tilted);
             g.bench_with_input(BenchmarkId::new("bare rapier step", n), &n, |b, _| {
                 b.iter(|| world.step())
             });
             let (mut world, mut hook2) = scene(n, tilted);
             g.bench_with_input(BenchmarkId::new("hook.apply alone", n), &n, |b, _| {
-                b.iter(|| black_box(hook2.apply(&mut world).unwrap()))
+                b.iter(|| hook2.apply(black_box(&mut world)).unwrap())
             });
-            let _ = &mut hook;
         }
         g.finish();
     }
