@@ -319,3 +319,49 @@ fn bad_configurations_are_errors() {
             .contains("not dynamic")
     );
 }
+
+#[test]
+fn cross_flow_drag_opposes_the_normal_velocity() {
+    let mut w = world(1e-5);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let p = SegmentedProjectileBuilder::paper(45.0, Spring::Rigid)
+        .unwrap()
+        .tip_at(Vector::new(0.0, -0.01, 0.0))
+        .velocity(Vector::new(1.0, -3.0, 0.0))
+        .cross_flow_drag(1.2)
+        .build(&mut w, &mut hook)
+        .unwrap();
+    hook.apply(&mut w).unwrap();
+    let d = hook.diagnostics(p.nose).unwrap();
+    assert!(d.cross_flow > 0.0);
+    // Expected: 0.5 rho C_n A_lat v_n^2 with A_lat the wetted cone's side triangle r S.
+    let s = 0.01f64;
+    let expected = 0.5 * 1000.0 * 1.2 * (s * 45f64.to_radians().tan() * s) * 1.0;
+    assert!(
+        (d.cross_flow - expected).abs() < 1e-9 * expected,
+        "{} vs {expected}",
+        d.cross_flow
+    );
+    let f = w.bodies[p.nose].user_force();
+    assert!(f.x < 0.0, "pushes back against +x motion: {f:?}");
+}
+
+#[test]
+fn a_fast_body_raises_the_velocity_cap() {
+    let mut w = world(1e-6);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let cap = w.integration_parameters.max_linear_velocity();
+    SegmentedProjectileBuilder::paper(80.0, Spring::Rigid)
+        .unwrap()
+        .tip_at(Vector::new(0.0, 1.0, 0.0))
+        .velocity(Vector::new(0.0, -0.8 * cap, 0.0))
+        .build(&mut w, &mut hook)
+        .unwrap();
+    hook.apply(&mut w).unwrap();
+    assert!(w.integration_parameters.max_linear_velocity() > 2.0 * cap);
+    assert!(
+        hook.warnings().iter().any(|m| m.contains("velocity cap")),
+        "{:?}",
+        hook.warnings()
+    );
+}
