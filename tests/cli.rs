@@ -1,7 +1,10 @@
 //! Smoke tests of every `gannet` subcommand, as a user runs them.
 
-use std::path::PathBuf;
+mod common;
+
 use std::process::{Command, Output};
+
+use common::{is_png, scratch};
 
 fn gannet(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_gannet"))
@@ -29,19 +32,6 @@ fn fails(args: &[&str]) -> String {
         String::from_utf8_lossy(&o.stdout)
     );
     String::from_utf8(o.stderr).unwrap()
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("gannet-cli-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn is_png(p: &std::path::Path) -> bool {
-    std::fs::read(p)
-        .map(|b| b.len() > 1000 && b.starts_with(b"\x89PNG"))
-        .unwrap_or(false)
 }
 
 #[test]

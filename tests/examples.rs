@@ -1,7 +1,11 @@
 //! The examples run as a user runs them, and agree with the CLI.
 
+mod common;
+
 use std::path::PathBuf;
 use std::process::Command;
+
+use common::{is_png, scratch};
 
 fn example(name: &str) -> PathBuf {
     // cargo test builds the examples beside the binaries: target/<profile>/examples/<name>.
@@ -48,19 +52,6 @@ fn rapier_drop_agrees_with_gannet_simulate() {
         .output()
         .unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--spring"));
-}
-
-fn scratch(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("gannet-examples-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn is_png(p: &std::path::Path) -> bool {
-    std::fs::read(p)
-        .map(|b| b.len() > 1000 && b.starts_with(b"\x89PNG"))
-        .unwrap_or(false)
 }
 
 #[test]

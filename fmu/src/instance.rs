@@ -5,7 +5,7 @@ use std::ffi::CString;
 
 use crate::fmi2::*;
 use crate::model::Model;
-use crate::variables::{Causality, Kind, Variability};
+use crate::variables::{Causality, Kind, Variability, Variable};
 
 /// The states of the FMI 2.0 state machine (standard, section 3.2.3 and 4.2.4).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -240,19 +240,7 @@ impl Instance {
         function: &str,
     ) -> Result<(), fmi2Status> {
         let vr = vr as usize;
-        let info = self.model.info();
-        let Some(var) = info.variables.get(vr) else {
-            return Err(self.error(&format!(
-                "{function}: unknown value reference {vr} (this model has 0..{})",
-                info.variables.len()
-            )));
-        };
-        if var.kind != kind {
-            return Err(self.error(&format!(
-                "{function}: {} is a {:?} variable, not {kind:?}",
-                var.name, var.kind
-            )));
-        }
+        let var = self.variable(vr, kind, function)?;
         let settable = match var.causality {
             Causality::Input => true,
             Causality::Parameter => matches!(
@@ -283,9 +271,8 @@ impl Instance {
         Ok(())
     }
 
-    /// Read one value for the host.
-    pub fn get(&mut self, vr: u32, kind: Kind, function: &str) -> Result<f64, fmi2Status> {
-        let vr = vr as usize;
+    /// The variable behind a value reference, if it exists and has the expected type.
+    fn variable(&self, vr: usize, kind: Kind, function: &str) -> Result<&Variable, fmi2Status> {
         let info = self.model.info();
         let Some(var) = info.variables.get(vr) else {
             return Err(self.error(&format!(
@@ -299,6 +286,13 @@ impl Instance {
                 var.name, var.kind
             )));
         }
+        Ok(var)
+    }
+
+    /// Read one value for the host.
+    pub fn get(&mut self, vr: u32, kind: Kind, function: &str) -> Result<f64, fmi2Status> {
+        let vr = vr as usize;
+        self.variable(vr, kind, function)?;
         Ok(self.values[vr])
     }
 
