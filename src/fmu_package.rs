@@ -35,8 +35,10 @@ pub fn package(out: &Path, segments: usize, library: &Path) -> Result<Vec<PathBu
     for m in shipped(segments).map_err(|e| anyhow::anyhow!("--{e}"))? {
         let id = m.identifier();
         let path = out.join(format!("{id}.fmu"));
-        let file =
-            std::fs::File::create(&path).with_context(|| format!("writing {}", path.display()))?;
+        // Written beside and renamed into place: a reader never sees half an FMU.
+        let partial = out.join(format!(".{id}.fmu.partial"));
+        let file = std::fs::File::create(&partial)
+            .with_context(|| format!("writing {}", partial.display()))?;
         let mut z = zip::ZipWriter::new(file);
         let opts = zip::write::SimpleFileOptions::default()
             .compression_method(zip::CompressionMethod::Deflated);
@@ -50,6 +52,7 @@ pub fn package(out: &Path, segments: usize, library: &Path) -> Result<Vec<PathBu
         z.start_file("documentation/index.html", opts)?;
         z.write_all(m.documentation().as_bytes())?;
         z.finish()?;
+        std::fs::rename(&partial, &path).with_context(|| format!("writing {}", path.display()))?;
         written.push(path);
     }
     Ok(written)

@@ -13,16 +13,19 @@ use gannet_core::ode::{Dopri5, OdeSystem, Tolerances};
 use gannet_core::presets::Spring;
 use gannet_core::simulate::{Entry, Simulation};
 
+/// The FMUs, packaged once per test process (the tests run in parallel threads).
 fn fmus() -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gannet-fmi-crate-{}", std::process::id()));
-    if !dir.join("SegmentedProjectile.fmu").exists() {
+    static DIR: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("gannet-fmi-crate-{}", std::process::id()));
         let ok = Command::new(env!("CARGO_BIN_EXE_gannet"))
             .args(["fmu", "--out", dir.to_str().unwrap()])
             .status()
             .unwrap();
         assert!(ok.success());
-    }
-    dir
+        dir
+    })
+    .clone()
 }
 
 fn vr(name: &str, model: usize) -> u32 {

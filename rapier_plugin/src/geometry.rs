@@ -113,11 +113,28 @@ pub fn oriented_mesh(vertices: Vec<Vector>, indices: Vec<[u32; 3]>) -> Option<Tr
 /// The submerged part of a closed mesh placed at `pose`: parry splits it by the surface plane and
 /// caps the cut; the volume and centroid are those of the part below.
 pub fn clipped(mesh: &TriMesh, pose: &Pose, water: &Water) -> Submerged {
+    // Only a mesh the surface actually crosses is split (the split allocates and triangulates
+    // the cap); a dry or a wholly wet one is answered from its vertices.
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for v in mesh.vertices() {
+        let d = water.depth(pose.transform_point(*v));
+        lo = lo.min(d);
+        hi = hi.max(d);
+    }
+    if hi <= 0.0 {
+        return Submerged::NONE;
+    }
     let bias = water.surface_point.dot(water.up);
-    let below = match mesh.split(pose, water.up, bias, 1e-12) {
-        SplitResult::Pair(below, _) => below,
-        SplitResult::Negative => mesh.clone(),
-        SplitResult::Positive => return Submerged::NONE,
+    let split;
+    let below = if lo >= 0.0 {
+        mesh
+    } else {
+        split = match mesh.split(pose, water.up, bias, 1e-12) {
+            SplitResult::Pair(below, _) => below,
+            SplitResult::Negative => mesh.clone(),
+            SplitResult::Positive => return Submerged::NONE,
+        };
+        &split
     };
     let mp = MassProperties::from_trimesh(1.0, below.vertices(), below.indices());
     if mp.mass() <= 0.0 {
@@ -138,6 +155,28 @@ mod tests {
     fn cone_mesh(half_height: f64, radius: f64) -> TriMesh {
         let (v, i) = Cone::new(half_height, radius).to_trimesh(512);
         oriented_mesh(v, i).unwrap()
+    }
+
+    #[test]
+    fn clipping_a_box_dry_wet_and_halfway() {
+        use parry3d_f64::shape::Cuboid;
+        let water = Water::surface(Vector::ZERO, Vector::Y);
+        let (v, i) = Cuboid::new(Vector::new(0.1, 0.2, 0.3)).to_trimesh();
+        let mesh = oriented_mesh(v, i).unwrap();
+        let full = 0.2 * 0.4 * 0.6;
+        let at = |y: f64| {
+            clipped(
+                &mesh,
+                &Pose::from_translation(Vector::new(0.0, y, 0.0)),
+                &water,
+            )
+        };
+        assert_eq!(at(1.0), Submerged::NONE);
+        let wet = at(-1.0);
+        assert!((wet.volume - full).abs() < 1e-12 && (wet.centroid.y + 1.0).abs() < 1e-12);
+        let half = at(0.0);
+        assert!((half.volume - 0.5 * full).abs() < 1e-12, "{}", half.volume);
+        assert!((half.centroid.y + 0.1).abs() < 1e-12, "{:?}", half.centroid);
     }
 
     #[test]
