@@ -39,17 +39,24 @@ fn scene(n: usize, tilted: bool) -> (PhysicsWorld, WaterEntryHook) {
 
 fn per_step(c: &mut Criterion) {
     for tilted in [false, true] {
-        let path = if tilted { "clipped" } else { "analytic" };
+        let path = if tilted { "clipped" } else { "exact" };
         let mut g = c.benchmark_group(format!("per step, {path} buoyancy"));
         for n in [1usize, 2, 20] {
-            let (mut world, _hook) = scene(n, tilted);
-            g.bench_with_input(BenchmarkId::new("bare rapier step", n), &n, |b, _| {
+            let (mut world, _) = scene(n, tilted);
+            g.bench_with_input(BenchmarkId::new("bare world.step", n), &n, |b, _| {
                 b.iter(|| world.step())
             });
-            let (mut world, mut hook2) = scene(n, tilted);
-            g.bench_with_input(BenchmarkId::new("hook.apply alone", n), &n, |b, _| {
-                b.iter(|| hook2.apply(black_box(&mut world)).unwrap())
-            });
+            let (mut world, mut hook) = scene(n, tilted);
+            g.bench_with_input(
+                BenchmarkId::new("hook.apply + world.step", n),
+                &n,
+                |b, _| {
+                    b.iter(|| {
+                        hook.apply(black_box(&mut world)).unwrap();
+                        world.step()
+                    })
+                },
+            );
         }
         g.finish();
     }

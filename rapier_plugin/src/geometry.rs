@@ -22,22 +22,23 @@ impl Submerged {
     };
 }
 
-/// The submerged part of a solid cone (apex `apex`, unit axis `axis` from apex to base, half-angle
-/// `beta`, height `height`), exactly, when the free surface does not cut the base disc: the part
+/// The submerged part of a solid cone (apex `apex`, unit axis `axis` from apex to base, radius
+/// `radius`, height `height`), exactly, when the free surface does not cut the base disc: the part
 /// under water is then an elliptic cone over the plane section with its apex at the tip, of
 /// volume `A_ellipse * delta / 3` and centroid 3/4 of the way from the apex to the ellipse's
 /// centre. Returns `None` when the surface cuts the base (then clip a mesh).
 pub fn cone(
     apex: Vector,
     axis: Vector,
-    beta: f64,
     height: f64,
+    radius: f64,
     water: &Water,
 ) -> Option<Submerged> {
-    let (s, c) = beta.sin_cos();
+    // sin and cos of the half-angle from the sides, without trigonometry (this runs every step).
+    let slant = height.hypot(radius);
+    let (s, c) = (radius / slant, height / slant);
     let n = water.up;
     let base_center = apex + axis * height;
-    let radius = height * beta.tan();
     // Depths of the apex and of the base rim's deepest and shallowest points.
     let delta = water.depth(apex);
     let cos_t = axis.dot(n); // cos of the angle between the axis (apex to base) and the up normal
@@ -58,7 +59,7 @@ pub fn cone(
     // an ellipse iff every generator going down from the apex crosses the plane, cos_t > sin(beta).
     if delta > 0.0 && rim_hi <= 0.0 && cos_t > s {
         let q = cos_t * cos_t - s * s;
-        let volume = std::f64::consts::PI * delta.powi(3) * s * s * c / (3.0 * q.powf(1.5));
+        let volume = std::f64::consts::PI * delta.powi(3) * s * s * c / (3.0 * q * q.sqrt());
         // The section's centre: midpoint of the two generators in the plane of axis and normal.
         let e = if lateral > 1e-12 {
             (n - axis * cos_t) / lateral
@@ -185,7 +186,7 @@ mod tests {
         let (beta, h) = (60f64.to_radians(), 0.015);
         for s in [0.001, 0.007, 0.0149] {
             let apex = Vector::new(0.0, -s, 0.0);
-            let sub = cone(apex, Vector::Y, beta, h, &water).unwrap();
+            let sub = cone(apex, Vector::Y, h, h * beta.tan(), &water).unwrap();
             let exact = std::f64::consts::PI * beta.tan().powi(2) * s.powi(3) / 3.0;
             assert!(
                 (sub.volume - exact).abs() < 1e-12 * exact.max(1e-12),
@@ -207,7 +208,7 @@ mod tests {
         for depth in [0.002, 0.006, 0.010] {
             let apex = Vector::new(0.0, -depth, 0.0);
             let exact =
-                cone(apex, axis, beta, h, &water).expect("the surface cuts the lateral face only");
+                cone(apex, axis, h, r, &water).expect("the surface cuts the lateral face only");
             // parry's Cone has its apex at +half_height on Y: rotate -Y onto the axis.
             let rot = rapier3d_f64::math::Rotation::from_rotation_arc(-Vector::Y, axis);
             let center = apex + axis * (0.5 * h);

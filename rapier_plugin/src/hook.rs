@@ -257,8 +257,7 @@ impl WaterEntryHook {
                     TypedShape::Cone(s) => {
                         let axis = cp.transform_vector(-Vector::Y);
                         let apex = cp.transform_point(Vector::Y * s.half_height);
-                        let beta = (s.radius / (2.0 * s.half_height)).atan();
-                        geometry::cone(apex, axis, beta, 2.0 * s.half_height, &water)
+                        geometry::cone(apex, axis, 2.0 * s.half_height, s.radius, &water)
                     }
                     TypedShape::Cylinder(s) => geometry::upright_cylinder(
                         cp.translation,
@@ -339,12 +338,15 @@ impl WaterEntryHook {
                 }
                 // 4. The added mass at the centre of mass, without rotational inertia, and the
                 // gravity compensation of SPEC 9: gravity pulls the body's own mass only.
-                let local_com = body.mass_properties().local_mprops.local_com;
-                body.set_additional_mass_properties(
-                    MassProperties::new(local_com, added, Vector::ZERO),
-                    false,
-                );
-                body.set_gravity_scale(t.base_mass / (t.base_mass + added), false);
+                // Untouched while it does not change (in the air): rapier then keeps its mass.
+                if added != t.diagnostics.added_mass || added != 0.0 {
+                    let local_com = body.mass_properties().local_mprops.local_com;
+                    body.set_additional_mass_properties(
+                        MassProperties::new(local_com, added, Vector::ZERO),
+                        false,
+                    );
+                    body.set_gravity_scale(t.base_mass / (t.base_mass + added), false);
+                }
             }
             body.add_force(force, true);
             body.add_torque(torque, true);
