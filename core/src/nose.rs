@@ -62,6 +62,11 @@ impl Nose {
         PI * self.radius() * self.radius()
     }
 
+    /// The force scale `q = 0.5 rho A U0^2` (N) of the coefficients `C = F / q` (SPEC 4).
+    pub fn force_scale(&self, rho: f64, u0: f64) -> f64 {
+        0.5 * rho * self.base_area() * u0 * u0
+    }
+
     /// Wetted radius `r(S) = min(S, h) tan(beta)` (m), zero out of the water.
     pub fn wetted_radius(&self, depth: f64) -> f64 {
         depth.clamp(0.0, self.cone_height()) * self.tan_beta()

@@ -155,7 +155,7 @@ impl Projectile {
 
     /// Dynamic pressure scale times area, `q = 0.5 rho A U0^2` (N) (SPEC 4).
     pub fn force_scale(&self, u0: f64) -> f64 {
-        0.5 * self.law.water().rho * self.law.nose().base_area() * u0 * u0
+        self.law.nose().force_scale(self.law.water().rho, u0)
     }
 
     /// Body force `m_1 f_1` (N): `C_body = m_1 f_1 / q`.
@@ -218,10 +218,18 @@ impl OdeSystem for Projectile {
         2 * self.segments()
     }
 
-    /// SPEC 3: `m_i a_i = m_i g + L_i - L_{i-1}`; nose `(m_N + m_a) a_N = m_N g - F_h - L_{N-1}`.
-    /// Linear in N, no allocation.
     #[inline]
     fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+        self.derivatives(y, dy);
+    }
+}
+
+impl Projectile {
+    /// The state derivative (SPEC 3: `m_i a_i = m_i g + L_i - L_{i-1}`; nose
+    /// `(m_N + m_a) a_N = m_N g - F_h - L_{N-1}`), returning the law's forces it used so that a
+    /// caller needing both evaluates the law once. Linear in N, no allocation.
+    #[inline]
+    pub fn derivatives(&self, y: &[f64], dy: &mut [f64]) -> HydroForces {
         let n = self.segments();
         let g = self.law.water().g;
         let m = &self.chain.masses;
@@ -247,5 +255,6 @@ impl OdeSystem for Projectile {
         q[work::BUOYANCY] = f.buoyancy * v;
         q[work::DAMPERS] = damper_power;
         q[work::UNSTEADY] = 0.5 * f.dm_ds * v * v * v.abs();
+        f
     }
 }

@@ -446,8 +446,13 @@ impl Simulation {
                 self.trackers[i].at_peak_depth = Some(Peak { t, value: v });
             }
             if let Some((ta, tb, tc, vb)) = self.trackers[i].push(t, v) {
-                let peak = self.refine(*obs, ta, tb, tc, vb);
-                self.trackers[i].record(peak);
+                // After the first peak only a rival of the largest is worth locating: refinement
+                // moves a sampled maximum by far less than 1 %.
+                let tr = &self.trackers[i];
+                if tr.first.is_none() || tr.largest.is_none_or(|l| vb > 0.99 * l.value) {
+                    let peak = self.refine(*obs, ta, tb, tc, vb);
+                    self.trackers[i].record(peak);
+                }
             }
         }
     }

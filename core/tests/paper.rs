@@ -131,7 +131,15 @@ fn energy_ledger_closes() {
             "{beta} {spring:?}: {}",
             m.ledger_max_residual
         );
-        assert!(m.energy_end_over_e0 < 1.0 + m.ledger_max_residual || beta < 30.0);
+        // Water only takes energy, except that a sharp cone keeps gaining speed under gravity
+        // (the paper, section 5.1): the 25 deg run may end above E0.
+        if beta >= 30.0 {
+            assert!(
+                m.energy_end_over_e0 < 1.0 + m.ledger_max_residual,
+                "{beta}: {}",
+                m.energy_end_over_e0
+            );
+        }
     }
     // A ten-segment neck with dampers everywhere, from a height.
     let law = WaterEntryLaw::paper(Nose::paper(70.0), Water::default()).unwrap();

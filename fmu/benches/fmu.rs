@@ -1,6 +1,5 @@
 //! FMI call costs through the exported C functions: `cargo bench -p gannet-fmu`.
 
-use std::ffi::{CString, c_void};
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
@@ -8,60 +7,22 @@ use gannet_fmu::exports::*;
 use gannet_fmu::fmi2::*;
 use gannet_fmu::models::shipped;
 
-unsafe extern "C" fn quiet(
-    _: fmi2ComponentEnvironment,
-    _: fmi2String,
-    _: fmi2Status,
-    _: fmi2String,
-    _: fmi2String,
-) {
-}
+// The tests' minimal host (callbacks capturing the log), shared rather than written again.
+#[path = "../tests/common/mod.rs"]
+mod common;
 
-fn instance(n: usize, kind: i32) -> fmi2Component {
-    let m = shipped(n).unwrap().pop().unwrap();
-    let guid = CString::new(gannet_fmu::description::guid(m.model.info(), m.segments)).unwrap();
-    let cb = fmi2CallbackFunctions {
-        // SAFETY: the logger is never called with more than its fixed arguments here (no errors).
-        logger: Some(unsafe {
-            std::mem::transmute::<
-                *const c_void,
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(quiet as *const c_void)
-        }),
-        allocateMemory: None,
-        freeMemory: None,
-        stepFinished: None,
-        componentEnvironment: std::ptr::null_mut(),
-    };
-    let c = unsafe {
-        fmi2Instantiate(
-            c"bench".as_ptr(),
-            kind,
-            guid.as_ptr(),
-            std::ptr::null(),
-            &cb,
-            0,
-            0,
-        )
-    };
-    assert!(!c.is_null());
-    fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0);
-    fmi2EnterInitializationMode(c);
-    assert_eq!(fmi2ExitInitializationMode(c), fmi2Status::fmi2OK);
-    c
+/// An initialized instance of the `n`-segment projectile (`kind` 0 = ME, 1 = CS).
+fn instance(n: usize, kind: i32) -> common::Fmu {
+    let f = common::Fmu::new(&shipped(n).unwrap().pop().unwrap(), kind);
+    assert_eq!(f.init(0.0, None), fmi2Status::fmi2OK);
+    f
 }
 
 fn derivatives(c: &mut Criterion) {
     let mut g = c.benchmark_group("fmi2SetContinuousStates + fmi2GetDerivatives");
     for n in [2usize, 50] {
-        let fmu = instance(n, 0);
+        let host = instance(n, 0);
+        let fmu = host.c;
         fmi2EnterContinuousTimeMode(fmu);
         let nx = 2 * n + 4;
         let mut x = vec![0.0; nx];
@@ -75,14 +36,14 @@ fn derivatives(c: &mut Criterion) {
                 black_box(dx[nx - 5])
             })
         });
-        fmi2FreeInstance(fmu);
     }
     g.finish();
 }
 
 fn do_step(c: &mut Criterion) {
     // One 1e-4 s step at the slam (60 deg firm, 3.1 m/s), restored each time from an FMU state.
-    let fmu = instance(2, 1);
+    let host = instance(2, 1);
+    let fmu = host.c;
     for k in 0..30 {
         fmi2DoStep(fmu, k as f64 * 1e-4, 1e-4, 1);
     }

@@ -219,10 +219,6 @@ impl Instance {
         Ok(())
     }
 
-    pub fn variable_count(&self) -> usize {
-        self.model.info().variables.len()
-    }
-
     /// Re-evaluate outputs and derivatives if anything changed.
     pub fn refresh(&mut self) {
         if self.dirty && self.state != ModelState::Instantiated {

@@ -260,14 +260,6 @@ fn model_exchange_derivatives_are_the_core_right_hand_side() {
         unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), n) },
         fmi2OK
     );
-    let m = projectile(3);
-    let mut v: Vec<f64> = m
-        .model
-        .info()
-        .variables
-        .iter()
-        .map(|v| v.start.unwrap_or(0.0))
-        .collect();
     let law = WaterEntryLaw::paper(Nose::paper(60.0), Water::default()).unwrap();
     let p = gannet_core::projectile::Projectile::new(
         gannet_core::chain::Chain {
@@ -281,7 +273,6 @@ fn model_exchange_derivatives_are_the_core_right_hand_side() {
     let mut want = vec![0.0; n];
     p.rhs(0.0, &x, &mut want);
     assert_eq!(dx, want);
-    v.clear();
     let mut ev = [0.0; 3];
     assert_eq!(
         unsafe { fmi2GetEventIndicators(f.c, ev.as_mut_ptr(), 3) },

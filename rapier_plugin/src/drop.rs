@@ -79,7 +79,7 @@ pub fn vertical_drop_with_law(
         .velocity(Vector::new(0.0, -v_start, 0.0))
         .build_with_law(&mut world, &mut hook, law)?;
     let nose = Nose::paper(beta_deg);
-    let q = 0.5 * 1000.0 * nose.base_area() * u0 * u0;
+    let q = nose.force_scale(hook.water().density, u0);
     let h = nose.cone_height();
     let n = p.segments.len();
     let mut samples = vec![];
@@ -105,14 +105,13 @@ pub fn vertical_drop_with_law(
             t_impact = Some(t - d.depth / u0.max(1e-9));
         }
         let Some(t0) = t_impact else { continue };
-        // Specific forces f = g - a (down positive); the nose's link force from the joint.
+        // Specific forces f = g - a (down positive).
         let f: Vec<f64> = a.iter().map(|ai| g - ai).collect();
         let c_body = masses[0] * f[0] / q;
         let c_nose = if n == 1 {
             c_body
         } else {
-            // m_N f_N - L: the link pulls the nose up by L = m_N (g - a_N) - F_water ... read as the
-            // water's force on the nose: m_N f_N - L = F_h + m_a a_N (SPEC 4).
+            // C_nose q = m_N f_N - L_(N-1) = F_h + m_a a_N (SPEC 4): the water's force on the nose.
             (d.unsteady + d.drag + d.buoyancy + d.added_mass * a[n - 1]) / q
         };
         samples.push(DropSample {

@@ -6,7 +6,7 @@ use std::sync::Arc;
 use gannet_core::chain::Chain;
 use gannet_core::law::{Water, WaterEntryLaw};
 use gannet_core::nose::Nose;
-use gannet_core::ode::{OdeSystem, Tolerances};
+use gannet_core::ode::Tolerances;
 use gannet_core::projectile::Projectile;
 use gannet_core::simulate::{Entry, Simulation};
 
@@ -96,10 +96,9 @@ impl Model for SegmentedProjectile {
         let (head, tail) = v.split_at_mut(l.derivatives);
         let y = &head[l.states..l.states + len];
         let (dy, outs) = tail.split_at_mut(len);
-        p.rhs(0.0, y, dy);
+        let f = p.derivatives(y, dy);
         let u0 = head[U0];
         let q = p.force_scale(u0);
-        let f = p.hydro(y);
         let e = p.energy(y);
         outs[out::S] = p.depth(y);
         outs[out::C_BODY] = p.body_force(dy) / q;
