@@ -473,13 +473,21 @@ impl Simulation {
             }
         };
         let t_imp = self.t_impact.unwrap_or(0.0);
+        let xtol = 1e-9 * (tc - ta);
+        let (mut lo, mut hi) = (ta, tc);
         if self.events.iter().any(|e| e.t + t_imp == tb) {
-            let dt = 1e-9 * (tc - ta);
-            if f(tb - dt) <= vb && f(tb + dt) <= vb {
+            let (left, right) = (f(tb - xtol), f(tb + xtol));
+            if left <= vb && right <= vb {
                 return Peak { t: tb, value: vb };
             }
+            // The step redone onto the event ends within ~rtol of the level, so the solution's
+            // own kink can sit just after it: search that sliver, not the whole bracket.
+            let w = 1e-4 * (tc - tb);
+            if left <= vb && f(tb + w) < right {
+                (lo, hi) = (tb, tb + w);
+            }
         }
-        let (t, v) = brent_max(f, ta, tc, 1e-9 * (tc - ta));
+        let (t, v) = brent_max(f, lo, hi, xtol);
         if v.is_finite() && v > vb {
             Peak { t, value: v }
         } else {
