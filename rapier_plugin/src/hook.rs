@@ -1,7 +1,7 @@
 //! The per-step force hook: call [`WaterEntryHook::apply`] before every `PhysicsPipeline::step`.
 
 use parry3d_f64::shape::TriMesh;
-use rapier3d_f64::dynamics::{IntegrationParameters, RigidBodyHandle, RigidBodySet};
+use rapier3d_f64::dynamics::{IntegrationParameters, RigidBody, RigidBodyHandle, RigidBodySet};
 use rapier3d_f64::geometry::{ColliderHandle, ColliderSet, TypedShape};
 use rapier3d_f64::math::Vector;
 use rapier3d_f64::parry::mass_properties::MassProperties;
@@ -11,6 +11,7 @@ use crate::error::{PluginError, Result};
 use crate::geometry::{self, Submerged};
 use crate::water::Water;
 use crate::wetted::{ForceLaw, WettedBody};
+use gannet_core::error::invalid;
 
 /// What the hook computed for one body at the last [`WaterEntryHook::apply`].
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -37,7 +38,7 @@ pub struct Diagnostics {
 }
 
 /// What was added to a body, to take exactly that back next step.
-#[derive(Debug, Clone, Copy, Default)]
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
 struct Applied {
     force: Vector,
     torque: Vector,
@@ -45,13 +46,23 @@ struct Applied {
 
 struct Tracked {
     handle: RigidBodyHandle,
-    nose: Option<(WettedBody, Box<dyn ForceLaw>)>,
+    nose: Option<TrackedNose>,
     /// The body's own mass (from its colliders), before any added mass.
     base_mass: f64,
+    /// The added mass rapier holds now (within the hook's tolerance of the law's `m_a`).
+    held_added_mass: f64,
     applied: Applied,
     diagnostics: Diagnostics,
     /// Meshes of the colliders that have no exact buoyancy, for clipping.
     meshes: Vec<(ColliderHandle, TriMesh)>,
+}
+
+/// A nose with what `apply` needs every step worked out once.
+struct TrackedNose {
+    body: WettedBody,
+    law: Box<dyn ForceLaw>,
+    cone_height: f64,
+    tan_beta: f64,
 }
 
 /// The water and the bodies in it. One [`Self::apply`] per step does everything: it takes back
@@ -63,7 +74,12 @@ pub struct WaterEntryHook {
     tracked: Vec<Tracked>,
     warnings: Vec<String>,
     warned_coarse: bool,
+    added_mass_tolerance: f64,
+    clip_every_collider: bool,
 }
+
+/// The default of [`WaterEntryHook::set_added_mass_tolerance`].
+pub const DEFAULT_ADDED_MASS_TOLERANCE: f64 = 1e-3;
 
 impl WaterEntryHook {
     pub fn new(water: Water) -> Self {
@@ -72,7 +88,35 @@ impl WaterEntryHook {
             tracked: vec![],
             warnings: vec![],
             warned_coarse: false,
+            added_mass_tolerance: DEFAULT_ADDED_MASS_TOLERANCE,
+            clip_every_collider: false,
         }
+    }
+
+    /// How far the added mass rapier holds may lag the law's `m_a(S)`, as a fraction of the
+    /// body's total mass `m + m_a` (default 1e-3, allowed [0, 0.01]; 0 updates it every step).
+    ///
+    /// Why: every change of a body's mass makes rapier recompute its mass properties from all
+    /// its colliders at the next step (an eigen-decomposition per collider), which cost a lone
+    /// body 14 % of its step. The lag changes the body's acceleration by at most this fraction;
+    /// the forces themselves are the law's, every step.
+    pub fn set_added_mass_tolerance(&mut self, tolerance: f64) -> Result<()> {
+        if !(tolerance.is_finite() && (0.0..=0.01).contains(&tolerance)) {
+            return Err(invalid(
+                "hook.added_mass_tolerance",
+                tolerance,
+                "a number in [0, 0.01]",
+            )
+            .into());
+        }
+        self.added_mass_tolerance = tolerance;
+        Ok(())
+    }
+
+    /// Float every collider by parry's clipping of its mesh, also the cones, cylinders and
+    /// balls that have exact buoyancy (slower: the reference the exact paths are tested against).
+    pub fn clip_every_collider(&mut self, clip: bool) {
+        self.clip_every_collider = clip;
     }
 
     pub fn water(&self) -> &Water {
@@ -113,23 +157,21 @@ impl WaterEntryHook {
         let mut meshes = vec![];
         for &ch in body.colliders() {
             let c = &colliders[ch];
-            let exact = matches!(
-                c.shape().as_typed_shape(),
-                TypedShape::Cone(_) | TypedShape::Ball(_)
-            );
-            if !exact {
-                let (v, i) = match c.shape().as_typed_shape() {
-                    // 48 sides: the polygon loses 0.07 % of the volume, and clipping cost grows with the triangles.
-                    TypedShape::Cylinder(s) => s.to_trimesh(48),
-                    TypedShape::Cuboid(s) => s.to_trimesh(),
-                    TypedShape::Capsule(s) => s.to_trimesh(64, 64),
-                    TypedShape::TriMesh(s) => (s.vertices().to_vec(), s.indices().to_vec()),
-                    TypedShape::ConvexPolyhedron(s) => s.to_trimesh(),
-                    _ => continue,
-                };
-                if let Some(m) = geometry::oriented_mesh(v, i) {
-                    meshes.push((ch, m));
-                }
+            // A mesh of every collider: for the shapes without exact buoyancy, for a cone whose
+            // base the surface cuts, and for `clip_every_collider`. 48 sides lose 0.29 % of a
+            // disc's area, 64 sides 0.16 %; clipping cost grows with the triangles.
+            let (v, i) = match c.shape().as_typed_shape() {
+                TypedShape::Cylinder(s) => s.to_trimesh(48),
+                TypedShape::Cone(s) => s.to_trimesh(64),
+                TypedShape::Ball(s) => s.to_trimesh(48, 24),
+                TypedShape::Cuboid(s) => s.to_trimesh(),
+                TypedShape::Capsule(s) => s.to_trimesh(64, 64),
+                TypedShape::TriMesh(s) => (s.vertices().to_vec(), s.indices().to_vec()),
+                TypedShape::ConvexPolyhedron(s) => s.to_trimesh(),
+                _ => continue,
+            };
+            if let Some(m) = geometry::oriented_mesh(v, i) {
+                meshes.push((ch, m));
             }
         }
         if let Some(i) = self.tracked.iter().position(|t| t.handle == handle) {
@@ -140,6 +182,7 @@ impl WaterEntryHook {
             handle,
             nose: None,
             base_mass,
+            held_added_mass: 0.0,
             applied: Applied::default(),
             diagnostics: Diagnostics::default(),
             meshes,
@@ -184,13 +227,15 @@ impl WaterEntryHook {
     ) -> Result<()> {
         nose.law(self.water.density, 9.81)?; // validates the description
         let i = self.track(bodies, colliders, handle)?;
-        self.tracked[i].nose = Some((
-            WettedBody {
+        self.tracked[i].nose = Some(TrackedNose {
+            body: WettedBody {
                 axis: nose.axis.normalize(),
                 ..nose
             },
             law,
-        ));
+            cone_height: nose.cone_height(),
+            tan_beta: nose.beta_deg.to_radians().tan(),
+        });
         Ok(())
     }
 
@@ -233,99 +278,29 @@ impl WaterEntryHook {
     ) -> Result<()> {
         let water = self.water;
         let g = gravity.length();
-        let up = water.up;
+        let (tolerance, clip_all) = (self.added_mass_tolerance, self.clip_every_collider);
         let mut notes = vec![];
         for t in &mut self.tracked {
+            // Everything is computed from a shared borrow: rapier's `get_mut` marks a body
+            // modified, which costs a re-grouping of the solver's interactions at the next step,
+            // so a body whose forces and mass do not change (in the air) is not touched.
             let body = bodies
-                .get_mut(t.handle)
+                .get(t.handle)
                 .ok_or(PluginError::UnknownBody(t.handle))?;
-            // 1. Take back exactly what was applied last step.
-            body.add_force(-t.applied.force, false);
-            body.add_torque(-t.applied.torque, false);
-            let pose = *body.position();
-            let com = body.center_of_mass();
-            let (mut force, mut torque) = (Vector::ZERO, Vector::ZERO);
-            let mut d = Diagnostics::default();
+            let (force, torque, d, approach) =
+                water_forces(t, body, colliders, &water, g, clip_all);
 
-            // 2. Buoyancy of every collider, at its centre of buoyancy.
-            let mut total = Submerged::NONE;
-            let mut moment = Vector::ZERO;
-            for &ch in body.colliders() {
-                let c = &colliders[ch];
-                let cp = *c.position();
-                let sub = match c.shape().as_typed_shape() {
-                    TypedShape::Cone(s) => {
-                        let axis = cp.transform_vector(-Vector::Y);
-                        let apex = cp.transform_point(Vector::Y * s.half_height);
-                        geometry::cone(apex, axis, 2.0 * s.half_height, s.radius, &water)
-                    }
-                    TypedShape::Cylinder(s) => geometry::upright_cylinder(
-                        cp.translation,
-                        cp.transform_vector(Vector::Y),
-                        s.half_height,
-                        s.radius,
-                        &water,
-                    ),
-                    TypedShape::Ball(b) => Some(ball(cp.translation, b.radius, &water)),
-                    _ => None,
-                };
-                let sub = match sub {
-                    Some(s) => s,
-                    None => match t.meshes.iter().find(|(h, _)| *h == ch) {
-                        Some((_, m)) => {
-                            d.clipped = true;
-                            geometry::clipped(m, &cp, &water)
-                        }
-                        None => Submerged::NONE,
-                    },
-                };
-                total.volume += sub.volume;
-                moment += sub.centroid * sub.volume;
-            }
-            if total.volume > 0.0 {
-                let fb = up * (water.density * g * total.volume);
-                let cb = moment / total.volume;
-                force += fb;
-                torque += (cb - com).cross(fb);
-                d.buoyancy = fb.length();
-                d.submerged_volume = total.volume;
-            }
+            // SPEC 9: the added mass at the centre of mass, without rotational inertia; rapier
+            // holds it within `tolerance` of the law's (see `set_added_mass_tolerance`).
+            let added = d.added_mass;
+            let lag = (added - t.held_added_mass).abs();
+            let update_mass = lag > tolerance * (t.base_mass + added)
+                || (added == 0.0 && t.held_added_mass != 0.0);
 
-            // 3. The nose: added mass, unsteady and steady drag along its axis.
-            if let Some((nose, law)) = &mut t.nose {
-                let tip = pose.transform_point(nose.tip);
-                let axis = pose.transform_vector(nose.axis);
-                let v_tip = body.velocity_at_point(tip);
-                // Penetration along the axis; for a tilted nose the tip depth over cos(tilt),
-                // with the tilt capped at 78 deg (beyond it the law is extrapolated).
-                let cos_t = (-axis.dot(up)).max(0.2);
-                d.depth = water.depth(tip) / cos_t;
-                d.axial_velocity = v_tip.dot(axis);
-                let f = law.forces(d.depth, d.axial_velocity);
-                let cone_h = nose.cone_height();
-                let added = f.added_mass;
-                d.added_mass = f.added_mass;
-                d.unsteady = f.unsteady;
-                d.drag = f.drag;
-                d.wetted_area = f.wetted_area;
-                let fa = -axis * (f.unsteady + f.drag);
-                force += fa;
-                torque += (tip - com).cross(fa);
-                if nose.cross_flow_drag > 0.0 && d.depth > 0.0 {
-                    let vn = v_tip - axis * d.axial_velocity;
-                    let h = cone_h;
-                    let r = d.depth.min(h) * nose.beta_deg.to_radians().tan();
-                    let side = r * d.depth.min(h) + nose.diameter * (d.depth - h).max(0.0);
-                    let fc =
-                        -vn * (0.5 * water.density * nose.cross_flow_drag * side * vn.length());
-                    d.cross_flow = fc.length();
-                    force += fc;
-                    torque += (tip - com).cross(fc);
-                }
+            if let Some(nose) = &t.nose {
                 // A warning when the step cannot resolve the impact time h / U0.
-                let approach = (-v_tip.dot(up)).max(d.axial_velocity);
-                if approach > 0.0 && d.depth > -3.0 * cone_h {
-                    let t_impact = cone_h / approach;
+                if approach > 0.0 && d.depth > -3.0 * nose.cone_height {
+                    let t_impact = nose.cone_height / approach;
                     if params.dt > t_impact / 20.0 {
                         notes.push(format!(
                             "step dt = {:e} s is coarse for the impact time h/U0 = {:e} s of body {:?}: use dt <= {:e} s to resolve the slamming peak",
@@ -336,22 +311,7 @@ impl WaterEntryHook {
                         ));
                     }
                 }
-                // 4. The added mass at the centre of mass, without rotational inertia, and the
-                // gravity compensation of SPEC 9: gravity pulls the body's own mass only.
-                // Untouched while it does not change (in the air): rapier then keeps its mass.
-                if added != t.diagnostics.added_mass || added != 0.0 {
-                    let local_com = body.mass_properties().local_mprops.local_com;
-                    body.set_additional_mass_properties(
-                        MassProperties::new(local_com, added, Vector::ZERO),
-                        false,
-                    );
-                    body.set_gravity_scale(t.base_mass / (t.base_mass + added), false);
-                }
             }
-            body.add_force(force, true);
-            body.add_torque(torque, true);
-            t.applied = Applied { force, torque };
-            t.diagnostics = d;
             // Rapier caps linear speed per substep: keep the cap well above any tracked body.
             let speed = body.linvel().length();
             if speed > 0.5 * params.max_linear_velocity() {
@@ -360,6 +320,31 @@ impl WaterEntryHook {
                     "raised rapier's linear velocity cap to {} m/s for a body at {speed} m/s",
                     params.max_linear_velocity()
                 ));
+            }
+            t.diagnostics = d;
+            let applied = Applied { force, torque };
+            if applied == t.applied && !update_mass {
+                continue;
+            }
+
+            let body = bodies
+                .get_mut(t.handle)
+                .ok_or(PluginError::UnknownBody(t.handle))?;
+            // Take back exactly what was applied last step; other forces on the body stay.
+            body.add_force(-t.applied.force, false);
+            body.add_torque(-t.applied.torque, false);
+            body.add_force(force, true);
+            body.add_torque(torque, true);
+            t.applied = applied;
+            if update_mass {
+                let local_com = body.mass_properties().local_mprops.local_com;
+                body.set_additional_mass_properties(
+                    MassProperties::new(local_com, added, Vector::ZERO),
+                    false,
+                );
+                // SPEC 9's gravity compensation: gravity pulls the body's own mass only.
+                body.set_gravity_scale(t.base_mass / (t.base_mass + added), false);
+                t.held_added_mass = added;
             }
         }
         for n in notes {
@@ -372,6 +357,112 @@ impl WaterEntryHook {
         }
         Ok(())
     }
+}
+
+/// The water's force and torque (about the centre of mass) on one tracked body, with its
+/// diagnostics and the speed at which its nose approaches the water (0 without a nose).
+fn water_forces(
+    t: &mut Tracked,
+    body: &RigidBody,
+    colliders: &ColliderSet,
+    water: &Water,
+    g: f64,
+    clip_all: bool,
+) -> (Vector, Vector, Diagnostics, f64) {
+    let up = water.up;
+    let pose = *body.position();
+    let com = body.center_of_mass();
+    let (mut force, mut torque) = (Vector::ZERO, Vector::ZERO);
+    let mut d = Diagnostics::default();
+    let mut approach = 0.0;
+
+    // Buoyancy of every collider, at its centre of buoyancy.
+    let mut volume = 0.0;
+    let mut moment = Vector::ZERO;
+    for &ch in body.colliders() {
+        let c = &colliders[ch];
+        let cp = *c.position();
+        let exact = if clip_all {
+            None
+        } else {
+            match c.shape().as_typed_shape() {
+                TypedShape::Cone(s) => {
+                    let axis = cp.transform_vector(-Vector::Y);
+                    let apex = cp.transform_point(Vector::Y * s.half_height);
+                    Some(geometry::cone(
+                        apex,
+                        axis,
+                        2.0 * s.half_height,
+                        s.radius,
+                        water,
+                    ))
+                }
+                TypedShape::Cylinder(s) => Some(geometry::cylinder(
+                    cp.translation,
+                    cp.transform_vector(Vector::Y),
+                    s.half_height,
+                    s.radius,
+                    water,
+                )),
+                TypedShape::Ball(b) => Some(ball(cp.translation, b.radius, water)),
+                _ => None,
+            }
+        };
+        let sub = match exact {
+            Some(s) => s,
+            None => match t.meshes.iter().find(|(h, _)| *h == ch) {
+                Some((_, m)) => {
+                    d.clipped = true;
+                    geometry::clipped(m, &cp, water)
+                }
+                None => Submerged::NONE,
+            },
+        };
+        volume += sub.volume;
+        moment += sub.centroid * sub.volume;
+    }
+    if volume > 0.0 {
+        let fb = up * (water.density * g * volume);
+        let cb = moment / volume;
+        force += fb;
+        torque += (cb - com).cross(fb);
+        d.buoyancy = fb.length();
+        d.submerged_volume = volume;
+    }
+
+    // The nose: unsteady and steady drag along its axis at the tip (the added mass is set by
+    // the caller).
+    if let Some(nose) = &mut t.nose {
+        let tip = pose.transform_point(nose.body.tip);
+        let axis = pose.transform_vector(nose.body.axis);
+        let v_tip = body.velocity_at_point(tip);
+        // Penetration along the axis; for a tilted nose the tip depth over cos(tilt), with the
+        // tilt capped at 78 deg (beyond it the law is extrapolated).
+        let cos_t = (-axis.dot(up)).max(0.2);
+        d.depth = water.depth(tip) / cos_t;
+        d.axial_velocity = v_tip.dot(axis);
+        approach = (-v_tip.dot(up)).max(d.axial_velocity);
+        let f = nose.law.forces(d.depth, d.axial_velocity);
+        d.added_mass = f.added_mass;
+        d.unsteady = f.unsteady;
+        d.drag = f.drag;
+        d.wetted_area = f.wetted_area;
+        let fa = -axis * (f.unsteady + f.drag);
+        force += fa;
+        torque += (tip - com).cross(fa);
+        let cross_flow = nose.body.cross_flow_drag;
+        if cross_flow > 0.0 && d.depth > 0.0 {
+            let vn = v_tip - axis * d.axial_velocity;
+            let h = nose.cone_height;
+            let r = d.depth.min(h) * nose.tan_beta;
+            let side = r * d.depth.min(h) + nose.body.diameter * (d.depth - h).max(0.0);
+            let fc = -vn * (0.5 * water.density * cross_flow * side * vn.length());
+            d.cross_flow = fc.length();
+            force += fc;
+            torque += (tip - com).cross(fc);
+        }
+    }
+    (force, torque, d, approach)
 }
 
 /// A ball's submerged cap, exactly.

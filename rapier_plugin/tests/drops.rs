@@ -4,6 +4,7 @@ use gannet_core::presets::{self, Spring};
 use gannet_rapier::drop::vertical_drop;
 use gannet_rapier::prelude::*;
 use rapier3d_f64::prelude::*;
+use std::f64::consts::FRAC_PI_2;
 
 /// 1e-5 s resolves the 80 deg impact time h/U0 = 1.5 ms at 3.1 m/s in 150 steps: the rigid
 /// peaks are then within 0.3 % of the core (see `rigid_peak_converges_as_the_step_shrinks`).
@@ -104,15 +105,81 @@ fn free_fall_before_contact_is_exact() {
     assert!(d.depth < 0.0);
 }
 
+/// The first peak of the specific force `a + g` (up) on a rigid 80 deg drop at 3.1 m/s, with the
+/// hook's added-mass tolerance `tol`; and how many steps changed the mass rapier holds.
+fn rigid_drop_peak(tol: f64) -> (f64, usize) {
+    let mut w = world(DT);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    hook.set_added_mass_tolerance(tol).unwrap();
+    let p = SegmentedProjectileBuilder::paper(80.0, Spring::Rigid)
+        .unwrap()
+        .tip_at(Vector::new(0.0, 1e-4, 0.0))
+        .velocity(Vector::new(0.0, -3.1, 0.0))
+        .build(&mut w, &mut hook)
+        .unwrap();
+    let base = w.bodies[p.nose].mass();
+    let (mut peak, mut updates) = (f64::NEG_INFINITY, 0);
+    let mut held = base;
+    for _ in 0..3000 {
+        let v0 = w.bodies[p.nose].linvel().y;
+        hook.apply(&mut w).unwrap();
+        w.step();
+        let b = &w.bodies[p.nose];
+        let added = hook.diagnostics(p.nose).unwrap().added_mass;
+        // The mass rapier integrates with is within the tolerance of the law's.
+        let total = base + added;
+        assert!(
+            (b.mass() - total).abs() <= tol * total + 1e-12,
+            "held {} vs {total} at tolerance {tol}",
+            b.mass()
+        );
+        updates += usize::from(b.mass() != held);
+        held = b.mass();
+        let f = (b.linvel().y - v0) / DT + 9.81; // the water's force per unit mass, up
+        if peak > 1.0 && f < 0.9 * peak {
+            break; // well past the first peak
+        }
+        peak = peak.max(f);
+    }
+    (peak, updates)
+}
+
+#[test]
+fn the_added_mass_tolerance_bounds_the_peak_change() {
+    let (exact, every_step) = rigid_drop_peak(0.0);
+    let tol = gannet_rapier::hook::DEFAULT_ADDED_MASS_TOLERANCE;
+    let (default, fewer) = rigid_drop_peak(tol);
+    let (coarse, fewest) = rigid_drop_peak(1e-2);
+    // The acceleration changes by at most the tolerance (as a fraction of m + m_a).
+    let change = |p: f64| ((p - exact) / exact).abs();
+    assert!(
+        change(default) < tol,
+        "default tolerance: {}",
+        change(default)
+    );
+    assert!(change(coarse) < 1e-2, "1e-2: {}", change(coarse));
+    assert!(
+        every_step > fewer && fewer > fewest,
+        "mass updates {every_step} {fewer} {fewest}"
+    );
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let e = hook.set_added_mass_tolerance(0.5).unwrap_err().to_string();
+    assert!(
+        e.contains("hook.added_mass_tolerance") && e.contains("0.5") && e.contains("[0, 0.01]"),
+        "{e}"
+    );
+}
+
 #[test]
 fn a_light_body_floats_at_its_analytic_draft() {
-    // An upright cylinder (exact path) and a ball (exact path) at 40 % of water's density.
-    for shape in ["cylinder", "ball"] {
+    // An upright cylinder, a level one (a log) and a ball, all exact paths, at 40 % of water's
+    // density.
+    for shape in ["cylinder", "log", "ball"] {
         let mut w = world(1e-3);
         let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
         let (r, hh) = (0.05, 0.1);
         let (collider, volume) = match shape {
-            "cylinder" => (
+            "cylinder" | "log" => (
                 ColliderBuilder::cylinder(hh, r),
                 std::f64::consts::PI * r * r * 2.0 * hh,
             ),
@@ -122,9 +189,11 @@ fn a_light_body_floats_at_its_analytic_draft() {
             ),
         };
         let m = 0.4 * 1000.0 * volume;
+        let lying = if shape == "log" { FRAC_PI_2 } else { 0.0 };
         let b = w.bodies.insert(
             RigidBodyBuilder::dynamic()
                 .translation(Vector::new(0.0, 0.02, 0.0))
+                .rotation(Vector::new(0.0, 0.0, lying))
                 .linear_damping(5.0)
                 .angular_damping(5.0),
         );
@@ -142,6 +211,11 @@ fn a_light_body_floats_at_its_analytic_draft() {
             "{shape}: submerged {sub} vs {}",
             0.4 * volume
         );
+        if shape == "log" {
+            // The log stays level: buoyancy acts through its centre.
+            let axis = w.bodies[b].rotation() * Vector::Y;
+            assert!(axis.y.abs() < 1e-6, "log axis {axis:?}");
+        }
         if shape == "cylinder" {
             // Draft 0.4 of the height: the centre 0.1 * 2 hh above the surface.
             assert!(
@@ -150,6 +224,49 @@ fn a_light_body_floats_at_its_analytic_draft() {
             );
         }
     }
+}
+
+#[test]
+fn an_oblique_entry_floats_alike_exactly_and_by_clipping() {
+    // The rigid prototype 20 deg from vertical: the cone's base and the cylinder cross the surface
+    // at a tilt. The exact sections against parry's clipping of 64- and 48-sided meshes (which
+    // lose 0.16 % and 0.29 % of the volume).
+    let run = |clip: bool| {
+        let mut w = world(1e-5);
+        let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+        hook.clip_every_collider(clip);
+        let t = 20f64.to_radians();
+        let dir = Vector::new(t.sin(), -t.cos(), 0.0);
+        let p = SegmentedProjectileBuilder::paper(60.0, Spring::Rigid)
+            .unwrap()
+            .tip_at(Vector::ZERO)
+            .direction(dir)
+            .velocity(dir * 1.5)
+            .build(&mut w, &mut hook)
+            .unwrap();
+        let mut volumes = vec![];
+        for _ in 0..3000 {
+            hook.apply(&mut w).unwrap();
+            w.step();
+            let d = hook.diagnostics(p.nose).unwrap();
+            assert!(d.clipped == clip || d.submerged_volume == 0.0, "{d:?}");
+            volumes.push(d.submerged_volume);
+        }
+        (volumes, *w.bodies[p.nose].position())
+    };
+    let (exact, pose_exact) = run(false);
+    let (clipped, pose_clipped) = run(true);
+    let most = exact.iter().cloned().fold(0.0, f64::max);
+    // The cone holds 1.06e-5 m^3: beyond it the cylinder is wet too.
+    assert!(most > 5e-5, "the cylinder is reached: {most} m^3");
+    for (i, (e, c)) in exact.iter().zip(&clipped).enumerate() {
+        assert!(
+            (e - c).abs() < 5e-3 * e.max(1e-2 * most),
+            "step {i}: {e} vs {c}"
+        );
+    }
+    assert!((pose_exact.translation - pose_clipped.translation).length() < 1e-5);
+    assert!(pose_exact.rotation.angle_between(pose_clipped.rotation) < 1e-4);
 }
 
 #[test]
