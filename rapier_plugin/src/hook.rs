@@ -20,7 +20,8 @@ pub struct Diagnostics {
     pub depth: f64,
     /// Axial velocity `dS/dt` (m/s).
     pub axial_velocity: f64,
-    /// Added mass `m_a(S)` (kg), set as the body's additional mass.
+    /// Added mass `m_a(S)` (kg), the law's; rapier's additional mass follows it within
+    /// [`WaterEntryHook::set_added_mass_tolerance`].
     pub added_mass: f64,
     /// Unsteady force `F_u` (N), along the axis against the entry.
     pub unsteady: f64,
@@ -190,8 +191,8 @@ impl WaterEntryHook {
         Ok(self.tracked.len() - 1)
     }
 
-    /// Give `handle` buoyancy from its colliders' submerged volume (exact for cones, upright
-    /// cylinders and balls, parry clipping otherwise).
+    /// Give `handle` buoyancy from its colliders' submerged volume (exact for cones, cylinders
+    /// and balls at any pose, parry clipping otherwise).
     pub fn float(
         &mut self,
         bodies: &mut RigidBodySet,
