@@ -421,6 +421,28 @@ mod tests {
         }
     }
 
+    /// The exact section against a fine mesh's clipping: volumes within 1e-5 of the solid's,
+    /// centroids within 1e-5 of its `size` where the wet part is more than 1e-4 of it (whether
+    /// the centroids were compared is returned).
+    fn agree(exact: Submerged, clip: Submerged, full: f64, size: f64, case: &str) -> bool {
+        assert!(
+            (exact.volume - clip.volume).abs() < 1e-5 * full,
+            "{case}: V {} vs {}",
+            exact.volume,
+            clip.volume
+        );
+        let wet = clip.volume > 1e-4 * full;
+        if wet {
+            assert!(
+                (exact.centroid - clip.centroid).length() < 1e-5 * size,
+                "{case}: c {:?} vs {:?}",
+                exact.centroid,
+                clip.centroid
+            );
+        }
+        wet
+    }
+
     #[test]
     fn cylinder_at_any_tilt_matches_parry_clipping() {
         // A segment of the neck (r 26 mm, 0.25 m long) from upright to level, the surface across
@@ -443,19 +465,7 @@ mod tests {
                 let exact = cylinder(center, axis, h, r, &water);
                 let clip = clipped(&mesh, &Pose::from_parts(center, rot), &water);
                 let full = std::f64::consts::PI * r * r * 2.0 * h;
-                assert!(
-                    (exact.volume - clip.volume).abs() < 1e-5 * full,
-                    "tilt {tilt_deg} f {f}: V {} vs {}",
-                    exact.volume,
-                    clip.volume
-                );
-                if clip.volume > 1e-4 * full {
-                    assert!(
-                        (exact.centroid - clip.centroid).length() < 1e-5 * h,
-                        "tilt {tilt_deg} f {f}: c {:?} vs {:?}",
-                        exact.centroid,
-                        clip.centroid
-                    );
+                if agree(exact, clip, full, h, &format!("tilt {tilt_deg} f {f}")) {
                     cases += 1;
                 }
             }
@@ -466,7 +476,7 @@ mod tests {
     #[test]
     fn cone_across_its_base_matches_parry_clipping() {
         // The paper's 60 deg nose at tilts up to level and upside down, the surface across the
-        // base disc or the lateral face; against a 1024-sided mesh, and the slices against the
+        // base disc or the lateral face; against a 2048-sided mesh, and the slices against the
         // closed-form ellipse where that applies.
         let water = Water::surface(Vector::ZERO, Vector::Y);
         let (h, r) = (0.015, 0.026);
@@ -483,29 +493,18 @@ mod tests {
                 let exact = cone(apex, axis, h, r, &water);
                 let clip = clipped(&mesh, &Pose::from_parts(center, rot), &water);
                 let full = std::f64::consts::PI * r * r * h / 3.0;
-                assert!(
-                    (exact.volume - clip.volume).abs() < 1e-5 * full,
-                    "tilt {tilt_deg} depth {depth}: V {} vs {}",
-                    exact.volume,
-                    clip.volume
-                );
-                if clip.volume > 1e-4 * full {
-                    assert!(
-                        (exact.centroid - clip.centroid).length() < 1e-5 * h.max(r),
-                        "tilt {tilt_deg} depth {depth}: c {:?} vs {:?}",
-                        exact.centroid,
-                        clip.centroid
-                    );
+                let case = format!("tilt {tilt_deg} depth {depth}");
+                if agree(exact, clip, full, h.max(r), &case) {
                     let slices = cone_by_slices(apex, axis, h, r, &water);
                     assert!(
                         (slices.volume - exact.volume).abs() < 1e-6 * full,
-                        "tilt {tilt_deg} depth {depth}: V {} vs {}",
+                        "{case}: slices V {} vs {}",
                         slices.volume,
                         exact.volume
                     );
                     assert!(
                         (slices.centroid - exact.centroid).length() < 1e-6 * h.max(r),
-                        "tilt {tilt_deg} depth {depth}: c {:?} vs {:?}",
+                        "{case}: slices c {:?} vs {:?}",
                         slices.centroid,
                         exact.centroid
                     );
