@@ -70,6 +70,12 @@ struct TrackedNose {
 /// what it applied last step (other forces stay), sets each nose's added mass with gravity
 /// compensation, applies the unsteady and steady drag along the nose axis at the tip, and every
 /// floating body's buoyancy at its centre of buoyancy.
+///
+/// Rapier keeps forces across steps. A scene that calls `reset_forces` on its bodies every step
+/// should do it before [`Self::apply`] and add its own forces after: the hook finds the body
+/// without forces and has nothing to take back. (Reset after the hook, its forces are gone for
+/// that step; reset between the hook and your own forces, the hook cannot tell your forces from
+/// its own.)
 pub struct WaterEntryHook {
     water: Water,
     tracked: Vec<Tracked>,
@@ -323,6 +329,16 @@ impl WaterEntryHook {
                 ));
             }
             t.diagnostics = d;
+            // A scene that calls `reset_forces` before the hook has removed our forces already: the
+            // body's forces are exactly zero then (ours and the user's cancelling to the last bit
+            // is not a case), and there is nothing to take back.
+            // Forces and torques are reset apart (`reset_forces`, `reset_torques`).
+            if body.user_force() == Vector::ZERO {
+                t.applied.force = Vector::ZERO;
+            }
+            if body.user_torque() == Vector::ZERO {
+                t.applied.torque = Vector::ZERO;
+            }
             let applied = Applied { force, torque };
             if applied == t.applied && !update_mass {
                 continue;

@@ -297,6 +297,44 @@ fn forces_do_not_pile_up_and_other_forces_stay() {
 }
 
 #[test]
+fn a_scene_that_resets_its_forces_every_step_keeps_the_water() {
+    // The rapier habit of `reset_forces` every step, then the hook, then the scene's own forces,
+    // on a ball that settles afloat (its buoyancy then the same every step): the water's force
+    // is there at every step, and the ball floats at its analytic submerged volume.
+    let mut w = world(1e-3);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let r = 0.05;
+    let volume = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let b = w.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .linear_damping(5.0)
+            .angular_damping(5.0),
+    );
+    w.colliders.insert_with_parent(
+        ColliderBuilder::ball(r).mass(0.4 * 1000.0 * volume),
+        b,
+        &mut w.bodies,
+    );
+    hook.float(&mut w.bodies, &w.colliders, b).unwrap();
+    let mine = Vector::new(0.0, 0.0, 0.25);
+    for i in 0..5000 {
+        w.bodies[b].reset_forces(false);
+        hook.apply(&mut w).unwrap();
+        w.bodies[b].add_force(mine, false);
+        let d = hook.diagnostics(b).unwrap();
+        let expected = mine + Vector::Y * d.buoyancy;
+        let got = w.bodies[b].user_force();
+        assert!(
+            (got - expected).length() < 1e-9,
+            "step {i}: {got:?} vs {expected:?}"
+        );
+        w.step();
+    }
+    let sub = hook.diagnostics(b).unwrap().submerged_volume;
+    assert!((sub - 0.4 * volume).abs() < 1e-3 * volume, "floats: {sub}");
+}
+
+#[test]
 fn a_long_run_with_springs_stays_finite_and_gains_no_energy() {
     let mut w = world(1e-5);
     let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
