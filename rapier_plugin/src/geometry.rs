@@ -1,5 +1,5 @@
-//! Submerged volume and centre of buoyancy: exact for cones and axis-aligned cylinders, by
-//! parry's mesh clipping for everything else.
+//! Submerged volume and centre of buoyancy: exact for cones, cylinders and balls at any pose, by
+//! clipping the collider's parry mesh for everything else.
 
 use parry3d_f64::mass_properties::MassProperties;
 use parry3d_f64::query::SplitResult;
@@ -140,7 +140,7 @@ pub fn cone_by_slices(
 /// `A(u) = R^2 acos(-u/R) + u sqrt(R^2 - u^2)` and first moment `X(u) = -2/3 (R^2 - u^2)^(3/2)`
 /// (both clamped outside `[-R, R]`), so the volume and the moments are integrals of `A` and `X`
 /// over a linear `u`, in closed form through the antiderivatives below. (parry has no
-/// plane-cylinder section, and clipping a mesh cost ~180 us per step.)
+/// plane-cylinder section, and a mesh is only as exact as its sides.)
 pub fn cylinder(
     center: Vector,
     axis: Vector,
@@ -304,7 +304,112 @@ pub fn oriented_mesh(vertices: Vec<Vector>, indices: Vec<[u32; 3]>) -> Option<Tr
     .ok()
 }
 
-/// The submerged part of a closed mesh placed at `pose`: parry splits it by the surface plane and
+/// A closed, consistently oriented mesh of a collider, ready to float: its whole volume and
+/// centroid are kept for when it is wholly wet, and a buffer for its vertices' depths.
+#[derive(Clone)]
+pub struct ClosedMesh {
+    mesh: TriMesh,
+    whole: Submerged,
+    depths: Vec<f64>,
+}
+
+impl ClosedMesh {
+    /// `None` unless parry accepts the mesh as oriented (SPEC 9) and it encloses a volume.
+    pub fn new(vertices: Vec<Vector>, indices: Vec<[u32; 3]>) -> Option<Self> {
+        let mesh = oriented_mesh(vertices, indices)?;
+        let solid = MassProperties::from_trimesh(1.0, mesh.vertices(), mesh.indices());
+        let whole = Submerged {
+            volume: solid.mass(),
+            centroid: solid.local_com,
+        };
+        let depths = vec![0.0; mesh.vertices().len()];
+        (whole.volume > 0.0).then_some(ClosedMesh {
+            mesh,
+            whole,
+            depths,
+        })
+    }
+
+    pub fn mesh(&self) -> &TriMesh {
+        &self.mesh
+    }
+
+    /// The part of the mesh placed at `pose` under the water, without building the cut: the
+    /// volume and first moment of a closed surface are sums over its triangles of the tetrahedra
+    /// they span with a reference point (divergence theorem), and with the reference point on the
+    /// surface plane the cap the plane cuts spans flat tetrahedra, which add nothing. So each
+    /// triangle is clipped to its part under water (one or two triangles) and summed. (parry's
+    /// `TriMesh::split` builds and triangulates the cap: ~50 times slower on a tilted entry; this
+    /// is allocation-free and agrees with it to rounding, tested.)
+    pub fn below(&mut self, pose: &Pose, water: &Water) -> Submerged {
+        // Work in the mesh's frame: the plane moves there once, not every vertex to the world.
+        let inverse = pose.inverse();
+        let n = inverse.transform_vector(water.up);
+        let surface = inverse.transform_point(water.surface_point);
+        let depth = |p: Vector| (surface - p).dot(n);
+        let vertices = self.mesh.vertices();
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (d, v) in self.depths.iter_mut().zip(vertices) {
+            *d = depth(*v);
+            lo = lo.min(*d);
+            hi = hi.max(*d);
+        }
+        if hi <= 0.0 {
+            return Submerged::NONE;
+        }
+        if lo > 0.0 {
+            return Submerged {
+                volume: self.whole.volume,
+                centroid: pose.transform_point(self.whole.centroid),
+            };
+        }
+        // The reference point: the mesh's origin dropped onto the plane (well conditioned).
+        let origin = n * depth(Vector::ZERO);
+        let (mut volume, mut moment) = (0.0, Vector::ZERO);
+        let mut add = |p: Vector, q: Vector, r: Vector| {
+            let (a, b, c) = (p - origin, q - origin, r - origin);
+            let v = a.dot(b.cross(c)) / 6.0;
+            volume += v;
+            moment += (a + b + c) * (v / 4.0);
+        };
+        for tri in self.mesh.indices() {
+            let [i, j, k] = tri.map(|i| i as usize);
+            let (p, d) = (
+                [vertices[i], vertices[j], vertices[k]],
+                [self.depths[i], self.depths[j], self.depths[k]],
+            );
+            let wet = d.map(|x| x > 0.0);
+            match wet.iter().filter(|w| **w).count() {
+                0 => {}
+                3 => add(p[0], p[1], p[2]),
+                count => {
+                    // Start at the odd one out (the lone wet or the lone dry vertex), keeping the
+                    // orientation; the surface crosses the edges from it to the other two.
+                    let odd = (0..3).find(|&i| wet[i] == (count == 1)).unwrap_or(0);
+                    let (i0, i1, i2) = (odd, (odd + 1) % 3, (odd + 2) % 3);
+                    let cut = |i: usize, j: usize| p[i] + (p[j] - p[i]) * (d[i] / (d[i] - d[j]));
+                    let (c1, c2) = (cut(i0, i1), cut(i0, i2));
+                    if count == 1 {
+                        add(p[i0], c1, c2);
+                    } else {
+                        add(c1, p[i1], p[i2]);
+                        add(c1, p[i2], c2);
+                    }
+                }
+            }
+        }
+        if volume == 0.0 {
+            return Submerged::NONE;
+        }
+        Submerged {
+            volume: volume.abs(),
+            centroid: pose.transform_point(origin + moment / volume),
+        }
+    }
+}
+
+/// The submerged part of a closed mesh placed at `pose` by parry's own clipping (the reference
+/// [`ClosedMesh::below`] is tested against): parry splits it by the surface plane and
 /// caps the cut; the volume and centroid are those of the part below.
 pub fn clipped(mesh: &TriMesh, pose: &Pose, water: &Water) -> Submerged {
     // Only a mesh the surface actually crosses is split (the split allocates and triangulates
@@ -520,5 +625,53 @@ mod tests {
             across_base > 10 && ellipse > 5,
             "{across_base} across the base, {ellipse} ellipses"
         );
+    }
+
+    #[test]
+    fn the_tetrahedra_sum_is_parry_clipping() {
+        // A box, a 48-sided cylinder and a capsule at tilted poses across the surface: the sum over
+        // clipped triangles against parry's split and capped mesh, to rounding.
+        use parry3d_f64::shape::{Capsule, Cuboid, Cylinder};
+        let water = Water::surface(
+            Vector::new(0.3, -0.1, 0.2),
+            Vector::new(0.1, 1.0, -0.2).normalize(),
+        );
+        let meshes = [
+            Cuboid::new(Vector::new(0.1, 0.2, 0.3)).to_trimesh(),
+            Cylinder::new(0.125, 0.026).to_trimesh(48),
+            Capsule::new_y(0.1, 0.04).to_trimesh(16, 8),
+        ];
+        let mut cases = 0;
+        for (v, i) in meshes {
+            let mut closed = ClosedMesh::new(v, i).unwrap();
+            for tilt_deg in [0.0, 20.0, 63.0, 90.0, 151.0] {
+                let tilt = f64::to_radians(tilt_deg);
+                let rot = rapier3d_f64::math::Rotation::from_axis_angle(
+                    Vector::new(1.0, 0.0, 0.4).normalize(),
+                    tilt,
+                );
+                for y in [-0.5, -0.12, -0.05, 0.0, 0.03, 0.1, 0.5] {
+                    let pose = Pose::from_parts(Vector::new(0.25, -0.1 + y, 0.15), rot);
+                    let fast = closed.below(&pose, &water);
+                    let parry = clipped(closed.mesh(), &pose, &water);
+                    assert!(
+                        (fast.volume - parry.volume).abs() < 1e-12,
+                        "tilt {tilt_deg} y {y}: V {} vs {}",
+                        fast.volume,
+                        parry.volume
+                    );
+                    if parry.volume > 1e-9 {
+                        assert!(
+                            (fast.centroid - parry.centroid).length() < 1e-9,
+                            "tilt {tilt_deg} y {y}: c {:?} vs {:?}",
+                            fast.centroid,
+                            parry.centroid
+                        );
+                        cases += 1;
+                    }
+                }
+            }
+        }
+        assert!(cases > 50, "{cases} wet cases");
     }
 }

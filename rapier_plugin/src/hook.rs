@@ -1,6 +1,5 @@
 //! The per-step force hook: call [`WaterEntryHook::apply`] before every `PhysicsPipeline::step`.
 
-use parry3d_f64::shape::TriMesh;
 use rapier3d_f64::dynamics::{IntegrationParameters, RigidBody, RigidBodyHandle, RigidBodySet};
 use rapier3d_f64::geometry::{ColliderHandle, ColliderSet, TypedShape};
 use rapier3d_f64::math::Vector;
@@ -8,7 +7,7 @@ use rapier3d_f64::parry::mass_properties::MassProperties;
 use rapier3d_f64::pipeline::PhysicsWorld;
 
 use crate::error::{PluginError, Result};
-use crate::geometry::{self, Submerged};
+use crate::geometry::{self, ClosedMesh, Submerged};
 use crate::water::Water;
 use crate::wetted::{ForceLaw, WettedBody};
 use gannet_core::error::invalid;
@@ -34,7 +33,7 @@ pub struct Diagnostics {
     /// Submerged volume (m^3) and the projected wetted area `A_b` (m^2).
     pub submerged_volume: f64,
     pub wetted_area: f64,
-    /// Whether the buoyancy came from parry's mesh clipping (else: exact geometry).
+    /// Whether the buoyancy came from clipping a collider's mesh (else: exact geometry).
     pub clipped: bool,
 }
 
@@ -55,7 +54,7 @@ struct Tracked {
     applied: Applied,
     diagnostics: Diagnostics,
     /// Meshes of the colliders that have no exact buoyancy, for clipping.
-    meshes: Vec<(ColliderHandle, TriMesh)>,
+    meshes: Vec<(ColliderHandle, ClosedMesh)>,
 }
 
 /// A nose with what `apply` needs every step worked out once.
@@ -120,7 +119,7 @@ impl WaterEntryHook {
         Ok(())
     }
 
-    /// Float every collider by parry's clipping of its mesh, also the cones, cylinders and
+    /// Float every collider by clipping its mesh, also the cones, cylinders and
     /// balls that have exact buoyancy (slower: the reference the exact paths are tested against).
     pub fn clip_every_collider(&mut self, clip: bool) {
         self.clip_every_collider = clip;
@@ -166,7 +165,7 @@ impl WaterEntryHook {
             let c = &colliders[ch];
             // A mesh of every collider: for the shapes without exact buoyancy, for a cone whose
             // base the surface cuts, and for `clip_every_collider`. 48 sides lose 0.29 % of a
-            // disc's area, 64 sides 0.16 %; clipping cost grows with the triangles.
+            // disc's area, 64 sides 0.16 %; clipping cost grows with the triangles (~30 ns each).
             let (v, i) = match c.shape().as_typed_shape() {
                 TypedShape::Cylinder(s) => s.to_trimesh(48),
                 TypedShape::Cone(s) => s.to_trimesh(64),
@@ -177,7 +176,7 @@ impl WaterEntryHook {
                 TypedShape::ConvexPolyhedron(s) => s.to_trimesh(),
                 _ => continue,
             };
-            if let Some(m) = geometry::oriented_mesh(v, i) {
+            if let Some(m) = ClosedMesh::new(v, i) {
                 meshes.push((ch, m));
             }
         }
@@ -198,7 +197,7 @@ impl WaterEntryHook {
     }
 
     /// Give `handle` buoyancy from its colliders' submerged volume (exact for cones, cylinders
-    /// and balls at any pose, parry clipping otherwise).
+    /// and balls at any pose, clipping of the collider's mesh otherwise).
     pub fn float(
         &mut self,
         bodies: &mut RigidBodySet,
@@ -427,10 +426,10 @@ fn water_forces(
         };
         let sub = match exact {
             Some(s) => s,
-            None => match t.meshes.iter().find(|(h, _)| *h == ch) {
+            None => match t.meshes.iter_mut().find(|(h, _)| *h == ch) {
                 Some((_, m)) => {
                     d.clipped = true;
-                    geometry::clipped(m, &cp, water)
+                    m.below(&cp, water)
                 }
                 None => Submerged::NONE,
             },
