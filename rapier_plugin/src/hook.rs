@@ -285,6 +285,7 @@ impl WaterEntryHook {
         let water = self.water;
         let g = gravity.length();
         let (tolerance, clip_all) = (self.added_mass_tolerance, self.clip_every_collider);
+        let mut warned_coarse = self.warned_coarse;
         let mut notes = vec![];
         for t in &mut self.tracked {
             // Everything is computed from a shared borrow: rapier's `get_mut` marks a body
@@ -307,7 +308,8 @@ impl WaterEntryHook {
                 // A warning when the step cannot resolve the impact time h / U0.
                 if approach > 0.0 && d.depth > -3.0 * nose.cone_height {
                     let t_impact = nose.cone_height / approach;
-                    if params.dt > t_impact / 20.0 {
+                    if params.dt > t_impact / 20.0 && !warned_coarse {
+                        warned_coarse = true;
                         notes.push(format!(
                             "step dt = {:e} s is coarse for the impact time h/U0 = {:e} s of body {:?}: use dt <= {:e} s to resolve the slamming peak",
                             params.dt,
@@ -363,12 +365,8 @@ impl WaterEntryHook {
                 t.held_added_mass = added;
             }
         }
+        self.warned_coarse = warned_coarse;
         for n in notes {
-            let coarse = n.starts_with("step dt");
-            if coarse && self.warned_coarse {
-                continue;
-            }
-            self.warned_coarse |= coarse;
             self.warn(n);
         }
         Ok(())
