@@ -304,6 +304,22 @@ pub fn oriented_mesh(vertices: Vec<Vector>, indices: Vec<[u32; 3]>) -> Option<Tr
     .ok()
 }
 
+/// A ball's submerged cap, exactly.
+pub fn ball(center: Vector, r: f64, water: &Water) -> Submerged {
+    let d = water.depth(center); // > 0: centre under water
+    let h = (r + d).clamp(0.0, 2.0 * r); // height of the submerged cap
+    if h <= 0.0 {
+        return Submerged::NONE;
+    }
+    let volume = std::f64::consts::PI * h * h * (3.0 * r - h) / 3.0;
+    // Centroid of a cap of height h measured from the sphere's centre: 3 (2r - h)^2 / (4 (3r - h)).
+    let from_center = 3.0 * (2.0 * r - h).powi(2) / (4.0 * (3.0 * r - h));
+    Submerged {
+        volume,
+        centroid: center - water.up * from_center,
+    }
+}
+
 /// A closed, consistently oriented mesh of a collider, ready to float: its whole volume and
 /// centroid are kept for when it is wholly wet, and a buffer for its vertices' depths.
 #[derive(Clone)]
@@ -311,6 +327,8 @@ pub struct ClosedMesh {
     mesh: TriMesh,
     whole: Submerged,
     depths: Vec<f64>,
+    /// The shape's true volume over the mesh's (a polygon loses some): applied to every result.
+    scale: f64,
 }
 
 impl ClosedMesh {
@@ -327,7 +345,17 @@ impl ClosedMesh {
             mesh,
             whole,
             depths,
+            scale: 1.0,
         })
+    }
+
+    /// Scale every volume so that the whole mesh holds `volume`, the shape's own: a ball's or a
+    /// capsule's facets lose 0.4 to 1 % of it, nearly uniformly over the surface.
+    pub fn with_volume(mut self, volume: f64) -> Self {
+        if volume > 0.0 {
+            self.scale = volume / self.whole.volume;
+        }
+        self
     }
 
     pub fn mesh(&self) -> &TriMesh {
@@ -359,7 +387,7 @@ impl ClosedMesh {
         }
         if lo > 0.0 {
             return Submerged {
-                volume: self.whole.volume,
+                volume: self.whole.volume * self.scale,
                 centroid: pose.transform_point(self.whole.centroid),
             };
         }
@@ -402,7 +430,7 @@ impl ClosedMesh {
             return Submerged::NONE;
         }
         Submerged {
-            volume: volume.abs(),
+            volume: volume.abs() * self.scale,
             centroid: pose.transform_point(origin + moment / volume),
         }
     }
@@ -673,5 +701,29 @@ mod tests {
             }
         }
         assert!(cases > 50, "{cases} wet cases");
+    }
+
+    #[test]
+    fn a_coarse_mesh_scaled_to_its_shape_floats_like_it() {
+        // A 32 x 16 ball mesh loses 1.4 % of the ball; scaled, it is the ball's cap within 0.5 %
+        // down to caps of 0.6 r (thinner caps meet the coarse ring at the pole: 5 % at 0.1 r).
+        use parry3d_f64::shape::Ball;
+        let r = 0.05;
+        let water = Water::surface(Vector::ZERO, Vector::Y);
+        let (v, i) = Ball::new(r).to_trimesh(32, 16);
+        let volume = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+        let mut mesh = ClosedMesh::new(v, i).unwrap().with_volume(volume);
+        for y in [-0.06, -0.03, 0.0, 0.02] {
+            let pose = Pose::from_translation(Vector::new(0.0, y, 0.0));
+            let sub = mesh.below(&pose, &water);
+            let exact = ball(Vector::new(0.0, y, 0.0), r, &water);
+            assert!(
+                (sub.volume - exact.volume).abs() < 5e-3 * exact.volume,
+                "y {y}: {} vs {}",
+                sub.volume,
+                exact.volume
+            );
+            assert!((sub.centroid - exact.centroid).length() < 2e-3 * r);
+        }
     }
 }

@@ -160,25 +160,38 @@ impl WaterEntryHook {
         // (with any additional mass set before) is the body's own mass.
         body.recompute_mass_properties_from_colliders(colliders);
         let base_mass = body.mass();
-        let mut meshes = vec![];
+        let (mut meshes, mut notes) = (vec![], vec![]);
         for &ch in body.colliders() {
             let c = &colliders[ch];
             // A mesh of every collider: for the shapes without exact buoyancy, for a cone whose
-            // base the surface cuts, and for `clip_every_collider`. 48 sides lose 0.29 % of a
-            // disc's area, 64 sides 0.16 %; clipping cost grows with the triangles (~30 ns each).
-            let (v, i) = match c.shape().as_typed_shape() {
+            // base the surface cuts, and for `clip_every_collider`; scaled to the shape's own
+            // volume (parry's, exact for these shapes). Clipping costs ~30 ns a triangle.
+            let shape = c.shape();
+            let (v, i) = match shape.as_typed_shape() {
                 TypedShape::Cylinder(s) => s.to_trimesh(48),
                 TypedShape::Cone(s) => s.to_trimesh(64),
-                TypedShape::Ball(s) => s.to_trimesh(48, 24),
+                TypedShape::Ball(s) => s.to_trimesh(32, 16),
                 TypedShape::Cuboid(s) => s.to_trimesh(),
-                TypedShape::Capsule(s) => s.to_trimesh(64, 64),
+                TypedShape::Capsule(s) => s.to_trimesh(32, 8),
                 TypedShape::TriMesh(s) => (s.vertices().to_vec(), s.indices().to_vec()),
                 TypedShape::ConvexPolyhedron(s) => s.to_trimesh(),
-                _ => continue,
+                _ => {
+                    notes.push(format!(
+                        "collider {ch:?} of body {handle:?} is a {:?}, which has no buoyancy here (cones, cylinders, balls, cuboids, capsules, convex polyhedra and closed triangle meshes float)",
+                        shape.shape_type()
+                    ));
+                    continue;
+                }
             };
-            if let Some(m) = ClosedMesh::new(v, i) {
-                meshes.push((ch, m));
+            match ClosedMesh::new(v, i) {
+                Some(m) => meshes.push((ch, m.with_volume(shape.mass_properties(1.0).mass()))),
+                None => notes.push(format!(
+                    "collider {ch:?} of body {handle:?}: its triangle mesh is not closed and oriented, so it has no buoyancy"
+                )),
             }
+        }
+        for n in notes {
+            self.warn(n);
         }
         if let Some(i) = self.tracked.iter().position(|t| t.handle == handle) {
             self.tracked[i].meshes = meshes;
@@ -418,7 +431,7 @@ fn water_forces(
                     s.radius,
                     water,
                 )),
-                TypedShape::Ball(b) => Some(ball(cp.translation, b.radius, water)),
+                TypedShape::Ball(b) => Some(geometry::ball(cp.translation, b.radius, water)),
                 _ => None,
             }
         };
@@ -477,20 +490,4 @@ fn water_forces(
         }
     }
     (force, torque, d, approach)
-}
-
-/// A ball's submerged cap, exactly.
-fn ball(center: Vector, r: f64, water: &Water) -> Submerged {
-    let d = water.depth(center); // > 0: centre under water
-    let h = (r + d).clamp(0.0, 2.0 * r); // height of the submerged cap
-    if h <= 0.0 {
-        return Submerged::NONE;
-    }
-    let volume = std::f64::consts::PI * h * h * (3.0 * r - h) / 3.0;
-    // Centroid of a cap of height h measured from the sphere's centre: 3 (2r - h)^2 / (4 (3r - h)).
-    let from_center = 3.0 * (2.0 * r - h).powi(2) / (4.0 * (3.0 * r - h));
-    Submerged {
-        volume,
-        centroid: center - water.up * from_center,
-    }
 }

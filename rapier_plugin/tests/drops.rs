@@ -229,8 +229,8 @@ fn a_light_body_floats_at_its_analytic_draft() {
 #[test]
 fn an_oblique_entry_floats_alike_exactly_and_by_clipping() {
     // The rigid prototype 20 deg from vertical: the cone's base and the cylinder cross the surface
-    // at a tilt. The exact sections against parry's clipping of 64- and 48-sided meshes (which
-    // lose 0.16 % and 0.29 % of the volume).
+    // at a tilt. The exact sections against clipping 64- and 48-sided meshes scaled to the
+    // shapes' volumes (the facets' loss, 0.16 % and 0.29 %, is then uniform only up to 0.2 %).
     let run = |clip: bool| {
         let mut w = world(1e-5);
         let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
@@ -261,7 +261,7 @@ fn an_oblique_entry_floats_alike_exactly_and_by_clipping() {
     assert!(most > 5e-5, "the cylinder is reached: {most} m^3");
     for (i, (e, c)) in exact.iter().zip(&clipped).enumerate() {
         assert!(
-            (e - c).abs() < 5e-3 * e.max(1e-2 * most),
+            (e - c).abs() < 2e-3 * e.max(1e-2 * most),
             "step {i}: {e} vs {c}"
         );
     }
@@ -423,6 +423,28 @@ fn the_link_is_a_physical_spring() {
 
 #[test]
 fn bad_configurations_are_errors() {
+    // A collider the hook cannot float is said, not silently dry.
+    let mut w = world(1e-3);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let b = w.bodies.insert(RigidBodyBuilder::dynamic());
+    let seg = w.colliders.insert_with_parent(
+        ColliderBuilder::segment(Vector::ZERO, Vector::X),
+        b,
+        &mut w.bodies,
+    );
+    w.colliders
+        .insert_with_parent(ColliderBuilder::ball(0.1), b, &mut w.bodies);
+    hook.float(&mut w.bodies, &w.colliders, b).unwrap();
+    assert!(
+        hook.warnings()
+            .iter()
+            .any(|m| m.contains(&format!("{seg:?}"))
+                && m.contains("Segment")
+                && m.contains("no buoyancy")),
+        "{:?}",
+        hook.warnings()
+    );
+
     let mut w = world(1e-4);
     let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
     let e = SegmentedProjectileBuilder::new(60.0, -0.05)
