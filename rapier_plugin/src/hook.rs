@@ -1,6 +1,8 @@
 //! The per-step force hook: call [`WaterEntryHook::apply`] before every `PhysicsPipeline::step`.
 
-use rapier3d_f64::dynamics::{IntegrationParameters, RigidBody, RigidBodyHandle, RigidBodySet};
+use rapier3d_f64::dynamics::{
+    IntegrationParameters, RigidBody, RigidBodyAdditionalMassProps, RigidBodyHandle, RigidBodySet,
+};
 use rapier3d_f64::geometry::{ColliderHandle, ColliderSet, TypedShape};
 use rapier3d_f64::math::Vector;
 use rapier3d_f64::parry::mass_properties::MassProperties;
@@ -47,8 +49,14 @@ struct Applied {
 struct Tracked {
     handle: RigidBodyHandle,
     nose: Option<TrackedNose>,
-    /// The body's own mass (from its colliders), before any added mass.
+    /// The body's own mass (its colliders and any additional mass set before), without water.
     base_mass: f64,
+    /// The additional mass properties the body had before the hook took it (restored on
+    /// detach), and their equivalent to add the added mass to (`None`: nothing to add to).
+    own_additional: Option<RigidBodyAdditionalMassProps>,
+    own_equivalent: Option<MassProperties>,
+    /// The body's gravity scale before the hook (the compensation multiplies it).
+    own_gravity_scale: f64,
     /// The added mass rapier holds now (within the hook's tolerance of the law's `m_a`).
     held_added_mass: f64,
     applied: Applied,
@@ -156,10 +164,33 @@ impl WaterEntryHook {
         if body.colliders().is_empty() {
             return Err(PluginError::NoCollider(handle));
         }
-        // The hook owns the additional mass of the bodies it tracks: what the colliders give now
-        // (with any additional mass set before) is the body's own mass.
+        // The hook adds the added mass to the body's additional mass: what the colliders and any
+        // additional mass set before give now is the body's own mass.
         body.recompute_mass_properties_from_colliders(colliders);
         let base_mass = body.mass();
+        let own_additional = body
+            .mass_properties()
+            .additional_local_mprops
+            .as_deref()
+            .copied();
+        let own_gravity_scale = body.gravity_scale();
+        let own_equivalent = match own_additional {
+            None => None,
+            Some(RigidBodyAdditionalMassProps::MassProps(p)) => Some(p),
+            // rapier scales the colliders' inertia for a bare mass: keep what that gives.
+            Some(RigidBodyAdditionalMassProps::Mass(_)) => {
+                let from_colliders = body
+                    .colliders()
+                    .iter()
+                    .filter_map(|h| colliders.get(*h))
+                    .filter(|c| c.is_enabled())
+                    .fold(MassProperties::default(), |sum, c| {
+                        let at = c.position_wrt_parent().copied().unwrap_or_default();
+                        sum + c.mass_properties().transform_by(&at)
+                    });
+                Some(body.mass_properties().local_mprops - from_colliders)
+            }
+        };
         let (mut meshes, mut notes) = (vec![], vec![]);
         for &ch in body.colliders() {
             let c = &colliders[ch];
@@ -201,6 +232,9 @@ impl WaterEntryHook {
             handle,
             nose: None,
             base_mass,
+            own_additional,
+            own_equivalent,
+            own_gravity_scale,
             held_added_mass: 0.0,
             applied: Applied::default(),
             diagnostics: Diagnostics::default(),
@@ -277,6 +311,29 @@ impl WaterEntryHook {
             .map(|t| t.diagnostics)
     }
 
+    /// Stop tracking `handle`: the forces the hook applied are taken back and the body's mass and
+    /// gravity scale are its own again. `Ok(false)` if the hook did not track it.
+    pub fn detach(&mut self, bodies: &mut RigidBodySet, handle: RigidBodyHandle) -> Result<bool> {
+        let Some(i) = self.tracked.iter().position(|t| t.handle == handle) else {
+            return Ok(false);
+        };
+        let t = self.tracked.remove(i);
+        let body = bodies
+            .get_mut(handle)
+            .ok_or(PluginError::UnknownBody(handle))?;
+        body.add_force(-t.applied.force, true);
+        body.add_torque(-t.applied.torque, true);
+        match t.own_additional {
+            None => body.set_additional_mass_properties(MassProperties::default(), true),
+            Some(RigidBodyAdditionalMassProps::MassProps(p)) => {
+                body.set_additional_mass_properties(p, true)
+            }
+            Some(RigidBodyAdditionalMassProps::Mass(m)) => body.set_additional_mass(m, true),
+        }
+        body.set_gravity_scale(t.own_gravity_scale, true);
+        Ok(true)
+    }
+
     /// One call per step, before `world.step()`.
     pub fn apply(&mut self, world: &mut PhysicsWorld) -> Result<()> {
         self.apply_to(
@@ -300,6 +357,17 @@ impl WaterEntryHook {
         let (tolerance, clip_all) = (self.added_mass_tolerance, self.clip_every_collider);
         let mut warned_coarse = self.warned_coarse;
         let mut notes = vec![];
+        // A body removed from the set is forgotten, as rapier forgets its colliders and joints.
+        self.tracked.retain(|t| {
+            let kept = bodies.contains(t.handle);
+            if !kept {
+                notes.push(format!(
+                    "body {:?} was removed from the RigidBodySet: the hook forgets it",
+                    t.handle
+                ));
+            }
+            kept
+        });
         for t in &mut self.tracked {
             // Everything is computed from a shared borrow: rapier's `get_mut` marks a body
             // modified, which costs a re-grouping of the solver's interactions at the next step,
@@ -369,12 +437,16 @@ impl WaterEntryHook {
             t.applied = applied;
             if update_mass {
                 let local_com = body.mass_properties().local_mprops.local_com;
+                let point = MassProperties::new(local_com, added, Vector::ZERO);
                 body.set_additional_mass_properties(
-                    MassProperties::new(local_com, added, Vector::ZERO),
+                    t.own_equivalent.map_or(point, |own| own + point),
                     false,
                 );
                 // SPEC 9's gravity compensation: gravity pulls the body's own mass only.
-                body.set_gravity_scale(t.base_mass / (t.base_mass + added), false);
+                body.set_gravity_scale(
+                    t.own_gravity_scale * t.base_mass / (t.base_mass + added),
+                    false,
+                );
                 t.held_added_mass = added;
             }
         }

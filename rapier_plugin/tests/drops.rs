@@ -335,6 +335,79 @@ fn a_scene_that_resets_its_forces_every_step_keeps_the_water() {
 }
 
 #[test]
+fn the_hook_keeps_a_bodys_own_mass_and_gives_back_what_it_took() {
+    // A body whose mass is an additional mass (colliders of zero density) and whose gravity
+    // scale is its own: in the water the added mass comes on top of both, and `detach` gives
+    // the body back as it was; a body removed from the set is forgotten, not an error.
+    let mut w = world(1e-5);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    hook.set_added_mass_tolerance(0.0).unwrap();
+    let b = w.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .additional_mass(0.6)
+            .gravity_scale(0.5)
+            .linvel(Vector::new(0.0, -3.0, 0.0)),
+    );
+    w.colliders.insert_with_parent(
+        ColliderBuilder::cone(0.0075, 0.026)
+            .density(0.0)
+            .translation(Vector::new(0.0, 0.0075, 0.0))
+            .rotation(Vector::new(std::f64::consts::PI, 0.0, 0.0)),
+        b,
+        &mut w.bodies,
+    );
+    w.bodies[b].recompute_mass_properties_from_colliders(&w.colliders);
+    let inertia = w.bodies[b]
+        .mass_properties()
+        .local_mprops
+        .principal_inertia();
+    assert!((w.bodies[b].mass() - 0.6).abs() < 1e-12);
+    hook.attach_in(&mut w, b, WettedBody::cone(60.0)).unwrap();
+    let mine = Vector::new(0.1, 0.0, 0.0);
+    w.bodies[b].add_force(mine, false);
+    for _ in 0..300 {
+        hook.apply(&mut w).unwrap();
+        w.step();
+    }
+    let added = hook.diagnostics(b).unwrap().added_mass;
+    assert!(added > 0.0);
+    let body = &w.bodies[b];
+    assert!(
+        (body.mass() - (0.6 + added)).abs() < 1e-12,
+        "mass {}",
+        body.mass()
+    );
+    // The inertia is the body's: its trace to rounding, each moment up to the ~sqrt(eps) of an
+    // eigen-decomposition with two equal moments.
+    let now = body.mass_properties().local_mprops.principal_inertia();
+    let trace = |v: Vector| v.x + v.y + v.z;
+    assert!((trace(now) - trace(inertia)).abs() < 1e-12 * trace(inertia));
+    assert!(
+        (now - inertia).length() < 1e-7 * inertia.length(),
+        "{now:?} vs {inertia:?}"
+    );
+    assert!((body.gravity_scale() - 0.5 * 0.6 / (0.6 + added)).abs() < 1e-12);
+
+    assert!(hook.detach(&mut w.bodies, b).unwrap());
+    assert!(!hook.detach(&mut w.bodies, b).unwrap());
+    w.step();
+    let body = &w.bodies[b];
+    assert!(
+        (body.user_force() - mine).length() < 1e-12,
+        "{:?}",
+        body.user_force()
+    );
+    assert!((body.mass() - 0.6).abs() < 1e-12, "mass {}", body.mass());
+    assert_eq!(body.gravity_scale(), 0.5);
+
+    hook.float(&mut w.bodies, &w.colliders, b).unwrap();
+    w.remove_body(b);
+    hook.apply(&mut w).unwrap();
+    assert!(hook.diagnostics(b).is_none());
+    assert!(hook.warnings().iter().any(|m| m.contains("removed")));
+}
+
+#[test]
 fn a_long_run_with_springs_stays_finite_and_gains_no_energy() {
     let mut w = world(1e-5);
     let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
