@@ -61,7 +61,7 @@ struct Tracked {
     held_added_mass: f64,
     applied: Applied,
     diagnostics: Diagnostics,
-    /// Meshes of the colliders that have no exact buoyancy, for clipping.
+    /// A closed mesh of every collider that has one, for clipping.
     meshes: Vec<(ColliderHandle, ClosedMesh)>,
 }
 
