@@ -856,7 +856,7 @@ pub unsafe extern "C" fn fmi2GetDerivatives(
             inst.model.info().derivatives.len(),
         )?;
         let dx = unsafe { slice_mut(inst, dx, nx, "derivatives", "fmi2GetDerivatives")? };
-        inst.refresh();
+        inst.refresh_derivatives();
         for (o, &vr) in dx.iter_mut().zip(&inst.model.info().derivatives) {
             *o = inst.values[vr];
         }

@@ -134,6 +134,8 @@ pub struct Instance {
     pub pristine: Box<dyn Model>,
     /// Outputs and derivatives need re-evaluation.
     pub dirty: bool,
+    /// The last evaluation computed the derivatives alone: the outputs need it still.
+    pub outputs_stale: bool,
     /// Reused buffer for the event indicators and states.
     pub scratch: Vec<f64>,
 }
@@ -167,6 +169,7 @@ impl Instance {
             pristine: model.box_clone(),
             model,
             dirty: true,
+            outputs_stale: false,
             scratch: vec![],
         }
     }
@@ -221,9 +224,19 @@ impl Instance {
 
     /// Re-evaluate outputs and derivatives if anything changed.
     pub fn refresh(&mut self) {
-        if self.dirty && self.state != ModelState::Instantiated {
+        if (self.dirty || self.outputs_stale) && self.state != ModelState::Instantiated {
             self.model.evaluate(&mut self.values, self.time);
             self.dirty = false;
+            self.outputs_stale = false;
+        }
+    }
+
+    /// Re-evaluate the derivatives alone if anything changed (fmi2GetDerivatives).
+    pub fn refresh_derivatives(&mut self) {
+        if self.dirty && self.state != ModelState::Instantiated {
+            self.model.evaluate_derivatives(&mut self.values, self.time);
+            self.dirty = false;
+            self.outputs_stale = true;
         }
     }
 
@@ -310,7 +323,8 @@ impl Instance {
             time: self.time,
             values: self.values.clone(),
             model: self.model.box_clone(),
-            dirty: self.dirty,
+            // A snapshot with stale outputs evaluates everything again when restored.
+            dirty: self.dirty || self.outputs_stale,
         }
     }
 
@@ -320,6 +334,7 @@ impl Instance {
         self.values.clone_from(&s.values);
         self.model = s.model.box_clone();
         self.dirty = s.dirty;
+        self.outputs_stale = false;
     }
 
     /// The snapshot as bytes (JSON; every f64 of the value vector as its bit pattern).

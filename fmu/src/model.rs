@@ -39,8 +39,9 @@ impl ModelInfo {
 /// A model's equations, on the value vector `v` (indexed by value reference).
 ///
 /// The layer calls [`Model::initialize`] at `fmi2ExitInitializationMode` (parameters are fixed
-/// from then on), [`Model::evaluate`] whenever an output, a derivative or an event indicator is
-/// read after something changed, and [`Model::do_step`] for co-simulation.
+/// from then on), [`Model::evaluate`] whenever an output or an event indicator is read after
+/// something changed, [`Model::evaluate_derivatives`] when only the derivatives are, and
+/// [`Model::do_step`] for co-simulation.
 pub trait Model: Send + Sync {
     fn info(&self) -> &ModelInfo;
 
@@ -50,6 +51,12 @@ pub trait Model: Send + Sync {
 
     /// Compute outputs and derivatives from parameters, inputs and states at time `t`.
     fn evaluate(&mut self, v: &mut [f64], t: f64);
+
+    /// Compute the derivatives alone (a host integrating the states asks for them far more
+    /// often than for the outputs); by default everything.
+    fn evaluate_derivatives(&mut self, v: &mut [f64], t: f64) {
+        self.evaluate(v, t)
+    }
 
     /// Event indicators: continuous residuals, never a bare sign.
     fn event_indicators(&mut self, v: &[f64], out: &mut [f64]);

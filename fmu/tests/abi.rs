@@ -273,12 +273,28 @@ fn model_exchange_derivatives_are_the_core_right_hand_side() {
     let mut want = vec![0.0; n];
     p.rhs(0.0, &x, &mut want);
     assert_eq!(dx, want);
+    // GetDerivatives computes the derivatives alone; the outputs read after it are still those
+    // of the new states.
+    assert_eq!(f.get("S"), 0.004);
+    assert_eq!(f.get("added_mass"), law.evaluate(0.004, 3.1).added_mass);
+    x[2] = 0.005;
+    assert_eq!(
+        unsafe { fmi2SetContinuousStates(f.c, x.as_ptr(), n) },
+        fmi2OK
+    );
+    assert_eq!(
+        unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), n) },
+        fmi2OK
+    );
+    p.rhs(0.0, &x, &mut want);
+    assert_eq!(dx, want);
+    assert_eq!(f.get("S"), 0.005);
     let mut ev = [0.0; 3];
     assert_eq!(
         unsafe { fmi2GetEventIndicators(f.c, ev.as_mut_ptr(), 3) },
         fmi2OK
     );
-    assert!((ev[0] - (0.004 - law.peak_depth())).abs() < 1e-15 && ev.iter().all(|e| *e != 0.0));
+    assert!((ev[0] - (0.005 - law.peak_depth())).abs() < 1e-15 && ev.iter().all(|e| *e != 0.0));
     assert_eq!(
         unsafe { fmi2GetDerivatives(f.c, dx.as_mut_ptr(), n - 1) },
         fmi2Error,

@@ -118,6 +118,16 @@ impl Model for SegmentedProjectile {
         }
     }
 
+    fn evaluate_derivatives(&mut self, v: &mut [f64], _t: f64) {
+        let Some(p) = &self.state.projectile else {
+            return;
+        };
+        let l = self.layout;
+        let len = l.state_len();
+        let (head, tail) = v.split_at_mut(l.derivatives);
+        p.derivatives(&head[l.states..l.states + len], &mut tail[..len]);
+    }
+
     fn event_indicators(&mut self, v: &[f64], out: &mut [f64]) {
         let Some(p) = &self.state.projectile else {
             out.fill(1.0);
