@@ -78,7 +78,7 @@ pub fn cone(apex: Vector, axis: Vector, height: f64, radius: f64, water: &Water)
 /// `A` is smooth in `z` between the slices where the chord touches the rim (`u = +-rho`), so
 /// Gauss-Legendre in a variable that smooths those ends converges fast (within 1e-6 of the
 /// closed form where both apply, tested).
-/// (parry's mesh split, the alternative, cost ~150 us per step.)
+/// (A mesh, the alternative, is only as exact as its sides.)
 pub fn cone_by_slices(
     apex: Vector,
     axis: Vector,
