@@ -38,17 +38,7 @@ pub fn callbacks(log: &Mutex<Vec<String>>) -> fmi2CallbackFunctions {
     fmi2CallbackFunctions {
         // SAFETY: see `logger`.
         logger: Some(unsafe {
-            std::mem::transmute::<
-                *const c_void,
-                unsafe extern "C" fn(
-                    fmi2ComponentEnvironment,
-                    fmi2String,
-                    fmi2Status,
-                    fmi2String,
-                    fmi2String,
-                    ...
-                ),
-            >(logger as *const c_void)
+            std::mem::transmute::<*const c_void, fmi2CallbackLoggerFn>(logger as *const c_void)
         }),
         allocateMemory: None,
         freeMemory: None,
