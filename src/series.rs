@@ -4,9 +4,10 @@
 use std::path::Path;
 
 use anyhow::{Context, Result};
+use gannet_core::metrics::Metrics;
 use gannet_core::projectile::Projectile;
 use gannet_core::scenario::Scenario;
-use gannet_core::simulate::{Metrics, Sample, simulate_sampled};
+use gannet_core::simulate::{Sample, simulate_sampled};
 
 /// The sampled run: column names and rows.
 pub struct TimeSeries {

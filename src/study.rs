@@ -5,9 +5,10 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use gannet_core::chain::Chain;
+use gannet_core::metrics::Metrics;
 use gannet_core::projectile::Projectile;
 use gannet_core::scenario::{Scenario, SweepRun};
-use gannet_core::simulate::{Metrics, Sample, simulate, simulate_sampled};
+use gannet_core::simulate::{Sample, simulate, simulate_sampled};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 

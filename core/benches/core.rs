@@ -3,7 +3,6 @@
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use gannet_core::chain::Chain;
 use gannet_core::ode::OdeSystem;
 use gannet_core::paper;
 use gannet_core::prelude::*;
@@ -15,18 +14,9 @@ use gannet_core::presets::{CONE_ANGLES, IMPACT_SPEEDS};
 /// step is bounded by the highest mode, `~2 sqrt(k_j / m_j)`, so the cost grows faster than N.
 fn neck(n: usize) -> Projectile {
     let law = WaterEntryLaw::paper(Nose::paper(60.0), Water::default()).unwrap();
-    let inner = n - 2;
-    let mut masses = vec![0.5268];
-    masses.extend(std::iter::repeat_n(0.05 / inner as f64, inner));
-    masses.push(0.06428);
-    let links = n - 1;
-    let k = 8160.0 * links as f64;
-    let c = 0.1 * (k * 0.05 / inner as f64).sqrt();
-    let chain = Chain {
-        masses,
-        stiffness: vec![k; links],
-        damping: vec![c; links],
-    };
+    let mut chain = presets::neck(60.0, Spring::Firm, 0.0, n, 0.05).unwrap();
+    let c = 0.1 * (chain.stiffness[0] * chain.masses[1]).sqrt();
+    chain.damping.fill(c);
     Projectile::new(chain, law).unwrap()
 }
 

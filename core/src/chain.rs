@@ -3,7 +3,8 @@
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Result, check, invalid};
+use crate::error::Result;
+use crate::parameters::{DAMPING, MASS, STIFFNESS};
 
 /// Segments 1..N from the rear (index 0 is the rear body, the last is the nose) joined by links.
 ///
@@ -26,29 +27,25 @@ impl Chain {
         }
     }
 
-    /// Validate: N >= 1, masses > 0, k and c >= 0, N - 1 links. `prefix` names the fields.
-    pub fn validate(&self, prefix: &str) -> Result<()> {
+    /// Validate: N >= 1 segments, N - 1 links, every value in its declared range.
+    pub fn validate(&self) -> Result<()> {
         let n = self.masses.len();
         if n == 0 {
-            return Err(invalid(
-                format!("{prefix}.masses"),
-                "[] (N = 0 segments)",
-                "at least one segment (N >= 1)",
-            ));
+            return Err(MASS.invalid(None, "[] (N = 0 segments)", "at least one segment (N >= 1)"));
         }
         for (i, &m) in self.masses.iter().enumerate() {
-            check::positive(&format!("{prefix}.masses[{i}]"), m)?;
+            MASS.check_at(Some(i), m)?;
         }
-        for (name, v) in [("stiffness", &self.stiffness), ("damping", &self.damping)] {
+        for (q, v) in [(&STIFFNESS, &self.stiffness), (&DAMPING, &self.damping)] {
             if v.len() != n - 1 {
-                return Err(invalid(
-                    format!("{prefix}.{name}"),
+                return Err(q.invalid(
+                    None,
                     format!("{} values", v.len()),
                     format!("N - 1 = {} values, one per link", n - 1),
                 ));
             }
             for (j, &x) in v.iter().enumerate() {
-                check::non_negative(&format!("{prefix}.{name}[{j}]"), x)?;
+                q.check_at(Some(j), x)?;
             }
         }
         Ok(())
@@ -163,7 +160,7 @@ mod tests {
             stiffness: vec![1.0],
             damping: vec![0.0],
         };
-        let e = c.validate("projectile").unwrap_err().to_string();
+        let e = c.validate().unwrap_err().to_string();
         assert!(
             e.contains("projectile.masses[1]") && e.contains("-0.1"),
             "{e}"
@@ -173,7 +170,7 @@ mod tests {
             stiffness: vec![-5.0],
             damping: vec![0.0],
         };
-        let e = c.validate("projectile").unwrap_err().to_string();
+        let e = c.validate().unwrap_err().to_string();
         assert!(
             e.contains("projectile.stiffness[0]") && e.contains(">= 0"),
             "{e}"
@@ -183,7 +180,7 @@ mod tests {
             stiffness: vec![],
             damping: vec![],
         }
-        .validate("projectile")
+        .validate()
         .unwrap_err()
         .to_string();
         assert!(e.contains("N >= 1"), "{e}");

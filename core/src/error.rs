@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::quantity::Quantity;
+
 /// A parameter or input outside its allowed range.
 ///
 /// `field` is the user-facing name (a scenario path such as `nose.beta_deg`, an FMU variable, a
@@ -11,6 +13,11 @@ pub struct InvalidParameter {
     pub field: String,
     pub value: String,
     pub allowed: String,
+    /// The declared quantity, when the field is one: an interface with names of its own (an
+    /// FMU's variables) finds its name for the field from it, not from the text of `field`.
+    pub quantity: Option<&'static Quantity>,
+    /// The element of a quantity given per segment or link (from 0).
+    pub index: Option<usize>,
 }
 
 impl fmt::Display for InvalidParameter {
@@ -52,6 +59,8 @@ pub fn invalid(
         field: field.into(),
         value: value.to_string(),
         allowed: allowed.into(),
+        quantity: None,
+        index: None,
     })
 }
 

@@ -2,7 +2,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Result, check, invalid};
+use crate::error::Result;
+use crate::parameters::{ADDED_MASS_COEFFICIENT, DECAY, DRAG_COEFFICIENT, PEAK_DEPTH_RATIO};
 
 /// Fitted law parameters for one cone angle.
 ///
@@ -59,15 +60,12 @@ impl Fits {
         }
     }
 
-    /// Check the ranges; `prefix` names the fields (e.g. `nose.fit`).
-    pub fn validate(&self, prefix: &str) -> Result<()> {
-        let name = |f: &str| format!("{prefix}.{f}");
-        check::non_negative(&name("drag_coefficient"), self.drag_coefficient)?;
-        check::positive(&name("peak_depth_ratio"), self.peak_depth_ratio)?;
-        check::non_negative(&name("added_mass_coefficient"), self.added_mass_coefficient)?;
-        if !(self.decay.is_finite() && self.decay > 1e-6) {
-            return Err(invalid(name("decay"), self.decay, "a finite number > 1e-6"));
-        }
+    /// Check the declared ranges.
+    pub fn validate(&self) -> Result<()> {
+        DRAG_COEFFICIENT.check(self.drag_coefficient)?;
+        PEAK_DEPTH_RATIO.check(self.peak_depth_ratio)?;
+        ADDED_MASS_COEFFICIENT.check(self.added_mass_coefficient)?;
+        DECAY.check(self.decay)?;
         Ok(())
     }
 }
@@ -103,10 +101,7 @@ mod tests {
     #[test]
     fn a_negative_fit_is_refused_with_its_name() {
         // The paper's C_ds polynomial turns negative below about 2.6 degrees.
-        let e = Fits::paper(1.0)
-            .validate("nose.fit")
-            .unwrap_err()
-            .to_string();
+        let e = Fits::paper(1.0).validate().unwrap_err().to_string();
         assert!(e.contains("nose.fit.drag_coefficient"), "{e}");
         assert!(e.contains(">= 0"), "{e}");
     }

@@ -2,9 +2,10 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Result, check};
+use crate::error::Result;
 use crate::fits::Fits;
 use crate::nose::{self, Nose};
+use crate::parameters::{DENSITY, GRAVITY};
 
 /// Water properties.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -16,20 +17,35 @@ pub struct Water {
 }
 
 impl Default for Water {
+    /// Fresh water (1000 kg/m^3) under standard gravity (9.81 m/s^2), the paper's.
     fn default() -> Self {
         Water {
-            rho: 1000.0,
-            g: 9.81,
+            rho: DENSITY.default_value(),
+            g: GRAVITY.default_value(),
         }
     }
 }
 
 impl Water {
-    pub fn validate(&self, prefix: &str) -> Result<()> {
-        check::positive(&format!("{prefix}.rho"), self.rho)?;
-        check::non_negative(&format!("{prefix}.g"), self.g)?;
+    pub fn validate(&self) -> Result<()> {
+        DENSITY.check(self.rho)?;
+        GRAVITY.check(self.g)?;
         Ok(())
     }
+}
+
+/// A depth the law changes form at.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EventKind {
+    /// `S = 0`: the nose touches the water.
+    Impact,
+    /// `S = L_p`: the added-mass slope peaks.
+    PeakDepth,
+    /// `S = h`: the cone is submerged.
+    ConeSubmerged,
+    /// `S = h + h_body`: the body is submerged.
+    BodySubmerged,
 }
 
 /// Everything the law gives at one depth and velocity (SI units, forces positive upward).
@@ -79,9 +95,9 @@ pub struct WaterEntryLaw {
 impl WaterEntryLaw {
     /// Build the law; fails with the field name when a value is out of range.
     pub fn new(nose: Nose, fits: Fits, water: Water) -> Result<Self> {
-        nose.validate("nose")?;
-        fits.validate("nose.fit")?;
-        water.validate("water")?;
+        nose.validate()?;
+        fits.validate()?;
+        water.validate()?;
         let t = nose.tan_beta();
         let h = nose.cone_height();
         let kappa = fits.added_mass_coefficient * t * t * t;
@@ -160,11 +176,27 @@ impl WaterEntryLaw {
         nose::submerged_volume(depth, self.tan2, self.cone_height, self.nose.body_length)
     }
 
-    /// Projected wetted area `A_b(S)` (m^2).
+    /// Wetted radius `r(S) = min(S, h) tan(beta)` (m), zero out of the water (SPEC 2).
+    #[inline]
+    pub fn wetted_radius(&self, depth: f64) -> f64 {
+        depth.clamp(0.0, self.cone_height) * self.tan2.sqrt()
+    }
+
+    /// Projected wetted area `A_b(S) = pi r(S)^2` (m^2), SPEC 2.
     #[inline]
     pub fn wetted_area(&self, depth: f64) -> f64 {
         let r2 = depth.clamp(0.0, self.cone_height).powi(2) * self.tan2;
         std::f64::consts::PI * r2
+    }
+
+    /// The depths where the law changes form, in the order a drop reaches them: `L_p` (the
+    /// added-mass slope peaks), `h` (the cone is under) and `h + h_body` (the body is under).
+    pub fn event_depths(&self) -> [(EventKind, f64); 3] {
+        [
+            (EventKind::PeakDepth, self.peak_depth),
+            (EventKind::ConeSubmerged, self.cone_height),
+            (EventKind::BodySubmerged, self.full_depth()),
+        ]
     }
 
     /// The whole law at depth `S` (m, down positive) and velocity `v = dS/dt` (m/s).

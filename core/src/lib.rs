@@ -22,11 +22,15 @@ pub mod chain;
 pub mod error;
 pub mod fits;
 pub mod law;
+pub mod metrics;
 pub mod nose;
+pub mod observe;
 pub mod ode;
 pub mod paper;
+pub mod parameters;
 pub mod presets;
 pub mod projectile;
+pub mod quantity;
 pub mod scenario;
 pub mod simulate;
 
@@ -38,9 +42,10 @@ pub mod prelude {
     pub use crate::error::{Error, Result};
     pub use crate::fits::{FitOverrides, Fits};
     pub use crate::law::{HydroForces, Water, WaterEntryLaw};
+    pub use crate::metrics::Metrics;
     pub use crate::nose::Nose;
     pub use crate::ode::Tolerances;
     pub use crate::presets::{self, Spring};
     pub use crate::projectile::{Energy, Projectile};
-    pub use crate::simulate::{Entry, Metrics, RunOptions, Simulation, simulate};
+    pub use crate::simulate::{Entry, RunOptions, Simulation, simulate};
 }

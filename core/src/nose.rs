@@ -3,7 +3,8 @@
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-use crate::error::{Result, check};
+use crate::error::{Result, invalid};
+use crate::parameters::{BETA, BODY_LENGTH, DIAMETER};
 
 /// A cone of half-angle `beta` and base diameter `d`, followed by a cylinder of length `h_body`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -16,11 +17,6 @@ pub struct Nose {
     pub body_length: f64,
 }
 
-/// The paper's nose diameter, 52 mm (SPEC 5).
-pub const PAPER_DIAMETER: f64 = 0.052;
-/// SPEC 5: `h_body` is not given by the paper; 0.25 m by default.
-pub const DEFAULT_BODY_LENGTH: f64 = 0.25;
-
 impl Nose {
     pub fn new(beta_deg: f64, diameter: f64, body_length: f64) -> Self {
         Nose {
@@ -32,14 +28,26 @@ impl Nose {
 
     /// The paper's 52 mm cone with the default body length.
     pub fn paper(beta_deg: f64) -> Self {
-        Self::new(beta_deg, PAPER_DIAMETER, DEFAULT_BODY_LENGTH)
+        Self::new(
+            beta_deg,
+            DIAMETER.default_value(),
+            BODY_LENGTH.default_value(),
+        )
     }
 
-    /// Check the ranges; `prefix` names the fields (e.g. `nose`).
-    pub fn validate(&self, prefix: &str) -> Result<()> {
-        check::open_interval(&format!("{prefix}.beta_deg"), self.beta_deg, 0.0, 90.0)?;
-        check::positive(&format!("{prefix}.diameter"), self.diameter)?;
-        check::non_negative(&format!("{prefix}.h_body"), self.body_length)?;
+    /// Check the declared ranges, and that the cone's height is a finite length.
+    pub fn validate(&self) -> Result<()> {
+        BETA.check(self.beta_deg)?;
+        DIAMETER.check(self.diameter)?;
+        BODY_LENGTH.check(self.body_length)?;
+        let h = self.cone_height();
+        if !(h.is_finite() && h > 0.0) {
+            return Err(invalid(
+                BETA.key,
+                self.beta_deg,
+                format!("a cone of finite height (h = R / tan(beta) = {h} m)"),
+            ));
+        }
         Ok(())
     }
 
@@ -65,17 +73,6 @@ impl Nose {
     /// The force scale `q = 0.5 rho A U0^2` (N) of the coefficients `C = F / q` (SPEC 4).
     pub fn force_scale(&self, rho: f64, u0: f64) -> f64 {
         0.5 * rho * self.base_area() * u0 * u0
-    }
-
-    /// Wetted radius `r(S) = min(S, h) tan(beta)` (m), zero out of the water.
-    pub fn wetted_radius(&self, depth: f64) -> f64 {
-        depth.clamp(0.0, self.cone_height()) * self.tan_beta()
-    }
-
-    /// Projected wetted area `A_b(S) = pi r(S)^2` (m^2), SPEC 2.
-    pub fn wetted_area(&self, depth: f64) -> f64 {
-        let r = self.wetted_radius(depth);
-        PI * r * r
     }
 
     /// Submerged volume `V_s(S)` (m^3), SPEC 2 with Errata E2.
@@ -131,7 +128,7 @@ mod tests {
     #[test]
     fn bad_geometry_names_the_field() {
         let e = Nose::new(95.0, 0.05, 0.2)
-            .validate("nose")
+            .validate()
             .unwrap_err()
             .to_string();
         assert!(
@@ -139,7 +136,7 @@ mod tests {
             "{e}"
         );
         let e = Nose::new(45.0, -1.0, 0.2)
-            .validate("nose")
+            .validate()
             .unwrap_err()
             .to_string();
         assert!(e.contains("nose.diameter") && e.contains("-1"), "{e}");

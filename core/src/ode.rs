@@ -35,10 +35,11 @@ impl Default for Tolerances {
     /// Tight enough that the slamming peak `C_max` is converged to better than 0.01 %
     /// (see the convergence test in `simulate`).
     fn default() -> Self {
+        use crate::parameters::{ATOL, MAX_STEP, RTOL};
         Tolerances {
-            rtol: 1e-7,
-            atol: 1e-10,
-            max_step: 1e-2,
+            rtol: RTOL.default_value(),
+            atol: ATOL.default_value(),
+            max_step: MAX_STEP.default_value(),
         }
     }
 }

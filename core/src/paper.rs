@@ -4,10 +4,11 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::law::{Water, WaterEntryLaw};
+use crate::metrics::Metrics;
 use crate::nose::Nose;
 use crate::presets::{self, PAPER_DAMPING, Spring};
 use crate::projectile::Projectile;
-use crate::simulate::{Entry, Metrics, RunOptions, simulate};
+use crate::simulate::{Entry, RunOptions, simulate};
 
 /// One row of the paper's Table 3: `(beta_deg, experiment C_max +- sd, model C_max,
 /// experiment t*_max +- sd, model t*_max)`; `None` where the paper gives no experiment.

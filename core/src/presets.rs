@@ -3,7 +3,8 @@
 use serde::{Deserialize, Serialize};
 
 use crate::chain::Chain;
-use crate::error::{Result, check, invalid};
+use crate::error::{Result, invalid};
+use crate::parameters::{BETA, DAMPING, STIFFNESS};
 
 /// Cone half-angles of the paper's prototypes (degrees).
 pub const CONE_ANGLES: [f64; 10] = [10.0, 12.0, 25.0, 30.0, 40.0, 45.0, 50.0, 60.0, 70.0, 80.0];
@@ -53,8 +54,8 @@ impl Spring {
             "firm" => Ok(Spring::Firm),
             "soft" => Ok(Spring::Soft),
             other => match other.parse::<f64>() {
-                Ok(k) => Ok(Spring::Custom(check::non_negative(field, k)?)),
-                Err(_) => Err(invalid(
+                Ok(k) if STIFFNESS.range.contains(k) => Ok(Spring::Custom(k)),
+                _ => Err(invalid(
                     field,
                     format!("{s:?}"),
                     "rigid, firm, soft or a stiffness in N/m >= 0",
@@ -77,11 +78,11 @@ impl Spring {
 ///
 /// Between the paper's angles it is interpolated linearly (for design sweeps); outside
 /// 10..80 degrees there is no prototype and this is an error.
-pub fn cone_mass(field: &str, beta_deg: f64) -> Result<f64> {
+pub fn cone_mass(beta_deg: f64) -> Result<f64> {
     let (lo, hi) = (CONE_ANGLES[0], CONE_ANGLES[CONE_ANGLES.len() - 1]);
     if !(beta_deg.is_finite() && (lo..=hi).contains(&beta_deg)) {
-        return Err(invalid(
-            field,
+        return Err(BETA.invalid(
+            None,
             beta_deg,
             format!("[{lo}, {hi}] degrees for a paper prototype (give the masses for other cones)"),
         ));
@@ -101,8 +102,8 @@ pub fn cone_mass(field: &str, beta_deg: f64) -> Result<f64> {
 /// rigid `M = body + rigid piece + cone + bearing`; sprung `m1 = body + spring`,
 /// `m2 = cone + bearing`, damper `damping` (N s/m).
 pub fn prototype(beta_deg: f64, spring: Spring, damping: f64) -> Result<Chain> {
-    let cone = cone_mass("nose.beta_deg", beta_deg)?;
-    check::non_negative("projectile.damping", damping)?;
+    let cone = cone_mass(beta_deg)?;
+    DAMPING.check(damping)?;
     Ok(match spring.stiffness_and_mass() {
         None => Chain::rigid(BODY_MASS + RIGID_PIECE_MASS + cone + BEARING_MASS),
         Some((k, ms)) => Chain {
@@ -110,6 +111,41 @@ pub fn prototype(beta_deg: f64, spring: Spring, damping: f64) -> Result<Chain> {
             stiffness: vec![k],
             damping: vec![damping],
         },
+    })
+}
+
+/// A neck of `segments` (>= 2) between the paper's rear body and nose for `beta_deg` and `spring`
+/// (SPEC 10): `neck_mass` shared evenly over the N - 2 segments between them, the spring and the
+/// damper `damping` shared in series over the N - 1 links (each link N - 1 times stiffer and
+/// more damped, so that the chain's static stiffness and damping stay the prototype's). For
+/// N = 2 it is the prototype itself.
+pub fn neck(
+    beta_deg: f64,
+    spring: Spring,
+    damping: f64,
+    segments: usize,
+    neck_mass: f64,
+) -> Result<Chain> {
+    if segments < 2 || spring == Spring::Rigid {
+        return Err(invalid(
+            "projectile.segments",
+            format!("{segments} with a {} spring", spring.label()),
+            "at least 2 segments joined by a spring",
+        ));
+    }
+    let proto = prototype(beta_deg, spring, damping)?;
+    let inner = segments - 2;
+    let mut masses = vec![proto.masses[0]];
+    if inner > 0 {
+        crate::parameters::MASS.check(neck_mass / inner as f64)?;
+        masses.extend(std::iter::repeat_n(neck_mass / inner as f64, inner));
+    }
+    masses.push(proto.masses[1]);
+    let links = (segments - 1) as f64;
+    Ok(Chain {
+        masses,
+        stiffness: vec![proto.stiffness[0] * links; segments - 1],
+        damping: vec![proto.damping[0] * links; segments - 1],
     })
 }
 
@@ -131,10 +167,22 @@ mod tests {
 
     #[test]
     fn cone_mass_interpolates_between_prototypes_only() {
-        assert_eq!(cone_mass("c", 45.0).unwrap(), 0.0301);
-        assert!((cone_mass("c", 55.0).unwrap() - 0.03035).abs() < 1e-12);
-        let e = cone_mass("nose.beta_deg", 85.0).unwrap_err().to_string();
+        assert_eq!(cone_mass(45.0).unwrap(), 0.0301);
+        assert!((cone_mass(55.0).unwrap() - 0.03035).abs() < 1e-12);
+        let e = cone_mass(85.0).unwrap_err().to_string();
         assert!(e.contains("nose.beta_deg") && e.contains("85"), "{e}");
+    }
+
+    #[test]
+    fn a_neck_keeps_the_prototype_at_its_ends_and_its_static_stiffness() {
+        let c = neck(60.0, Spring::Firm, 10.0, 5, 0.03).unwrap();
+        let p = prototype(60.0, Spring::Firm, 10.0).unwrap();
+        assert_eq!(c.masses, vec![p.masses[0], 0.01, 0.01, 0.01, p.masses[1]]);
+        // Four links in series, each 4 k: the static stiffness is k again.
+        let series = 1.0 / c.stiffness.iter().map(|k| 1.0 / k).sum::<f64>();
+        assert!((series - 8160.0).abs() < 1e-9);
+        assert_eq!(neck(60.0, Spring::Firm, 10.0, 2, 0.0).unwrap(), p);
+        assert!(neck(60.0, Spring::Rigid, 10.0, 3, 0.01).is_err());
     }
 
     #[test]

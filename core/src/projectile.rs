@@ -73,7 +73,7 @@ impl Energy {
 impl Projectile {
     /// Validates the chain (`projectile.*` fields) and joins it to the law.
     pub fn new(chain: Chain, law: WaterEntryLaw) -> Result<Self> {
-        chain.validate("projectile")?;
+        chain.validate()?;
         let eigenfrequencies = chain.eigenfrequencies();
         Ok(Projectile {
             chain,

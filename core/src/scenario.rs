@@ -8,11 +8,14 @@ use std::collections::BTreeMap;
 use serde::{Deserialize, Serialize};
 
 use crate::chain::Chain;
-use crate::error::{Error, Result, check, invalid};
+use crate::error::{Error, Result, invalid};
 use crate::fits::{FitOverrides, Fits};
 use crate::law::{Water, WaterEntryLaw};
-use crate::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
+use crate::nose::Nose;
 use crate::ode::Tolerances;
+use crate::parameters::{
+    ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, DURATION, GRAVITY, MAX_STEP, OUTPUT_INTERVAL, RTOL,
+};
 use crate::presets::{self, PAPER_DAMPING, Spring};
 use crate::projectile::Projectile;
 use crate::simulate::{Entry, RunOptions};
@@ -53,9 +56,9 @@ pub struct ProjectileSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NoseSpec {
-    /// Cone half-angle (degrees), in (0, 90).
-    pub beta_deg: f64,
-    /// Base diameter (m); 0.052 by default.
+    /// Cone half-angle (degrees), in (0, 90): required.
+    pub beta_deg: Option<f64>,
+    /// Base diameter (m); the paper's 0.052 by default.
     #[serde(default = "default_diameter")]
     pub diameter: f64,
     /// Cylindrical body length behind the cone (m); 0.25 by default.
@@ -66,11 +69,22 @@ pub struct NoseSpec {
     pub fit: FitOverrides,
 }
 
+impl Default for NoseSpec {
+    fn default() -> Self {
+        NoseSpec {
+            beta_deg: None,
+            diameter: default_diameter(),
+            h_body: default_body_length(),
+            fit: FitOverrides::default(),
+        }
+    }
+}
+
 fn default_diameter() -> f64 {
-    PAPER_DIAMETER
+    DIAMETER.default_value()
 }
 fn default_body_length() -> f64 {
-    DEFAULT_BODY_LENGTH
+    BODY_LENGTH.default_value()
 }
 
 /// `[water]`.
@@ -92,10 +106,10 @@ impl Default for WaterSpec {
     }
 }
 fn default_rho() -> f64 {
-    1000.0
+    DENSITY.default_value()
 }
 fn default_g() -> f64 {
-    9.81
+    GRAVITY.default_value()
 }
 
 /// `[entry]`: exactly one of `speed` (m/s) and `height` (m).
@@ -136,30 +150,33 @@ impl Default for RunSpec {
     }
 }
 fn default_duration() -> f64 {
-    0.1
+    DURATION.default_value()
 }
 fn default_rtol() -> f64 {
-    Tolerances::default().rtol
+    RTOL.default_value()
 }
 fn default_atol() -> f64 {
-    Tolerances::default().atol
+    ATOL.default_value()
 }
 fn default_max_step() -> f64 {
-    Tolerances::default().max_step
+    MAX_STEP.default_value()
 }
 fn default_output_interval() -> f64 {
-    1e-4
+    OUTPUT_INTERVAL.default_value()
 }
 
-/// A whole scenario file.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+/// A whole scenario file. Every section may be left out and filled in later (by the CLI's
+/// flags, say); [`ScenarioSpec::build`] asks for `nose.beta_deg` and the entry.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ScenarioSpec {
     #[serde(default)]
     pub projectile: ProjectileSpec,
+    #[serde(default)]
     pub nose: NoseSpec,
     #[serde(default)]
     pub water: WaterSpec,
+    #[serde(default)]
     pub entry: EntrySpec,
     #[serde(default)]
     pub run: RunSpec,
@@ -187,38 +204,51 @@ impl ScenarioSpec {
         Self::deserialize(toml::Value::Table(t)).map_err(|e| Error::Parse(e.to_string()))
     }
 
+    /// The paper's 60 deg nose with the firm spring at 3.1 m/s (its Fig. 5): what the CLI
+    /// runs when neither a file nor a flag says otherwise.
+    pub fn paper_default() -> Self {
+        let mut s = Self::default();
+        s.nose.beta_deg = BETA.default;
+        s.projectile.spring = Some(Spring::Firm.label());
+        s.entry.speed = crate::parameters::SPEED.default;
+        s
+    }
+
+    /// The cone half-angle, which every scenario must give.
+    pub fn beta_deg(&self) -> Result<f64> {
+        self.nose.beta_deg.ok_or_else(|| {
+            BETA.invalid(
+                None,
+                "missing",
+                format!("{} (give it in [nose])", BETA.allowed()),
+            )
+        })
+    }
+
     /// Check every field and build the projectile.
     pub fn build(&self) -> Result<Scenario> {
         let n = &self.nose;
-        let nose = Nose::new(n.beta_deg, n.diameter, n.h_body);
-        nose.validate("nose")?;
+        let beta = self.beta_deg()?;
+        let nose = Nose::new(beta, n.diameter, n.h_body);
+        nose.validate()?;
         let water = Water {
             rho: self.water.rho,
             g: self.water.g,
         };
-        for (name, v) in [
-            ("nose.fit.drag_coefficient", n.fit.drag_coefficient),
-            ("nose.fit.peak_depth_ratio", n.fit.peak_depth_ratio),
-            (
-                "nose.fit.added_mass_coefficient",
-                n.fit.added_mass_coefficient,
-            ),
-            ("nose.fit.decay", n.fit.decay),
-        ] {
-            if let Some(v) = v {
-                check::finite(name, v)?;
-            }
-        }
-        let law = WaterEntryLaw::new(nose, Fits::paper_with(n.beta_deg, &n.fit), water)?;
-        let (chain, spring) = self.chain()?;
+        let law = WaterEntryLaw::new(nose, Fits::paper_with(beta, &n.fit), water)?;
+        let (chain, spring) = self.chain(beta)?;
         let projectile = Projectile::new(chain, law)?;
         let entry = match (self.entry.speed, self.entry.height) {
             (Some(u), None) => Entry::Speed(u),
             (None, Some(h)) => Entry::Height(h),
             (s, h) => {
+                let given = match (s, h) {
+                    (Some(s), Some(h)) => format!("both speed = {s} and height = {h}"),
+                    _ => "neither speed nor height".to_string(),
+                };
                 return Err(invalid(
                     "entry",
-                    format!("speed = {s:?}, height = {h:?}"),
+                    given,
                     "exactly one of entry.speed (m/s) and entry.height (m)",
                 ));
             }
@@ -234,10 +264,7 @@ impl ScenarioSpec {
             },
         };
         run.validate()?;
-        if r.rtol >= 1.0 {
-            return Err(invalid("run.rtol", r.rtol, "a number in (0, 1)"));
-        }
-        check::positive("run.output_interval", r.output_interval)?;
+        OUTPUT_INTERVAL.check(r.output_interval)?;
         Ok(Scenario {
             projectile,
             entry,
@@ -247,7 +274,7 @@ impl ScenarioSpec {
         })
     }
 
-    fn chain(&self) -> Result<(Chain, Option<Spring>)> {
+    fn chain(&self, beta_deg: f64) -> Result<(Chain, Option<Spring>)> {
         let p = &self.projectile;
         match (&p.masses, &p.spring) {
             (Some(_), Some(s)) => Err(invalid(
@@ -277,7 +304,7 @@ impl ScenarioSpec {
                     stiffness,
                     damping,
                 };
-                chain.validate("projectile")?;
+                chain.validate()?;
                 Ok((chain, None))
             }
             (None, s) => {
@@ -301,7 +328,7 @@ impl ScenarioSpec {
                         ));
                     }
                 };
-                let chain = presets::prototype(self.nose.beta_deg, spring, damping)?;
+                let chain = presets::prototype(beta_deg, spring, damping)?;
                 Ok((chain, Some(spring)))
             }
         }

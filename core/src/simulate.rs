@@ -3,8 +3,11 @@
 
 use serde::Serialize;
 
-use crate::error::{Error, Result, check};
+use crate::error::{Error, Result};
+use crate::law::EventKind;
+use crate::metrics::{Metrics, PeakKind};
 use crate::ode::{Dopri5, OdeSystem, Stats, Tolerances, brent_max, brent_root};
+use crate::parameters::{ATOL, DURATION, HEIGHT, MAX_STEP, OUTPUT_INTERVAL, RTOL, SPEED};
 use crate::projectile::{Energy, Projectile};
 
 /// How the projectile meets the water.
@@ -20,8 +23,8 @@ pub enum Entry {
 impl Entry {
     pub fn validate(&self) -> Result<()> {
         match *self {
-            Entry::Speed(u) => check::positive("entry.speed", u).map(|_| ()),
-            Entry::Height(h) => check::positive("entry.height", h).map(|_| ()),
+            Entry::Speed(u) => SPEED.check(u).map(|_| ()),
+            Entry::Height(h) => HEIGHT.check(h).map(|_| ()),
         }
     }
 
@@ -45,7 +48,7 @@ pub struct RunOptions {
 impl Default for RunOptions {
     fn default() -> Self {
         RunOptions {
-            duration: 0.1,
+            duration: DURATION.default_value(),
             tolerances: Tolerances::default(),
         }
     }
@@ -53,30 +56,16 @@ impl Default for RunOptions {
 
 impl RunOptions {
     pub fn validate(&self) -> Result<()> {
-        check::positive("run.duration", self.duration)?;
-        check::positive("run.rtol", self.tolerances.rtol)?;
-        check::positive("run.atol", self.tolerances.atol)?;
-        check::positive("run.max_step", self.tolerances.max_step)?;
+        DURATION.check(self.duration)?;
+        RTOL.check(self.tolerances.rtol)?;
+        ATOL.check(self.tolerances.atol)?;
+        MAX_STEP.check(self.tolerances.max_step)?;
         Ok(())
     }
 }
 
 /// The impulse window of SPEC 4 (s).
 pub const IMPULSE_WINDOW: f64 = 0.1;
-
-/// A depth the law changes form at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, serde::Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum EventKind {
-    /// `S = 0`: the nose touches the water.
-    Impact,
-    /// `S = L_p`: the added-mass slope peaks.
-    PeakDepth,
-    /// `S = h`: the cone is submerged.
-    ConeSubmerged,
-    /// `S = h + h_body`: the body is submerged.
-    BodySubmerged,
-}
 
 /// An event located on the solution.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
@@ -242,11 +231,7 @@ impl Simulation {
                 side: -1.0,
             });
         }
-        for (kind, depth) in [
-            (EventKind::PeakDepth, law.peak_depth()),
-            (EventKind::ConeSubmerged, law.cone_height()),
-            (EventKind::BodySubmerged, law.full_depth()),
-        ] {
+        for (kind, depth) in law.event_depths() {
             levels.push(Level {
                 kind,
                 depth,
@@ -592,73 +577,6 @@ impl Simulation {
     }
 }
 
-/// Where a first peak came from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum PeakKind {
-    /// The first local maximum after impact.
-    LocalMaximum,
-    /// No local maximum: the value where the nose reached `S = L_p`.
-    AtPeakDepth,
-    /// The run ended before either.
-    NotReached,
-}
-
-/// The paper's outputs of one run (SI units; `None` where the run did not reach a peak).
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Metrics {
-    pub segments: usize,
-    pub beta_deg: f64,
-    /// Impact speed `U0` (m/s).
-    pub u0: f64,
-    /// `h` (m).
-    pub cone_height: f64,
-    /// `L_p` (m).
-    pub peak_depth: f64,
-    /// How `c_max_body` was found.
-    pub peak_kind_body: PeakKind,
-    /// How `c_max_nose` was found.
-    pub peak_kind_nose: PeakKind,
-    /// First peak of `C_body = m_1 f_1 / q` (SPEC 4); where `C_body` has no local maximum
-    /// (a sharp cone behind a spring) its value at `S = L_p`, the paper's convention.
-    pub c_max_body: Option<f64>,
-    /// Its time after impact (s).
-    pub t_max_body: Option<f64>,
-    /// Its `t* = t U0 / h`.
-    pub t_star_max_body: Option<f64>,
-    /// First peak of `C_nose = (m_N f_N - L_{N-1}) / q`.
-    pub c_max_nose: Option<f64>,
-    pub t_star_max_nose: Option<f64>,
-    /// Largest `C_body` of the run.
-    pub c_global_max_body: Option<f64>,
-    pub t_star_global_max_body: Option<f64>,
-    /// `J = (f_1(t_pk) - f_1(0+)) / t_pk` (m/s^3).
-    pub jerk_body: Option<f64>,
-    /// The same for the nose's `f_N` (m/s^3).
-    pub jerk_nose: Option<f64>,
-    /// `J* = J m_1 / (0.5 rho g A U0^2)`, as the paper writes it (units s/m, Errata E4).
-    pub jerk_star_body: Option<f64>,
-    pub jerk_star_nose: Option<f64>,
-    /// `int_0^0.1s m_1 f_1 dt` (N s).
-    pub impulse_body: Option<f64>,
-    /// The impulse per unit mass of the body it acts on, `I / m_1` (m/s): the body's change
-    /// of velocity less gravity's, comparable between rigid and sprung designs.
-    pub impulse_per_mass: Option<f64>,
-    /// Lowest eigenfrequency (rad/s), 0 when rigid.
-    pub omega0: f64,
-    pub omega0_h_over_u0: f64,
-    /// All non-zero eigenfrequencies (rad/s).
-    pub eigenfrequencies: Vec<f64>,
-    /// Nose depth at the end (m).
-    pub depth_end: f64,
-    /// `(E_kinetic + E_spring) / E0` at the end.
-    pub energy_end_over_e0: f64,
-    /// Largest `|ledger residual| / E0` over the step ends.
-    pub ledger_max_residual: f64,
-    pub steps: usize,
-    pub rhs_evals: usize,
-}
-
 /// Run a drop for `opts.duration` after impact and return its metrics.
 pub fn simulate(p: &Projectile, entry: Entry, opts: &RunOptions) -> Result<Metrics> {
     opts.validate()?;
@@ -676,7 +594,7 @@ pub fn simulate_sampled(
     sink: &mut dyn FnMut(&Sample),
 ) -> Result<Simulation> {
     opts.validate()?;
-    check::positive("run.output_interval", every)?;
+    OUTPUT_INTERVAL.check(every)?;
     let mut sim = Simulation::new(p.clone(), entry, opts.tolerances)?;
     let t0 = sim.time();
     {

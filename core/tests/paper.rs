@@ -1,10 +1,10 @@
 //! SPEC 6: the numbers the model must reproduce, and the solver's own consistency checks.
 
 use gannet_core::chain::Chain;
+use gannet_core::law::EventKind;
 use gannet_core::ode::Tolerances;
 use gannet_core::paper::{self, TABLE3, TABLE3_CHECKED};
 use gannet_core::prelude::*;
-use gannet_core::simulate::EventKind;
 
 #[test]
 fn table3_model_columns_within_two_percent() {

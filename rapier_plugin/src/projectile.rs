@@ -18,7 +18,8 @@ use crate::error::Result;
 use crate::hook::WaterEntryHook;
 use crate::wetted::{ForceLaw, WettedBody};
 use gannet_core::error::{check, invalid};
-use gannet_core::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
+use gannet_core::nose::Nose;
+use gannet_core::parameters::{BODY_LENGTH, DIAMETER};
 use gannet_core::presets::{self, PAPER_DAMPING, Spring};
 
 /// One segment behind the nose: its mass and length (a cylinder of the nose's diameter).
@@ -73,21 +74,21 @@ impl SegmentedProjectileBuilder {
     /// paper's 10 N s/m damper.
     pub fn paper(beta_deg: f64, spring: Spring) -> Result<Self> {
         let chain = presets::prototype(beta_deg, spring, PAPER_DAMPING)?;
-        let mut b = Self::new(beta_deg, PAPER_DIAMETER);
+        let mut b = Self::new(beta_deg, DIAMETER.default_value());
         if chain.len() == 1 {
             // Rigid: the nose body carries everything; the cone part weighs as cone + bearing.
-            let cone = presets::cone_mass("nose.beta_deg", beta_deg)? + presets::BEARING_MASS;
+            let cone = presets::cone_mass(beta_deg)? + presets::BEARING_MASS;
             b.nose_mass = cone;
             b.segments = vec![Segment {
                 mass: chain.masses[0] - cone,
-                length: DEFAULT_BODY_LENGTH,
+                length: BODY_LENGTH.default_value(),
             }];
             return Ok(b);
         }
         b.nose_mass = chain.masses[1];
         b.segments = vec![Segment {
             mass: chain.masses[0],
-            length: DEFAULT_BODY_LENGTH,
+            length: BODY_LENGTH.default_value(),
         }];
         b.links = vec![Link {
             stiffness: chain.stiffness[0],
@@ -161,7 +162,7 @@ impl SegmentedProjectileBuilder {
     }
 
     fn validate(&self) -> Result<()> {
-        Nose::new(self.beta_deg, self.diameter, DEFAULT_BODY_LENGTH).validate("projectile")?;
+        Nose::new(self.beta_deg, self.diameter, BODY_LENGTH.default_value()).validate()?;
         check::positive("projectile.nose_mass", self.nose_mass)?;
         for (i, s) in self.segments.iter().enumerate() {
             check::positive(&format!("projectile.segments[{i}].mass"), s.mass)?;
@@ -224,7 +225,7 @@ impl SegmentedProjectileBuilder {
         let dir = self.direction.normalize();
         // Bodies are built along their local +Y, rotated so that +Y is where the nose points.
         let rot = Rotation::from_rotation_arc(Vector::Y, dir);
-        let nose = Nose::new(self.beta_deg, self.diameter, DEFAULT_BODY_LENGTH);
+        let nose = Nose::new(self.beta_deg, self.diameter, BODY_LENGTH.default_value());
         let (h, r) = (nose.cone_height(), nose.radius());
         let rigid = self.links.is_empty();
         let mut handles = vec![];
@@ -323,11 +324,11 @@ impl SegmentedProjectileBuilder {
                 .multibody_joints
                 .insert(parent, child, jb.build(), true)
                 .ok_or_else(|| {
-                    gannet_core::Error::from(gannet_core::InvalidParameter {
-                        field: "projectile.links".into(),
-                        value: format!("link {j}"),
-                        allowed: "a tree of bodies (rapier refused the multibody joint)".into(),
-                    })
+                    invalid(
+                        "projectile.links",
+                        format!("link {j}"),
+                        "a tree of bodies (rapier refused the multibody joint)",
+                    )
                 })?;
             links.push(handle);
         }

@@ -6,7 +6,8 @@ use crate::error::Result;
 use gannet_core::error::{check, invalid};
 use gannet_core::fits::{FitOverrides, Fits};
 use gannet_core::law::{HydroForces, Water as LawWater, WaterEntryLaw};
-use gannet_core::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
+use gannet_core::nose::Nose;
+use gannet_core::parameters::{BODY_LENGTH, DIAMETER};
 
 /// The nose of a rigid body, in the body's local frame: where its tip is, where it points, and
 /// the law's geometry and fits (SPEC 2-3).
@@ -37,8 +38,8 @@ impl WettedBody {
             tip: Vector::ZERO,
             axis: -Vector::Y,
             beta_deg,
-            diameter: PAPER_DIAMETER,
-            body_length: DEFAULT_BODY_LENGTH,
+            diameter: DIAMETER.default_value(),
+            body_length: BODY_LENGTH.default_value(),
             fits: FitOverrides::default(),
             cross_flow_drag: 0.0,
         }
@@ -72,7 +73,7 @@ impl WettedBody {
     /// Check the description and build the core's law for `rho` and `g`.
     pub fn law(&self, rho: f64, g: f64) -> Result<WaterEntryLaw> {
         let nose = Nose::new(self.beta_deg, self.diameter, self.body_length);
-        nose.validate("wetted")?;
+        nose.validate()?;
         check::non_negative("wetted.cross_flow_drag", self.cross_flow_drag)?;
         if !(self.tip.is_finite() && self.axis.is_finite() && self.axis.length() > 1e-12) {
             return Err(invalid(

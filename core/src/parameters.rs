@@ -1,0 +1,267 @@
+//! Every input of the model, declared once: the nose, its fits, the water, the projectile, the
+//! entry and the run. A scenario file sets each by its `key`; an FMU names it by its `name`.
+
+use crate::quantity::{Bound, Quantity, Range};
+
+/// Cone half-angle `beta` (SPEC 1: degrees at every interface).
+pub static BETA: Quantity = Quantity {
+    key: "nose.beta_deg",
+    name: "beta_deg",
+    symbol: "beta",
+    unit: "deg",
+    description: "cone half-angle (the paper's fits cover 10 to 80 deg)",
+    range: Range::between(Bound::Open(0.0), Bound::Open(90.0)),
+    default: Some(60.0),
+};
+
+/// Base diameter `d`, the paper's 52 mm.
+pub static DIAMETER: Quantity = Quantity {
+    key: "nose.diameter",
+    name: "d",
+    symbol: "d",
+    unit: "m",
+    description: "base diameter of the cone and the body",
+    range: Range::POSITIVE,
+    default: Some(0.052),
+};
+
+/// Length of the cylindrical body behind the cone: not given by the paper, 0.25 m by default.
+pub static BODY_LENGTH: Quantity = Quantity {
+    key: "nose.h_body",
+    name: "h_body",
+    symbol: "h_body",
+    unit: "m",
+    description: "length of the cylindrical body behind the cone (the buoyancy's third stage)",
+    range: Range::NON_NEGATIVE,
+    default: Some(0.25),
+};
+
+/// Steady drag coefficient `C_ds` (paper Table 6; the polynomial takes beta in radians).
+pub static DRAG_COEFFICIENT: Quantity = Quantity {
+    key: "nose.fit.drag_coefficient",
+    name: "C_ds",
+    symbol: "C_ds",
+    unit: "1",
+    description: "steady drag coefficient (the paper's fit unless given)",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Peak depth over cone height `L_p / h`.
+pub static PEAK_DEPTH_RATIO: Quantity = Quantity {
+    key: "nose.fit.peak_depth_ratio",
+    name: "Lp_over_h",
+    symbol: "L_p/h",
+    unit: "1",
+    description: "depth of the added-mass peak over the cone height (the paper's fit unless given)",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// Added-mass coefficient `k`, with `kappa = k tan^3(beta)` (Errata E1).
+pub static ADDED_MASS_COEFFICIENT: Quantity = Quantity {
+    key: "nose.fit.added_mass_coefficient",
+    name: "k_added_mass",
+    symbol: "k",
+    unit: "1",
+    description: "added-mass coefficient k, kappa = k tan^3(beta) (the paper's fit unless given)",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Decay rate `tau` of `dm/dS` past the peak depth.
+pub static DECAY: Quantity = Quantity {
+    key: "nose.fit.decay",
+    name: "tau",
+    symbol: "tau",
+    unit: "1",
+    description: "decay rate of dm/dS past the peak depth (the paper's fit unless given)",
+    range: Range::above(Bound::Open(1e-6)),
+    default: None,
+};
+
+/// Water density `rho`.
+pub static DENSITY: Quantity = Quantity {
+    key: "water.rho",
+    name: "rho",
+    symbol: "rho",
+    unit: "kg/m3",
+    description: "water density",
+    range: Range::POSITIVE,
+    default: Some(1000.0),
+};
+
+/// Gravity `g`, positive downward.
+pub static GRAVITY: Quantity = Quantity {
+    key: "water.g",
+    name: "g",
+    symbol: "g",
+    unit: "m/s2",
+    description: "gravitational acceleration, down positive",
+    range: Range::NON_NEGATIVE,
+    default: Some(9.81),
+};
+
+/// Segment mass `m_i`, rear body first, nose last.
+pub static MASS: Quantity = Quantity {
+    key: "projectile.masses",
+    name: "m",
+    symbol: "m_i",
+    unit: "kg",
+    description: "mass of a segment, rear body first, nose last",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// Link stiffness `k_j` (link j joins segments j and j + 1).
+pub static STIFFNESS: Quantity = Quantity {
+    key: "projectile.stiffness",
+    name: "k",
+    symbol: "k_j",
+    unit: "N/m",
+    description: "stiffness of a link between two segments",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Link damping `c_j`; the paper's damper is 10 N s/m (damping ratio about 0.2).
+pub static DAMPING: Quantity = Quantity {
+    key: "projectile.damping",
+    name: "c",
+    symbol: "c_j",
+    unit: "N.s/m",
+    description: "damping of a link between two segments (the paper's damper: 10 N s/m)",
+    range: Range::NON_NEGATIVE,
+    default: Some(crate::presets::PAPER_DAMPING),
+};
+
+/// Impact speed `U0`; the paper's are 2.2, 3.1 and 5.4 m/s.
+pub static SPEED: Quantity = Quantity {
+    key: "entry.speed",
+    name: "U0",
+    symbol: "U0",
+    unit: "m/s",
+    description: "impact speed: every segment moving down at U0 at impact, springs unloaded",
+    range: Range::POSITIVE,
+    default: Some(3.1),
+};
+
+/// Drop height `H` of the nose tip above the surface, `U0 = sqrt(2 g H)`.
+pub static HEIGHT: Quantity = Quantity {
+    key: "entry.height",
+    name: "H",
+    symbol: "H",
+    unit: "m",
+    description: "drop height of the nose tip above the surface, released at rest (U0 = sqrt(2 g H))",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// Simulated time after impact; the paper's impulse window is 0.1 s.
+pub static DURATION: Quantity = Quantity {
+    key: "run.duration",
+    name: "duration",
+    symbol: "t_end",
+    unit: "s",
+    description: "time simulated after impact",
+    range: Range::POSITIVE,
+    default: Some(0.1),
+};
+
+/// Relative tolerance of the solver's error control.
+pub static RTOL: Quantity = Quantity {
+    key: "run.rtol",
+    name: "rtol",
+    symbol: "rtol",
+    unit: "1",
+    description: "relative tolerance of the solver (1e-7 converges C_max to 1e-4)",
+    range: Range::between(Bound::Open(0.0), Bound::Open(1.0)),
+    default: Some(1e-7),
+};
+
+/// Absolute tolerance of the solver's error control, on positions (m) and velocities (m/s).
+pub static ATOL: Quantity = Quantity {
+    key: "run.atol",
+    name: "atol",
+    symbol: "atol",
+    unit: "1",
+    description: "absolute tolerance of the solver, on positions (m) and velocities (m/s)",
+    range: Range::POSITIVE,
+    default: Some(1e-10),
+};
+
+/// Largest solver step.
+pub static MAX_STEP: Quantity = Quantity {
+    key: "run.max_step",
+    name: "max_step",
+    symbol: "h_max",
+    unit: "s",
+    description: "largest solver step",
+    range: Range::POSITIVE,
+    default: Some(1e-2),
+};
+
+/// Interval of a sampled time series (CSV, plots).
+pub static OUTPUT_INTERVAL: Quantity = Quantity {
+    key: "run.output_interval",
+    name: "output_interval",
+    symbol: "dt_out",
+    unit: "s",
+    description: "interval of the sampled time series (CSV, plots)",
+    range: Range::POSITIVE,
+    default: Some(1e-4),
+};
+
+/// Every input, in the order the documentation lists them.
+pub static ALL: [&Quantity; 19] = [
+    &BETA,
+    &DIAMETER,
+    &BODY_LENGTH,
+    &DRAG_COEFFICIENT,
+    &PEAK_DEPTH_RATIO,
+    &ADDED_MASS_COEFFICIENT,
+    &DECAY,
+    &DENSITY,
+    &GRAVITY,
+    &MASS,
+    &STIFFNESS,
+    &DAMPING,
+    &SPEED,
+    &HEIGHT,
+    &DURATION,
+    &RTOL,
+    &ATOL,
+    &MAX_STEP,
+    &OUTPUT_INTERVAL,
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_allowed_and_names_unique() {
+        for q in ALL {
+            if let Some(d) = q.default {
+                assert!(
+                    q.range.contains(d),
+                    "{}: default {d} outside {}",
+                    q.key,
+                    q.range
+                );
+            }
+            assert_eq!(
+                ALL.iter().filter(|o| o.name == q.name).count(),
+                1,
+                "{}",
+                q.name
+            );
+            assert_eq!(
+                ALL.iter().filter(|o| o.key == q.key).count(),
+                1,
+                "{}",
+                q.key
+            );
+        }
+    }
+}

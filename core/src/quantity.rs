@@ -1,0 +1,261 @@
+//! What a named quantity is: its name, symbol, unit, meaning, allowed range and default.
+//!
+//! Every quantity of the model is declared once, as a [`Quantity`] constant: the inputs in
+//! [`crate::parameters`], the law's and the projectile's outputs in [`crate::observe`], the
+//! metrics of a run in [`crate::metrics`]. Validation, scenario errors, the FMU variables and
+//! their modelDescription, the CSV headers and the documentation tables all read from them.
+
+use std::fmt;
+
+use crate::error::{Error, InvalidParameter, Result};
+
+/// One end of an allowed range.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Bound {
+    /// The end itself is allowed: `[lo` or `hi]`.
+    Closed(f64),
+    /// Only values strictly beyond it are allowed: `(lo` or `hi)`.
+    Open(f64),
+}
+
+impl Bound {
+    pub fn value(self) -> f64 {
+        match self {
+            Bound::Closed(v) | Bound::Open(v) => v,
+        }
+    }
+
+    /// The last allowed value at this end, as a closed bound: the end itself, or for an open
+    /// end the nearest `f64` inside it. FMI's `min` and `max` are inclusive: this is what an FMU
+    /// declares, so that a host's range check and the binary's agree to the last bit.
+    pub fn inclusive(self, lower: bool) -> f64 {
+        match (self, lower) {
+            (Bound::Closed(v), _) => v,
+            (Bound::Open(v), true) => v.next_up(),
+            (Bound::Open(v), false) => v.next_down(),
+        }
+    }
+}
+
+/// The values a quantity may take: finite, between its bounds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    pub lower: Option<Bound>,
+    pub upper: Option<Bound>,
+}
+
+impl Range {
+    /// Any finite number.
+    pub const FINITE: Range = Range {
+        lower: None,
+        upper: None,
+    };
+    /// `> 0`.
+    pub const POSITIVE: Range = Range::above(Bound::Open(0.0));
+    /// `>= 0`.
+    pub const NON_NEGATIVE: Range = Range::above(Bound::Closed(0.0));
+
+    pub const fn above(lower: Bound) -> Range {
+        Range {
+            lower: Some(lower),
+            upper: None,
+        }
+    }
+
+    pub const fn between(lower: Bound, upper: Bound) -> Range {
+        Range {
+            lower: Some(lower),
+            upper: Some(upper),
+        }
+    }
+
+    pub fn contains(&self, v: f64) -> bool {
+        let above = match self.lower {
+            None => true,
+            Some(Bound::Closed(lo)) => v >= lo,
+            Some(Bound::Open(lo)) => v > lo,
+        };
+        let below = match self.upper {
+            None => true,
+            Some(Bound::Closed(hi)) => v <= hi,
+            Some(Bound::Open(hi)) => v < hi,
+        };
+        v.is_finite() && above && below
+    }
+
+    /// The range in mathematical notation: `(0, 90)`, `[0, inf)`, `(-inf, inf)`.
+    pub fn interval(&self) -> String {
+        let lo = match self.lower {
+            None => "(-inf".to_string(),
+            Some(Bound::Closed(v)) => format!("[{v}"),
+            Some(Bound::Open(v)) => format!("({v}"),
+        };
+        let hi = match self.upper {
+            None => "inf)".to_string(),
+            Some(Bound::Closed(v)) => format!("{v}]"),
+            Some(Bound::Open(v)) => format!("{v})"),
+        };
+        format!("{lo}, {hi}")
+    }
+}
+
+impl fmt::Display for Range {
+    /// In words, for error messages: `a finite number > 0`, `a number in (0, 90)`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let side = |b: Bound, lower: bool| match (b, lower) {
+            (Bound::Closed(v), true) => format!(">= {v}"),
+            (Bound::Open(v), true) => format!("> {v}"),
+            (Bound::Closed(v), false) => format!("<= {v}"),
+            (Bound::Open(v), false) => format!("< {v}"),
+        };
+        match (self.lower, self.upper) {
+            (None, None) => write!(f, "a finite number"),
+            (Some(lo), None) => write!(f, "a finite number {}", side(lo, true)),
+            (None, Some(hi)) => write!(f, "a finite number {}", side(hi, false)),
+            (Some(_), Some(_)) => write!(f, "a number in {}", self.interval()),
+        }
+    }
+}
+
+/// A named quantity of the model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Quantity {
+    /// Where a scenario file sets it (`nose.beta_deg`); for an output, where a result holds it.
+    pub key: &'static str,
+    /// Its one short name: the FMU variable, the CSV column, the JSON key (`beta_deg`). An
+    /// indexed quantity (one per segment or link) adds `[i]`, counted from 1.
+    pub name: &'static str,
+    /// The paper's symbol, in plain text (`beta`, `L_p`, `C_body`).
+    pub symbol: &'static str,
+    /// SI unit as FMI writes it (`m`, `kg/m3`, `N.s/m`); `1` for a pure number.
+    pub unit: &'static str,
+    pub description: &'static str,
+    /// Allowed values (inputs); outputs are finite.
+    pub range: Range,
+    /// The default, where there is one.
+    pub default: Option<f64>,
+}
+
+impl Quantity {
+    /// An output: any finite value, no default.
+    pub const fn output(
+        key: &'static str,
+        name: &'static str,
+        symbol: &'static str,
+        unit: &'static str,
+        description: &'static str,
+    ) -> Quantity {
+        Quantity {
+            key,
+            name,
+            symbol,
+            unit,
+            description,
+            range: Range::FINITE,
+            default: None,
+        }
+    }
+
+    /// The default value; a declaration without one is a bug caught by the tests.
+    pub fn default_value(&self) -> f64 {
+        self.default.unwrap_or(f64::NAN)
+    }
+
+    /// `v` if it is allowed, else the error naming this quantity, the value and its range.
+    pub fn check(&'static self, v: f64) -> Result<f64> {
+        self.check_at(None, v)
+    }
+
+    /// [`Self::check`] for element `index` (from 0) of a quantity given per segment or link.
+    pub fn check_at(&'static self, index: Option<usize>, v: f64) -> Result<f64> {
+        if self.range.contains(v) {
+            Ok(v)
+        } else {
+            Err(self.invalid(index, v, self.allowed()))
+        }
+    }
+
+    /// The allowed range in words, with the unit.
+    pub fn allowed(&self) -> String {
+        match self.unit {
+            "1" | "" => self.range.to_string(),
+            u => format!("{} {u}", self.range),
+        }
+    }
+
+    /// The error for `value` of this quantity, allowed `allowed`.
+    pub fn invalid(
+        &'static self,
+        index: Option<usize>,
+        value: impl fmt::Display,
+        allowed: impl Into<String>,
+    ) -> Error {
+        let field = match index {
+            Some(i) => format!("{}[{i}]", self.key),
+            None => self.key.to_string(),
+        };
+        Error::Invalid(InvalidParameter {
+            field,
+            value: value.to_string(),
+            allowed: allowed.into(),
+            quantity: Some(self),
+            index,
+        })
+    }
+
+    /// The name of element `index` (from 0): `m[1]` for the first of `m`.
+    pub fn indexed_name(&self, index: usize) -> String {
+        format!("{}[{}]", self.name, index + 1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    static BETA: Quantity = Quantity {
+        key: "nose.beta_deg",
+        name: "beta_deg",
+        symbol: "beta",
+        unit: "deg",
+        description: "cone half-angle",
+        range: Range::between(Bound::Open(0.0), Bound::Open(90.0)),
+        default: Some(60.0),
+    };
+
+    #[test]
+    fn open_and_closed_ends() {
+        let r = Range::between(Bound::Closed(0.0), Bound::Open(1.0));
+        assert!(
+            r.contains(0.0) && r.contains(0.5) && !r.contains(1.0) && !r.contains(-0.0 - 1e-300)
+        );
+        assert!(!r.contains(f64::NAN) && !Range::FINITE.contains(f64::INFINITY));
+        assert_eq!(r.interval(), "[0, 1)");
+        assert_eq!(Range::POSITIVE.to_string(), "a finite number > 0");
+    }
+
+    #[test]
+    fn the_inclusive_end_of_an_open_bound_is_the_nearest_allowed_value() {
+        let r = BETA.range;
+        let (lo, hi) = (
+            r.lower.unwrap().inclusive(true),
+            r.upper.unwrap().inclusive(false),
+        );
+        assert!(r.contains(lo) && r.contains(hi));
+        assert!(!r.contains(lo.next_down()) && !r.contains(hi.next_up()));
+    }
+
+    #[test]
+    fn errors_name_the_field_value_and_range() {
+        let e = BETA.check(95.0).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "invalid nose.beta_deg: 95 (allowed: a number in (0, 90) deg)"
+        );
+        let Error::Invalid(p) = BETA.check_at(Some(2), f64::NAN).unwrap_err() else {
+            panic!()
+        };
+        assert_eq!(p.field, "nose.beta_deg[2]");
+        assert_eq!(p.quantity, Some(&BETA));
+    }
+}
