@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::Args;
-use gannet_core::scenario::{Scenario, ScenarioSpec, set_path};
+use gannet_core::scenario::{EntrySpec, PerLink, Scenario, ScenarioSpec};
 
 /// The projectile, the entry and the run, from flags and/or a scenario file.
 #[derive(Debug, Clone, Args)]
@@ -38,51 +38,40 @@ pub struct DropArgs {
     pub duration: Option<f64>,
 }
 
-/// The scenario used when neither a file nor a flag says otherwise: the paper's 60 deg nose
-/// with the firm spring at 3.1 m/s (its Fig. 5).
-pub const DEFAULT_SCENARIO: &str =
-    "[nose]\nbeta_deg = 60.0\n[projectile]\nspring = \"firm\"\n[entry]\nspeed = 3.1\n";
-
 impl DropArgs {
-    /// The scenario as a TOML table: the file (or the default), with the flags applied.
-    pub fn table(&self) -> Result<toml::Table> {
-        let mut t: toml::Table = match &self.scenario {
+    /// The scenario: the file (or the paper's 60 deg firm prototype at 3.1 m/s), with the flags
+    /// set on its fields; a flag fills a field the file leaves out.
+    pub fn spec(&self) -> Result<ScenarioSpec> {
+        let mut spec = match &self.scenario {
             Some(f) => {
                 let text = std::fs::read_to_string(f)
                     .with_context(|| format!("reading scenario {}", f.display()))?;
-                // Parse through the checked reader first so that its errors name the file.
-                ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?;
-                toml::from_str(&text)?
+                ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
             }
-            None => toml::from_str(DEFAULT_SCENARIO)?,
+            None => ScenarioSpec::paper_default(),
         };
         if let Some(c) = self.cone {
-            set_path(&mut t, "nose.beta_deg", c.into())?;
+            spec.nose.beta_deg = Some(c);
         }
         if let Some(s) = &self.spring {
-            set_path(&mut t, "projectile.spring", s.clone().into())?;
+            spec.projectile.spring = Some(s.clone());
         }
         if let Some(c) = self.damping {
-            set_path(&mut t, "projectile.damping", c.into())?;
+            spec.projectile.damping = Some(PerLink::All(c));
         }
         if self.speed.is_some() || self.height.is_some() {
-            let mut e = toml::Table::new();
-            if let Some(u) = self.speed {
-                e.insert("speed".into(), u.into());
-            }
-            if let Some(h) = self.height {
-                e.insert("height".into(), h.into());
-            }
-            t.insert("entry".into(), e.into());
+            spec.entry = EntrySpec {
+                speed: self.speed,
+                height: self.height,
+            };
         }
         if let Some(d) = self.duration {
-            set_path(&mut t, "run.duration", d.into())?;
+            spec.run.duration = d;
         }
-        Ok(t)
+        Ok(spec)
     }
 
     pub fn scenario(&self) -> Result<Scenario> {
-        let spec = ScenarioSpec::from_table(self.table()?)?;
-        Ok(spec.build()?)
+        Ok(self.spec()?.build()?)
     }
 }

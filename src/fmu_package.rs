@@ -5,7 +5,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
-use gannet_fmu::models::shipped;
+use gannet_fmu::models::packages;
 
 /// The shared library cargo built beside this executable (`deps/libgannet_fmu.so`): the CLI
 /// depends on the fmu crate, whose `cdylib` is built with it.
@@ -27,12 +27,12 @@ pub fn default_library() -> Result<PathBuf> {
     )
 }
 
-/// Write `DIR/<id>.fmu` for every shipped model; returns the paths.
+/// Write `DIR/<id>.fmu` for every packaged model; returns the paths.
 pub fn package(out: &Path, segments: usize, library: &Path) -> Result<Vec<PathBuf>> {
     std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let so = std::fs::read(library).with_context(|| format!("reading {}", library.display()))?;
     let mut written = vec![];
-    for m in shipped(segments).map_err(|e| anyhow::anyhow!("--{e}"))? {
+    for m in packages(segments).map_err(|e| anyhow::anyhow!("--{e}"))? {
         let id = m.identifier();
         let path = out.join(format!("{id}.fmu"));
         // Written beside and renamed into place: a reader never sees half an FMU.
@@ -61,7 +61,7 @@ pub fn package(out: &Path, segments: usize, library: &Path) -> Result<Vec<PathBu
 /// Write the checked-in `DIR/<id>/modelDescription.xml` files (N = 2).
 pub fn write_descriptions(dir: &Path) -> Result<Vec<PathBuf>> {
     let mut written = vec![];
-    for m in shipped(2).map_err(anyhow::Error::msg)? {
+    for m in packages(2).map_err(anyhow::Error::msg)? {
         let d = dir.join(m.identifier());
         std::fs::create_dir_all(&d)?;
         let f = d.join("modelDescription.xml");

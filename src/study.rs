@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use gannet_core::chain::Chain;
-use gannet_core::metrics::Metrics;
+use gannet_core::metrics::{self, Metrics};
 use gannet_core::projectile::Projectile;
 use gannet_core::scenario::{Scenario, SweepRun};
 use gannet_core::simulate::{Sample, simulate, simulate_sampled};
@@ -102,11 +102,8 @@ pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {
     out
 }
 
-fn opt(v: Option<f64>) -> String {
-    v.map_or(String::new(), |x| format!("{x:.9e}"))
-}
-
-/// One CSV row of metrics per run.
+/// One CSV row of metrics per run: the swept fields, then every metric the core declares
+/// ([`gannet_core::metrics::ALL`]), headed with its unit; a metric the run has not got is empty.
 pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
     if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
         std::fs::create_dir_all(dir)?;
@@ -118,30 +115,11 @@ pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
         .map(|r| r.settings.iter().map(|(k, _)| k.clone()).collect())
         .unwrap_or_default();
     let mut head: Vec<String> = keys.clone();
+    head.push("peak_kind_body".into());
     head.extend(
-        [
-            "beta_deg",
-            "segments",
-            "u0",
-            "c_max_body",
-            "t_star_max_body",
-            "peak_kind_body",
-            "c_max_nose",
-            "t_star_max_nose",
-            "c_global_max_body",
-            "t_star_global_max_body",
-            "jerk_body",
-            "jerk_nose",
-            "jerk_star_body",
-            "jerk_star_nose",
-            "impulse_body",
-            "impulse_per_mass",
-            "omega0",
-            "omega0_h_over_u0",
-            "energy_end_over_e0",
-            "steps",
-        ]
-        .map(String::from),
+        metrics::ALL
+            .iter()
+            .map(|m| format!("{} [{}]", m.quantity.name, m.quantity.unit)),
     );
     w.write_record(&head)?;
     for r in results {
@@ -150,28 +128,12 @@ pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
             .iter()
             .map(|k| r.setting(k).unwrap_or("").trim_matches('"').to_string())
             .collect();
-        row.extend([
-            format!("{}", m.beta_deg),
-            m.segments.to_string(),
-            format!("{}", m.u0),
-            opt(m.c_max_body),
-            opt(m.t_star_max_body),
-            format!("{:?}", m.peak_kind_body),
-            opt(m.c_max_nose),
-            opt(m.t_star_max_nose),
-            opt(m.c_global_max_body),
-            opt(m.t_star_global_max_body),
-            opt(m.jerk_body),
-            opt(m.jerk_nose),
-            opt(m.jerk_star_body),
-            opt(m.jerk_star_nose),
-            opt(m.impulse_body),
-            opt(m.impulse_per_mass),
-            format!("{:.9e}", m.omega0),
-            format!("{:.9e}", m.omega0_h_over_u0),
-            format!("{:.9e}", m.energy_end_over_e0),
-            m.steps.to_string(),
-        ]);
+        row.push(m.peak_kind_body.name().into());
+        row.extend(
+            metrics::ALL
+                .iter()
+                .map(|q| (q.value)(m).map_or(String::new(), |x| format!("{x:.9e}"))),
+        );
         w.write_record(&row)?;
     }
     w.flush()?;

@@ -94,21 +94,22 @@ fn simulate_writes_csv_and_plot() {
     let text = std::fs::read_to_string(&csv).unwrap();
     let head = text.lines().next().unwrap();
     for col in [
-        "t",
-        "x_1",
-        "x_2",
-        "v_2",
-        "f_1",
-        "f_2",
-        "C_body",
-        "C_nose",
-        "F_u",
-        "F_d",
-        "F_b",
-        "m_a",
-        "E_kinetic",
-        "E_spring",
-        "W_drag",
+        "t [s]",
+        "x[1] [m]",
+        "x[2] [m]",
+        "v[2] [m/s]",
+        "f[1] [m/s2]",
+        "f[2] [m/s2]",
+        "L[1] [N]",
+        "C_body [1]",
+        "C_nose [1]",
+        "F_unsteady [N]",
+        "F_drag [N]",
+        "F_buoyancy [N]",
+        "added_mass [kg]",
+        "E_kinetic [J]",
+        "E_spring [J]",
+        "W_drag [J]",
     ] {
         assert!(
             head.split(',').any(|c| c == col),
@@ -269,9 +270,9 @@ fn law_prints_the_force_law() {
     .unwrap();
     let rows = v.as_array().unwrap();
     assert_eq!(rows.len(), 2);
-    assert!(rows[0]["hydro"].as_f64().unwrap() > 100.0);
+    assert!(rows[0]["F_hydro"].as_f64().unwrap() > 100.0);
     assert_eq!(
-        rows[1]["hydro"].as_f64().unwrap(),
+        rows[1]["F_hydro"].as_f64().unwrap(),
         0.0,
         "no force above the water"
     );

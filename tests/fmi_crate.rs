@@ -29,7 +29,7 @@ fn fmus() -> PathBuf {
 }
 
 fn vr(name: &str, model: usize) -> u32 {
-    let m = gannet_fmu::models::shipped(2).unwrap().remove(model);
+    let m = gannet_fmu::models::packages(2).unwrap().remove(model);
     m.model
         .info()
         .index(name)

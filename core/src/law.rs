@@ -71,6 +71,14 @@ pub struct HydroForces {
     pub submerged_volume: f64,
 }
 
+impl HydroForces {
+    /// The added mass's inertia `m_a a` (N, up positive) at acceleration `a` (down positive):
+    /// with it, `F_h + m_a a` is the whole force of the water on the nose (SPEC 4, `C_nose q`).
+    pub fn added_inertia(&self, acceleration: f64) -> f64 {
+        self.added_mass * acceleration
+    }
+}
+
 /// The law for one nose in one water, with its constants computed once.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WaterEntryLaw {

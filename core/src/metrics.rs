@@ -122,7 +122,7 @@ pub static PEAK_DEPTH: Metric = metric(
     "peak_depth",
     "L_p",
     "m",
-    "depth of the added-mass peak, where dm/dS turns from cubic growth to decay",
+    "depth L_p of the added-mass peak",
     |m| Some(m.peak_depth),
 );
 pub static C_MAX_BODY: Metric = metric(

@@ -66,28 +66,25 @@ pub mod law {
         "F_unsteady",
         "F_u",
         "N",
-        "unsteady force of the added-mass growth dm/dS v max(v, 0), up positive",
+        "dm/dS v max(v, 0), up positive",
         |f| f.unsteady,
     );
     pub static F_DRAG: LawOutput = law_out(
         "F_drag",
         "F_d",
         "N",
-        "steady drag 0.5 rho C_ds A_b v |v|, up positive",
+        "0.5 rho C_ds A_b v |v|, up positive",
         |f| f.drag,
     );
-    pub static F_BUOYANCY: LawOutput = law_out(
-        "F_buoyancy",
-        "F_b",
-        "N",
-        "buoyancy rho g V_s, up positive",
-        |f| f.buoyancy,
-    );
+    pub static F_BUOYANCY: LawOutput =
+        law_out("F_buoyancy", "F_b", "N", "rho g V_s, up positive", |f| {
+            f.buoyancy
+        });
     pub static F_HYDRO: LawOutput = law_out(
         "F_hydro",
         "F_h",
         "N",
-        "hydrodynamic force on the nose F_unsteady + F_drag + F_buoyancy, up positive",
+        "F_unsteady + F_drag + F_buoyancy, up positive",
         |f| f.hydro,
     );
     pub static DRAG_COEFFICIENT: LawOutput = law_out(
@@ -110,6 +107,24 @@ pub mod law {
         "m3",
         "submerged volume V_s(S)",
         |f| f.submerged_volume,
+    );
+
+    /// The added mass's inertia `m_a d2S/dt2`, up positive: what a host that applies the
+    /// whole water force explicitly adds to `F_hydro`.
+    pub static F_ADDED_INERTIA: Quantity = Quantity::output(
+        "F_added_inertia",
+        "F_added_inertia",
+        "m_a a",
+        "N",
+        "added_mass * acceleration, up positive",
+    );
+    /// `F_hydro + m_a d2S/dt2`.
+    pub static F_TOTAL: Quantity = Quantity::output(
+        "F_total",
+        "F_total",
+        "F_h + m_a a",
+        "N",
+        "F_hydro + F_added_inertia: the whole water force as an explicit force (unstable once added_mass exceeds the body's mass)",
     );
 
     /// Every output of the law, in the order of a time series.
@@ -172,41 +187,23 @@ pub mod projectile {
     pub static DEPTH: Output = out("S", "S", "m", "nose depth x[N]", |o| {
         o.projectile.depth(o.y)
     });
-    pub static C_BODY: Output = out(
-        "C_body",
-        "C_body",
-        "1",
-        "body force coefficient m_1 f_1 / (0.5 rho A U0^2)",
-        |o| o.projectile.body_force(o.dy) / o.force_scale,
-    );
+    pub static C_BODY: Output = out("C_body", "C_body", "1", "m_1 f_1 / (0.5 rho A U0^2)", |o| {
+        o.projectile.body_force(o.dy) / o.force_scale
+    });
     pub static C_NOSE: Output = out(
         "C_nose",
         "C_nose",
         "1",
-        "nose force coefficient (m_N f_N - L_(N-1)) / (0.5 rho A U0^2)",
+        "(m_N f_N - L_(N-1)) / (0.5 rho A U0^2)",
         |o| o.projectile.nose_force(o.y, o.dy) / o.force_scale,
     );
-    pub static E_KINETIC: Output = out(
-        "E_kinetic",
-        "E_k",
-        "J",
-        "kinetic energy sum 0.5 m_i v_i^2",
-        |o| o.energy.kinetic,
-    );
-    pub static E_SPRING: Output = out(
-        "E_spring",
-        "E_s",
-        "J",
-        "spring energy sum 0.5 k_j e_j^2",
-        |o| o.energy.spring,
-    );
-    pub static E_WATER: Output = out(
-        "E_water",
-        "E_w",
-        "J",
-        "kinetic energy carried by the water 0.5 m_a v_N^2",
-        |o| o.energy.water,
-    );
+    pub static E_KINETIC: Output = out("E_kinetic", "E_k", "J", "sum 0.5 m_i v_i^2", |o| {
+        o.energy.kinetic
+    });
+    pub static E_SPRING: Output = out("E_spring", "E_s", "J", "sum 0.5 k_j e_j^2", |o| {
+        o.energy.spring
+    });
+    pub static E_WATER: Output = out("E_water", "E_w", "J", "0.5 m_a v_N^2", |o| o.energy.water);
     pub static W_DRAG: Output = out("W_drag", "W_d", "J", "work against the steady drag", |o| {
         o.energy.work_drag
     });
@@ -286,7 +283,7 @@ pub mod projectile {
     pub static LINK_FORCE: Indexed = Indexed {
         quantity: Quantity::output(
             "L",
-            "L_j",
+            "L",
             "L_j",
             "N",
             "force k_j e_j + c_j de_j/dt of a link, tension positive",

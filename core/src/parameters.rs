@@ -9,7 +9,7 @@ pub static BETA: Quantity = Quantity {
     name: "beta_deg",
     symbol: "beta",
     unit: "deg",
-    description: "cone half-angle (the paper's fits cover 10 to 80 deg)",
+    description: "cone half-angle",
     range: Range::between(Bound::Open(0.0), Bound::Open(90.0)),
     default: Some(60.0),
 };
@@ -20,7 +20,7 @@ pub static DIAMETER: Quantity = Quantity {
     name: "d",
     symbol: "d",
     unit: "m",
-    description: "base diameter of the cone and the body",
+    description: "base diameter",
     range: Range::POSITIVE,
     default: Some(0.052),
 };
@@ -31,7 +31,7 @@ pub static BODY_LENGTH: Quantity = Quantity {
     name: "h_body",
     symbol: "h_body",
     unit: "m",
-    description: "length of the cylindrical body behind the cone (the buoyancy's third stage)",
+    description: "length of the cylindrical body behind the cone",
     range: Range::NON_NEGATIVE,
     default: Some(0.25),
 };
@@ -42,7 +42,7 @@ pub static DRAG_COEFFICIENT: Quantity = Quantity {
     name: "C_ds",
     symbol: "C_ds",
     unit: "1",
-    description: "steady drag coefficient (the paper's fit unless given)",
+    description: "steady drag coefficient",
     range: Range::NON_NEGATIVE,
     default: None,
 };
@@ -53,7 +53,7 @@ pub static PEAK_DEPTH_RATIO: Quantity = Quantity {
     name: "Lp_over_h",
     symbol: "L_p/h",
     unit: "1",
-    description: "depth of the added-mass peak over the cone height (the paper's fit unless given)",
+    description: "peak depth over cone height",
     range: Range::POSITIVE,
     default: None,
 };
@@ -64,7 +64,7 @@ pub static ADDED_MASS_COEFFICIENT: Quantity = Quantity {
     name: "k_added_mass",
     symbol: "k",
     unit: "1",
-    description: "added-mass coefficient k, kappa = k tan^3(beta) (the paper's fit unless given)",
+    description: "added-mass coefficient k, kappa = k tan^3(beta)",
     range: Range::NON_NEGATIVE,
     default: None,
 };
@@ -75,7 +75,7 @@ pub static DECAY: Quantity = Quantity {
     name: "tau",
     symbol: "tau",
     unit: "1",
-    description: "decay rate of dm/dS past the peak depth (the paper's fit unless given)",
+    description: "decay rate of dm/dS past the peak",
     range: Range::above(Bound::Open(1e-6)),
     default: None,
 };
@@ -97,7 +97,7 @@ pub static GRAVITY: Quantity = Quantity {
     name: "g",
     symbol: "g",
     unit: "m/s2",
-    description: "gravitational acceleration, down positive",
+    description: "gravity",
     range: Range::NON_NEGATIVE,
     default: Some(9.81),
 };
@@ -108,7 +108,7 @@ pub static MASS: Quantity = Quantity {
     name: "m",
     symbol: "m_i",
     unit: "kg",
-    description: "mass of a segment, rear body first, nose last",
+    description: "mass of a segment",
     range: Range::POSITIVE,
     default: None,
 };
@@ -119,7 +119,7 @@ pub static STIFFNESS: Quantity = Quantity {
     name: "k",
     symbol: "k_j",
     unit: "N/m",
-    description: "stiffness of a link between two segments",
+    description: "stiffness of a link",
     range: Range::NON_NEGATIVE,
     default: None,
 };
@@ -130,7 +130,7 @@ pub static DAMPING: Quantity = Quantity {
     name: "c",
     symbol: "c_j",
     unit: "N.s/m",
-    description: "damping of a link between two segments (the paper's damper: 10 N s/m)",
+    description: "damping of a link",
     range: Range::NON_NEGATIVE,
     default: Some(crate::presets::PAPER_DAMPING),
 };
@@ -141,7 +141,7 @@ pub static SPEED: Quantity = Quantity {
     name: "U0",
     symbol: "U0",
     unit: "m/s",
-    description: "impact speed: every segment moving down at U0 at impact, springs unloaded",
+    description: "impact speed; every segment at x = 0 moving down at U0 at the start time",
     range: Range::POSITIVE,
     default: Some(3.1),
 };
@@ -212,8 +212,41 @@ pub static OUTPUT_INTERVAL: Quantity = Quantity {
     default: Some(1e-4),
 };
 
+/// Depth `S` of the nose tip below the undisturbed surface, an input of the law (SPEC 1).
+pub static DEPTH: Quantity = Quantity {
+    key: "depth",
+    name: "depth",
+    symbol: "S",
+    unit: "m",
+    description: "depth S of the nose tip below the free surface, down positive",
+    range: Range::FINITE,
+    default: Some(0.0),
+};
+
+/// Velocity `dS/dt` of the nose, an input of the law.
+pub static VELOCITY: Quantity = Quantity {
+    key: "velocity",
+    name: "velocity",
+    symbol: "dS/dt",
+    unit: "m/s",
+    description: "dS/dt, down positive",
+    range: Range::FINITE,
+    default: Some(0.0),
+};
+
+/// Acceleration `d2S/dt2` of the nose, an input of the law's added-mass inertia.
+pub static ACCELERATION: Quantity = Quantity {
+    key: "acceleration",
+    name: "acceleration",
+    symbol: "d2S/dt2",
+    unit: "m/s2",
+    description: "d2S/dt2, down positive (for F_added_inertia only)",
+    range: Range::FINITE,
+    default: Some(0.0),
+};
+
 /// Every input, in the order the documentation lists them.
-pub static ALL: [&Quantity; 19] = [
+pub static ALL: [&Quantity; 22] = [
     &BETA,
     &DIAMETER,
     &BODY_LENGTH,
@@ -233,6 +266,9 @@ pub static ALL: [&Quantity; 19] = [
     &ATOL,
     &MAX_STEP,
     &OUTPUT_INTERVAL,
+    &DEPTH,
+    &VELOCITY,
+    &ACCELERATION,
 ];
 
 #[cfg(test)]

@@ -182,6 +182,9 @@ pub struct ScenarioSpec {
     pub run: RunSpec,
 }
 
+/// Where a scenario names the paper's spring (`rigid`, `firm`, `soft` or N/m).
+pub const SPRING_KEY: &str = "projectile.spring";
+
 /// A checked scenario, ready to run.
 #[derive(Debug, Clone)]
 pub struct Scenario {
@@ -204,14 +207,23 @@ impl ScenarioSpec {
         Self::deserialize(toml::Value::Table(t)).map_err(|e| Error::Parse(e.to_string()))
     }
 
+    /// The paper's prototype of cone `beta_deg` with `spring`, hitting the water at `speed`.
+    pub fn prototype(beta_deg: f64, spring: Spring, speed: f64) -> Self {
+        let mut s = Self::default();
+        s.nose.beta_deg = Some(beta_deg);
+        s.projectile.spring = Some(spring.label());
+        s.entry.speed = Some(speed);
+        s
+    }
+
     /// The paper's 60 deg nose with the firm spring at 3.1 m/s (its Fig. 5): what the CLI
     /// runs when neither a file nor a flag says otherwise.
     pub fn paper_default() -> Self {
-        let mut s = Self::default();
-        s.nose.beta_deg = BETA.default;
-        s.projectile.spring = Some(Spring::Firm.label());
-        s.entry.speed = crate::parameters::SPEED.default;
-        s
+        Self::prototype(
+            BETA.default_value(),
+            Spring::Firm,
+            crate::parameters::SPEED.default_value(),
+        )
     }
 
     /// The cone half-angle, which every scenario must give.

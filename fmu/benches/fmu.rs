@@ -5,7 +5,7 @@ use std::hint::black_box;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use gannet_fmu::exports::*;
 use gannet_fmu::fmi2::*;
-use gannet_fmu::models::shipped;
+use gannet_fmu::models::packages;
 
 // The tests' minimal host (callbacks capturing the log), shared rather than written again.
 #[path = "../tests/common/mod.rs"]
@@ -13,7 +13,7 @@ mod common;
 
 /// An initialized instance of the `n`-segment projectile (`kind` 0 = ME, 1 = CS).
 fn instance(n: usize, kind: i32) -> common::Fmu {
-    let f = common::Fmu::new(&shipped(n).unwrap().pop().unwrap(), kind);
+    let f = common::Fmu::new(&packages(n).unwrap().pop().unwrap(), kind);
     assert_eq!(f.init(0.0, None), fmi2Status::fmi2OK);
     f
 }

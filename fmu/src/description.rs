@@ -11,6 +11,8 @@ use sha2::{Digest, Sha256};
 
 use crate::instance::LOG_CATEGORIES;
 use crate::model::ModelInfo;
+use gannet_core::quantity::Range;
+
 use crate::variables::{Causality, Initial, Kind, UNITS, Variability};
 
 fn esc(s: &str) -> String {
@@ -109,16 +111,8 @@ fn render(info: &ModelInfo, guid: &str) -> String {
                 "continuous"
             }
         );
-        if let Some(i) = v.initial {
-            let _ = write!(
-                a,
-                r#" initial="{}""#,
-                if i == Initial::Exact {
-                    "exact"
-                } else {
-                    "calculated"
-                }
-            );
+        if v.initial == Some(Initial::Calculated) {
+            let _ = write!(a, r#" initial="calculated""#);
         }
         let mut t = String::new();
         match v.kind {
@@ -138,10 +132,13 @@ fn render(info: &ModelInfo, guid: &str) -> String {
                 if let Some(u) = v.unit {
                     let _ = write!(t, r#" unit="{}""#, esc(u));
                 }
-                if let Some(m) = v.min {
+                // FMI's min and max are inclusive: an open end is declared as the nearest
+                // value the binary accepts.
+                let (min, max) = v.min_max();
+                if let Some(m) = min {
                     let _ = write!(t, r#" min="{}""#, num(m));
                 }
-                if let Some(m) = v.max {
+                if let Some(m) = max {
                     let _ = write!(t, r#" max="{}""#, num(m));
                 }
                 if let Some(s) = v.start {
@@ -246,19 +243,10 @@ pub fn documentation(info: &ModelInfo, segments: Option<usize>) -> String {
         "<h2>Variables</h2>\n<table><tr><th>name</th><th>causality</th><th>unit</th><th>range</th><th>start</th><th>description</th></tr>"
     );
     for v in &info.variables {
-        let range = match (v.min, v.max) {
-            (None, None) => String::new(),
-            (lo, hi) => {
-                let (a, b) = (
-                    lo.map_or("-inf".into(), |x| x.to_string()),
-                    hi.map_or("inf".into(), |x| x.to_string()),
-                );
-                if v.exclusive {
-                    format!("({a}, {b})")
-                } else {
-                    format!("[{a}, {b}]")
-                }
-            }
+        let range = if v.range == Range::FINITE || v.kind == Kind::Boolean {
+            String::new()
+        } else {
+            v.range.interval()
         };
         let _ = writeln!(
             h,

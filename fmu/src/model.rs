@@ -36,7 +36,30 @@ impl ModelInfo {
     }
 }
 
-/// A model's equations, on the value vector `v` (indexed by value reference).
+/// The core's error in the model's own names: a field the core names by its quantity (and
+/// element) is named by the variable declared from that quantity, `projectile.masses[0]`
+/// becoming `m[1]`.
+pub fn core_error(info: &ModelInfo, e: &gannet_core::Error) -> String {
+    match e {
+        gannet_core::Error::Invalid(p) => {
+            let own = p.quantity.and_then(|q| {
+                info.variables
+                    .iter()
+                    .find(|v| v.is(q, p.index))
+                    .map(|v| v.name.as_str())
+            });
+            format!(
+                "{} = {} is out of range: allowed {}",
+                own.unwrap_or(&p.field),
+                p.value,
+                p.allowed
+            )
+        }
+        other => other.to_string(),
+    }
+}
+
+/// A model's equations, on the value vector `values` (indexed by value reference).
 ///
 /// The layer calls [`Model::initialize`] at `fmi2ExitInitializationMode` (parameters are fixed
 /// from then on), [`Model::evaluate`] whenever an output or an event indicator is read after
@@ -47,22 +70,27 @@ pub trait Model: Send + Sync {
 
     /// Check the parameters and build what the equations need; set the calculated states.
     /// The error names the variable and its allowed range.
-    fn initialize(&mut self, v: &mut [f64], t0: f64, tolerance: Option<f64>) -> Result<(), String>;
+    fn initialize(
+        &mut self,
+        values: &mut [f64],
+        t0: f64,
+        tolerance: Option<f64>,
+    ) -> Result<(), String>;
 
     /// Compute outputs and derivatives from parameters, inputs and states at time `t`.
-    fn evaluate(&mut self, v: &mut [f64], t: f64);
+    fn evaluate(&mut self, values: &mut [f64], t: f64);
 
     /// Compute the derivatives alone (a host integrating the states asks for them far more
     /// often than for the outputs); by default everything.
-    fn evaluate_derivatives(&mut self, v: &mut [f64], t: f64) {
-        self.evaluate(v, t)
+    fn evaluate_derivatives(&mut self, values: &mut [f64], t: f64) {
+        self.evaluate(values, t)
     }
 
     /// Event indicators: continuous residuals, never a bare sign.
-    fn event_indicators(&mut self, v: &[f64], out: &mut [f64]);
+    fn event_indicators(&mut self, values: &[f64], out: &mut [f64]);
 
     /// Advance the states from `t` by `h` (co-simulation); the outputs are evaluated after.
-    fn do_step(&mut self, v: &mut [f64], t: f64, h: f64) -> Result<(), String>;
+    fn do_step(&mut self, values: &mut [f64], t: f64, h: f64) -> Result<(), String>;
 
     /// A copy, for fmi2GetFMUstate.
     fn box_clone(&self) -> Box<dyn Model>;

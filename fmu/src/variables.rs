@@ -1,5 +1,7 @@
-//! A model's variables, declared once: the FMI layer checks `fmi2Set*` against them and the
-//! modelDescription.xml is generated from them.
+//! A model's variables, declared once from the core's quantities: the FMI layer checks
+//! `fmi2Set*` against them and the modelDescription.xml is generated from them.
+
+use gannet_core::quantity::{Quantity, Range};
 
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -17,10 +19,9 @@ pub enum Variability {
     Continuous,
 }
 
-/// FMI 2.0 initial.
+/// FMI 2.0 initial: every variable that declares one is calculated by the model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Initial {
-    Exact,
     Calculated,
 }
 
@@ -31,20 +32,24 @@ pub enum Kind {
     Boolean,
 }
 
-/// One scalar variable. Its value reference is its index in the model's list.
+/// One scalar variable. Its value reference is its index in the model's list, handed out by
+/// [`Declaration::add`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Variable {
     pub name: String,
+    /// The core's declaration this variable stands for: its unit, range, default and
+    /// description come from it, and an error the core raises about it names this variable.
+    pub quantity: Option<&'static Quantity>,
+    /// The element (from 0) of a quantity given per segment or link.
+    pub index: Option<usize>,
     pub kind: Kind,
     pub causality: Causality,
     pub variability: Variability,
     pub initial: Option<Initial>,
     pub start: Option<f64>,
     pub unit: Option<&'static str>,
-    pub min: Option<f64>,
-    pub max: Option<f64>,
-    /// Strict bounds: the value must lie strictly inside (min, max).
-    pub exclusive: bool,
+    /// What `fmi2Set*` accepts; declared as `min`/`max` (inclusive, FMI 2.0 section 2.2.7).
+    pub range: Range,
     pub description: String,
     /// For a derivative: the value reference of its state.
     pub derivative_of: Option<usize>,
@@ -59,29 +64,39 @@ impl Variable {
     ) -> Self {
         Variable {
             name: name.into(),
+            quantity: None,
+            index: None,
             kind,
             causality,
             variability,
             initial: None,
             start: None,
             unit: None,
-            min: None,
-            max: None,
-            exclusive: false,
+            range: Range::FINITE,
             description: String::new(),
             derivative_of: None,
         }
     }
 
-    /// A fixed parameter with a start value.
-    pub fn parameter(name: impl Into<String>, start: f64) -> Self {
+    fn of(q: &'static Quantity, causality: Causality, variability: Variability) -> Self {
         Variable {
-            start: Some(start),
-            ..Self::new(name, Kind::Real, Causality::Parameter, Variability::Fixed)
+            quantity: Some(q),
+            unit: Some(q.unit),
+            range: q.range,
+            description: q.description.to_string(),
+            ..Self::new(q.name, Kind::Real, causality, variability)
         }
     }
 
-    /// A fixed Boolean parameter.
+    /// A fixed parameter: the core's quantity, starting at its default.
+    pub fn parameter(q: &'static Quantity) -> Self {
+        Variable {
+            start: q.default,
+            ..Self::of(q, Causality::Parameter, Variability::Fixed)
+        }
+    }
+
+    /// A fixed Boolean parameter of the FMU's own.
     pub fn boolean_parameter(name: impl Into<String>, start: bool) -> Self {
         Variable {
             start: Some(if start { 1.0 } else { 0.0 }),
@@ -94,41 +109,61 @@ impl Variable {
         }
     }
 
-    /// A continuous input with a start value.
-    pub fn input(name: impl Into<String>, start: f64) -> Self {
+    /// A continuous input: the core's quantity.
+    pub fn input(q: &'static Quantity, start: f64) -> Self {
         Variable {
             start: Some(start),
-            ..Self::new(name, Kind::Real, Causality::Input, Variability::Continuous)
+            ..Self::of(q, Causality::Input, Variability::Continuous)
         }
     }
 
-    /// A continuous output, calculated.
-    pub fn output(name: impl Into<String>) -> Self {
+    /// A continuous output, calculated: the core's quantity.
+    pub fn output(q: &'static Quantity) -> Self {
         Variable {
             initial: Some(Initial::Calculated),
-            ..Self::new(name, Kind::Real, Causality::Output, Variability::Continuous)
+            ..Self::of(q, Causality::Output, Variability::Continuous)
         }
     }
 
     /// A continuous state, calculated at initialisation.
-    pub fn state(name: impl Into<String>) -> Self {
+    pub fn state(q: &'static Quantity) -> Self {
         Variable {
             initial: Some(Initial::Calculated),
-            ..Self::new(name, Kind::Real, Causality::Local, Variability::Continuous)
+            ..Self::of(q, Causality::Local, Variability::Continuous)
         }
     }
 
-    /// The derivative of the state with value reference `of`.
-    pub fn derivative(name: impl Into<String>, of: usize) -> Self {
+    /// The derivative of the state `state` with value reference `of`.
+    pub fn derivative(state: &Variable, of: usize, unit: &'static str) -> Self {
         Variable {
             initial: Some(Initial::Calculated),
             derivative_of: Some(of),
-            ..Self::new(name, Kind::Real, Causality::Local, Variability::Continuous)
+            unit: Some(unit),
+            ..Self::new(
+                format!("der({})", state.name),
+                Kind::Real,
+                Causality::Local,
+                Variability::Continuous,
+            )
         }
     }
 
-    pub fn unit(mut self, u: &'static str) -> Self {
-        self.unit = Some(u);
+    /// Element `i` (from 0) of a quantity given per segment or link: named `name[i + 1]`, and
+    /// described as that segment's or link's.
+    pub fn element(mut self, i: usize) -> Self {
+        if let Some(q) = self.quantity {
+            self.name = q.indexed_name(i);
+        }
+        self.index = Some(i);
+        self.description = self
+            .description
+            .replace("of a segment", &format!("of segment {}", i + 1))
+            .replace("of a link", &format!("of link {}", i + 1));
+        self
+    }
+
+    pub fn start(mut self, v: f64) -> Self {
+        self.start = Some(v);
         self
     }
 
@@ -137,54 +172,54 @@ impl Variable {
         self
     }
 
-    /// Allowed range `[min, max]` (either may be open).
-    pub fn range(mut self, min: Option<f64>, max: Option<f64>) -> Self {
-        self.min = min;
-        self.max = max;
-        self
+    /// Whether the core's error `e` is about this variable.
+    pub fn is(&self, q: &Quantity, index: Option<usize>) -> bool {
+        self.quantity.is_some_and(|own| own.key == q.key) && self.index == index
     }
 
-    /// Allowed range strictly inside `(min, max)`.
-    pub fn open_range(mut self, min: f64, max: f64) -> Self {
-        self.min = Some(min);
-        self.max = Some(max);
-        self.exclusive = true;
-        self
+    /// The inclusive `min` and `max` an FMU declares: the nearest allowed value at an open end.
+    pub fn min_max(&self) -> (Option<f64>, Option<f64>) {
+        (
+            self.range.lower.map(|b| b.inclusive(true)),
+            self.range.upper.map(|b| b.inclusive(false)),
+        )
     }
 
     /// Why `v` is not allowed, if it is not.
     pub fn check(&self, v: f64) -> Result<(), String> {
-        if self.kind == Kind::Boolean {
+        if self.kind == Kind::Boolean || self.range.contains(v) {
             return Ok(());
         }
-        let range = || {
-            let (lo, hi) = (
-                self.min.map_or("-inf".into(), |m| m.to_string()),
-                self.max.map_or("inf".into(), |m| m.to_string()),
-            );
-            if self.exclusive {
-                format!("({lo}, {hi})")
-            } else {
-                format!("[{lo}, {hi}]")
-            }
-        };
         let unit = self.unit.map_or(String::new(), |u| format!(" {u}"));
-        let bad = !v.is_finite()
-            || self
-                .min
-                .is_some_and(|m| if self.exclusive { v <= m } else { v < m })
-            || self
-                .max
-                .is_some_and(|m| if self.exclusive { v >= m } else { v > m });
-        if bad {
-            Err(format!(
-                "{} = {v} is out of range: allowed {}{unit}, finite",
-                self.name,
-                range()
-            ))
-        } else {
-            Ok(())
+        Err(format!(
+            "{} = {v} is out of range: allowed {}{unit}, finite",
+            self.name,
+            self.range.interval()
+        ))
+    }
+}
+
+/// A model's variables being declared: each [`Declaration::add`] hands out the value reference
+/// of the variable it adds, so a model keeps value references by name, never by counting.
+#[derive(Debug, Default)]
+pub struct Declaration {
+    pub variables: Vec<Variable>,
+}
+
+impl Declaration {
+    /// Add a variable; its value reference.
+    pub fn add(&mut self, v: Variable) -> usize {
+        self.variables.push(v);
+        self.variables.len() - 1
+    }
+
+    /// Add `n` variables made by `f(i)`; their value references.
+    pub fn add_each(&mut self, n: usize, f: impl Fn(usize) -> Variable) -> std::ops::Range<usize> {
+        let start = self.variables.len();
+        for i in 0..n {
+            self.add(f(i));
         }
+        start..self.variables.len()
     }
 }
 

@@ -13,13 +13,13 @@ use gannet_core::ode::OdeSystem;
 use gannet_fmu::exports::*;
 use gannet_fmu::fmi2::fmi2Status::{fmi2Error, fmi2OK};
 use gannet_fmu::fmi2::*;
-use gannet_fmu::models::{self, Shipped, shipped};
+use gannet_fmu::models::{self, Package, packages};
 
-fn projectile(n: usize) -> Shipped {
-    shipped(n).unwrap().pop().unwrap()
+fn projectile(n: usize) -> Package {
+    packages(n).unwrap().pop().unwrap()
 }
-fn force() -> Shipped {
-    shipped(2).unwrap().remove(0)
+fn force() -> Package {
+    packages(2).unwrap().remove(0)
 }
 
 #[test]

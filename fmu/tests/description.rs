@@ -2,12 +2,12 @@
 //! the description.
 
 use gannet_fmu::description::guid;
-use gannet_fmu::models::{self, shipped};
+use gannet_fmu::models::{self, packages};
 
 #[test]
 fn checked_in_descriptions_match_the_generator() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/../modelDescription");
-    for m in shipped(2).unwrap() {
+    for m in packages(2).unwrap() {
         let path = format!("{root}/{}/modelDescription.xml", m.identifier());
         let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
         assert!(
@@ -55,7 +55,7 @@ fn guid_is_a_stable_hash_of_the_description() {
 #[test]
 fn descriptions_declare_what_fmpy_checks() {
     for n in [1, 2, 5] {
-        for m in shipped(n).unwrap() {
+        for m in packages(n).unwrap() {
             let x = m.model_description();
             // XSD element order.
             let order = [

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-a9dfc6f9bef397e19535db919eed85f1}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-a7d15128d28d9942a20a7ac86386052b}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="SegmentedProjectile" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -28,35 +28,35 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed">
-      <Real unit="deg" min="0.0" max="90.0" start="60.0"/>
+      <Real unit="deg" min="5e-324" max="89.99999999999999" start="60.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="U0" valueReference="1" description="impact speed (&gt; 0); every segment at x = 0 moving down at U0 at the start time" causality="parameter" variability="fixed">
-      <Real unit="m/s" min="0.0" start="3.1"/>
+    <ScalarVariable name="U0" valueReference="1" description="impact speed; every segment at x = 0 moving down at U0 at the start time" causality="parameter" variability="fixed">
+      <Real unit="m/s" min="5e-324" start="3.1"/>
     </ScalarVariable>
     <!-- index 3 -->
-    <ScalarVariable name="d" valueReference="2" description="nose base diameter (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.052"/>
+    <ScalarVariable name="d" valueReference="2" description="base diameter" causality="parameter" variability="fixed">
+      <Real unit="m" min="5e-324" start="0.052"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="h_body" valueReference="3" description="cylindrical body behind the cone" causality="parameter" variability="fixed">
+    <ScalarVariable name="h_body" valueReference="3" description="length of the cylindrical body behind the cone" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="rho" valueReference="4" description="water density (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" min="0.0" start="1000.0"/>
+    <ScalarVariable name="rho" valueReference="4" description="water density" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="5e-324" start="1000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="g" valueReference="5" description="gravity" causality="parameter" variability="fixed">
       <Real unit="m/s2" min="0.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="m[1]" valueReference="6" description="mass of segment 1, rear body (carries the accelerometer) (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="0.5268"/>
+    <ScalarVariable name="m[1]" valueReference="6" description="mass of segment 1, rear body (carries the accelerometer)" causality="parameter" variability="fixed">
+      <Real unit="kg" min="5e-324" start="0.5268"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="m[2]" valueReference="7" description="mass of segment 2, nose (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="0.0" start="0.06428"/>
+    <ScalarVariable name="m[2]" valueReference="7" description="mass of segment 2, nose" causality="parameter" variability="fixed">
+      <Real unit="kg" min="5e-324" start="0.06428"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="k[1]" valueReference="8" description="stiffness of link 1 (segments 1 and 2)" causality="parameter" variability="fixed">
@@ -143,19 +143,19 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="F_hydro" valueReference="29" description="hydrodynamic force on the nose, up positive" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_hydro" valueReference="29" description="F_unsteady + F_drag + F_buoyancy, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="F_unsteady" valueReference="30" description="unsteady force dm/dS v max(v, 0)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_unsteady" valueReference="30" description="dm/dS v max(v, 0), up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="F_drag" valueReference="31" description="steady drag" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_drag" valueReference="31" description="0.5 rho C_ds A_b v |v|, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="F_buoyancy" valueReference="32" description="buoyancy" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_buoyancy" valueReference="32" description="rho g V_s, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 34 -->

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-4a5f69f885756c026376b3f6c4d6f3f2}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-0765344a99d1aba90c21fb6ef3f79a0b}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="WaterEntryForce" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <CoSimulation modelIdentifier="WaterEntryForce" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -27,19 +27,19 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed">
-      <Real unit="deg" min="0.0" max="90.0" start="60.0"/>
+      <Real unit="deg" min="5e-324" max="89.99999999999999" start="60.0"/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="d" valueReference="1" description="base diameter (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="m" min="0.0" start="0.052"/>
+    <ScalarVariable name="d" valueReference="1" description="base diameter" causality="parameter" variability="fixed">
+      <Real unit="m" min="5e-324" start="0.052"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="h_body" valueReference="2" description="length of the cylindrical body behind the cone" causality="parameter" variability="fixed">
       <Real unit="m" min="0.0" start="0.25"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="rho" valueReference="3" description="water density (&gt; 0)" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" min="0.0" start="1000.0"/>
+    <ScalarVariable name="rho" valueReference="3" description="water density" causality="parameter" variability="fixed">
+      <Real unit="kg/m3" min="5e-324" start="1000.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="g" valueReference="4" description="gravity" causality="parameter" variability="fixed">
@@ -54,8 +54,8 @@
       <Real unit="1" min="0.0" start="0.5950747274892492"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="Lp_over_h" valueReference="7" description="peak depth over cone height, &gt; 0 (used when use_paper_fit = false)" causality="parameter" variability="fixed">
-      <Real unit="1" min="0.0" start="0.9176"/>
+    <ScalarVariable name="Lp_over_h" valueReference="7" description="peak depth over cone height (used when use_paper_fit = false)" causality="parameter" variability="fixed">
+      <Real unit="1" min="5e-324" start="0.9176"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="k_added_mass" valueReference="8" description="added-mass coefficient k, kappa = k tan^3(beta) (used when use_paper_fit = false)" causality="parameter" variability="fixed">
@@ -63,7 +63,7 @@
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="tau" valueReference="9" description="decay rate of dm/dS past the peak (used when use_paper_fit = false)" causality="parameter" variability="fixed">
-      <Real unit="1" min="1e-6" start="1.9017999999999997"/>
+      <Real unit="1" min="1.0000000000000002e-6" start="1.9017999999999997"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="depth" valueReference="10" description="depth S of the nose tip below the free surface, down positive" causality="input" variability="continuous">
@@ -98,7 +98,7 @@
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="F_hydro" valueReference="18" description="F_unsteady + F_drag + F_buoyancy, up positive: apply it with added_mass added to the body's mass" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="F_hydro" valueReference="18" description="F_unsteady + F_drag + F_buoyancy, up positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
     <!-- index 20 -->

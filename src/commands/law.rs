@@ -3,7 +3,9 @@
 use anyhow::Result;
 use clap::Args;
 use gannet_core::law::{Water, WaterEntryLaw};
-use gannet_core::nose::{DEFAULT_BODY_LENGTH, Nose, PAPER_DIAMETER};
+use gannet_core::nose::Nose;
+use gannet_core::observe::law::ALL as OUTPUTS;
+use gannet_core::parameters::{BODY_LENGTH, DEPTH, DIAMETER, VELOCITY};
 
 #[derive(Debug, Args)]
 pub struct LawArgs {
@@ -16,10 +18,10 @@ pub struct LawArgs {
     )]
     pub cone: f64,
     /// Base diameter, m.
-    #[arg(long, value_name = "m", default_value_t = PAPER_DIAMETER, allow_negative_numbers = true)]
+    #[arg(long, value_name = "m", default_value_t = DIAMETER.default_value(), allow_negative_numbers = true)]
     pub diameter: f64,
     /// Body length behind the cone, m.
-    #[arg(long, value_name = "m", default_value_t = DEFAULT_BODY_LENGTH, allow_negative_numbers = true)]
+    #[arg(long, value_name = "m", default_value_t = BODY_LENGTH.default_value(), allow_negative_numbers = true)]
     pub h_body: f64,
     /// Depths S, m, comma-separated.
     #[arg(
@@ -46,17 +48,26 @@ pub struct LawArgs {
 
 pub fn run(a: &LawArgs) -> Result<()> {
     let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())?;
-    let mut rows = vec![];
-    for &s in &a.depth {
-        for &v in &a.velocity {
-            let f = law.evaluate(s, v);
-            let mut j = serde_json::to_value(f)?;
-            j["depth"] = s.into();
-            j["velocity"] = v.into();
-            rows.push(j);
-        }
-    }
+    let points: Vec<(f64, f64)> = a
+        .depth
+        .iter()
+        .flat_map(|&s| a.velocity.iter().map(move |&v| (s, v)))
+        .collect();
     if a.json {
+        // One object per point, keyed by the declared names (as the FMU's variables).
+        let rows: Vec<serde_json::Value> = points
+            .iter()
+            .map(|&(s, v)| {
+                let f = law.evaluate(s, v);
+                let mut row = serde_json::Map::new();
+                row.insert(DEPTH.name.into(), s.into());
+                row.insert(VELOCITY.name.into(), v.into());
+                for o in OUTPUTS {
+                    row.insert(o.quantity.name.into(), (o.value)(&f).into());
+                }
+                row.into()
+            })
+            .collect();
         println!("{}", serde_json::to_string(&rows)?);
         return Ok(());
     }
@@ -65,23 +76,23 @@ pub fn run(a: &LawArgs) -> Result<()> {
         law.peak_depth(),
         law.cone_height()
     );
-    println!(
-        "{:>10} {:>8} | {:>12} {:>12} {:>12} {:>12} {:>12} {:>8}",
-        "S (m)", "v (m/s)", "m_a (kg)", "F_u (N)", "F_d (N)", "F_b (N)", "F_h (N)", "C_d"
+    let head = |name: &str, unit: &str| format!("{:>16}", format!("{name} [{unit}]"));
+    let mut line = format!(
+        "{}{}",
+        head(DEPTH.name, DEPTH.unit),
+        head(VELOCITY.name, VELOCITY.unit)
     );
-    for r in &rows {
-        let g = |k: &str| r[k].as_f64().unwrap_or(f64::NAN);
-        println!(
-            "{:>10.5} {:>8.3} | {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>12.5e} {:>8.4}",
-            g("depth"),
-            g("velocity"),
-            g("added_mass"),
-            g("unsteady"),
-            g("drag"),
-            g("buoyancy"),
-            g("hydro"),
-            g("drag_coefficient")
-        );
+    for o in OUTPUTS {
+        line += &head(o.quantity.name, o.quantity.unit);
+    }
+    println!("{line}");
+    for &(s, v) in &points {
+        let f = law.evaluate(s, v);
+        let mut line = format!("{s:>16.5}{v:>16.3}");
+        for o in OUTPUTS {
+            line += &format!("{:>16.5e}", (o.value)(&f));
+        }
+        println!("{line}");
     }
     Ok(())
 }

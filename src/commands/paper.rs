@@ -6,8 +6,9 @@ use std::path::{Path, PathBuf};
 use anyhow::{Context, Result};
 use clap::Args;
 use gannet_core::paper;
+use gannet_core::parameters::{BETA, SPEED};
 use gannet_core::presets::{CONE_ANGLES, IMPACT_SPEEDS, Spring};
-use gannet_core::scenario::{ScenarioSpec, SweepSpec};
+use gannet_core::scenario::{SPRING_KEY, ScenarioSpec, SweepSpec};
 use rayon::prelude::*;
 
 use crate::commands::table;
@@ -22,7 +23,7 @@ pub struct PaperArgs {
     pub out: PathBuf,
 }
 
-const SPRINGS: [&str; 3] = ["rigid", "firm", "soft"];
+const SPRINGS: [Spring; 3] = [Spring::Rigid, Spring::Firm, Spring::Soft];
 const FIGURE_CONES: [f64; 3] = [45.0, 60.0, 80.0];
 
 pub fn run(a: &PaperArgs) -> Result<()> {
@@ -44,18 +45,18 @@ pub fn run(a: &PaperArgs) -> Result<()> {
 
     // The 90-run study: 10 cones x 3 springs x 3 speeds.
     let study_spec = SweepSpec {
-        base: toml::from_str("[nose]\nbeta_deg = 60.0\n[entry]\nspeed = 3.1\n")?,
+        base: toml::Table::try_from(ScenarioSpec::paper_default())?,
         grid: [
             (
-                "nose.beta_deg".to_string(),
+                BETA.key.to_string(),
                 CONE_ANGLES.iter().map(|&c| c.into()).collect(),
             ),
             (
-                "projectile.spring".to_string(),
-                SPRINGS.iter().map(|&s| s.into()).collect(),
+                SPRING_KEY.to_string(),
+                SPRINGS.iter().map(|s| s.label().into()).collect(),
             ),
             (
-                "entry.speed".to_string(),
+                SPEED.key.to_string(),
                 IMPACT_SPEEDS.iter().map(|&u| u.into()).collect(),
             ),
         ]
@@ -148,7 +149,10 @@ fn rapier_drop(out: &Path) -> Result<String> {
     let builder = gannet_rapier::prelude::SegmentedProjectileBuilder::paper(beta, Spring::Firm)?;
     let r = gannet_rapier::drop::vertical_drop(builder, beta, &chain.masses, u0, 1e-5, 0.05)?;
     let h = gannet_core::nose::Nose::paper(beta).cone_height();
-    let sc = ScenarioSpec::from_toml(&format!("[nose]\nbeta_deg = {beta}\n[projectile]\nspring = \"firm\"\n[entry]\nspeed = {u0}\n[run]\nduration = 0.05\noutput_interval = 1e-5\n"))?.build()?;
+    let mut spec = ScenarioSpec::prototype(beta, Spring::Firm, u0);
+    spec.run.duration = 0.05;
+    spec.run.output_interval = 1e-5;
+    let sc = spec.build()?;
     let ts = series::record(&sc, sc.output_interval)?;
     let panel = Panel {
         title: "rapier3d + hook vs core: 60 deg, firm, 3.1 m/s".into(),
@@ -201,19 +205,32 @@ fn force_time(out: &Path) -> Result<Vec<PathBuf>> {
                 y_label: "C_body (-)".into(),
                 ..Default::default()
             };
-            let mut nose = Panel { title: format!("nose, beta = {beta} deg, U0 = {u} m/s"), y_label: "C_nose (-)".into(), ..body.clone() };
+            let mut nose = Panel {
+                title: format!("nose, beta = {beta} deg, U0 = {u} m/s"),
+                y_label: "C_nose (-)".into(),
+                ..body.clone()
+            };
             for (ci, spring) in SPRINGS.iter().enumerate() {
                 let h = gannet_core::nose::Nose::paper(beta).cone_height();
                 let duration = (12.0 * h / u).min(0.1);
-                let text = format!(
-                    "[nose]\nbeta_deg = {beta}\n[projectile]\nspring = \"{spring}\"\n[entry]\nspeed = {u}\n[run]\nduration = {duration}\noutput_interval = {}\n",
-                    h / u / 100.0
-                );
-                let sc = ScenarioSpec::from_toml(&text)?.build()?;
+                let mut spec = ScenarioSpec::prototype(beta, *spring, u);
+                spec.run.duration = duration;
+                spec.run.output_interval = h / u / 100.0;
+                let sc = spec.build()?;
                 let ts = series::record(&sc, sc.output_interval)?;
-                let label = Spring::parse("spring", spring)?.label();
-                body.series.push(Series { label: label.clone(), points: ts.xy("t_star", "C_body"), mark: Mark::Line, colour: ci });
-                nose.series.push(Series { label, points: ts.xy("t_star", "C_nose"), mark: Mark::Line, colour: ci });
+                let label = spring.label();
+                body.series.push(Series {
+                    label: label.clone(),
+                    points: ts.xy("t_star", "C_body"),
+                    mark: Mark::Line,
+                    colour: ci,
+                });
+                nose.series.push(Series {
+                    label,
+                    points: ts.xy("t_star", "C_nose"),
+                    mark: Mark::Line,
+                    colour: ci,
+                });
             }
             Ok((body, nose))
         })

@@ -8,6 +8,8 @@ use clap::Args;
 use crate::args::DropArgs;
 use crate::series::{self, TimeSeries};
 use gannet::plot::{self, Mark, Panel, Series};
+use gannet_core::observe::law::{F_BUOYANCY, F_DRAG, F_UNSTEADY};
+use gannet_core::observe::projectile::TIME;
 
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -95,6 +97,7 @@ pub fn title(sc: &gannet_core::scenario::Scenario) -> String {
 }
 
 fn draw(ts: &TimeSeries, path: &Path, title: &str) -> Result<()> {
+    let time = TIME.quantity.name;
     let c = Panel {
         title: format!("Force coefficients, {title}"),
         x_label: "t* = t U0 / h (-)".into(),
@@ -123,19 +126,19 @@ fn draw(ts: &TimeSeries, path: &Path, title: &str) -> Result<()> {
         series: vec![
             Series {
                 label: "F_u (unsteady)".into(),
-                points: ms(ts.xy("t", "F_u")),
+                points: ms(ts.xy(time, F_UNSTEADY.quantity.name)),
                 mark: Mark::Line,
                 colour: 0,
             },
             Series {
                 label: "F_d (steady drag)".into(),
-                points: ms(ts.xy("t", "F_d")),
+                points: ms(ts.xy(time, F_DRAG.quantity.name)),
                 mark: Mark::Line,
                 colour: 1,
             },
             Series {
                 label: "F_b (buoyancy)".into(),
-                points: ms(ts.xy("t", "F_b")),
+                points: ms(ts.xy(time, F_BUOYANCY.quantity.name)),
                 mark: Mark::Line,
                 colour: 2,
             },

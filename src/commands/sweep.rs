@@ -4,9 +4,8 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use gannet_core::scenario::SweepSpec;
+use gannet_core::scenario::{ScenarioSpec, SweepSpec};
 
-use crate::args::DEFAULT_SCENARIO;
 use crate::study;
 
 #[derive(Debug, Args)]
@@ -52,7 +51,7 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
             SweepSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
         }
         None => SweepSpec {
-            base: toml::from_str(DEFAULT_SCENARIO)?,
+            base: toml::Table::try_from(ScenarioSpec::paper_default())?,
             ..Default::default()
         },
     };

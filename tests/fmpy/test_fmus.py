@@ -104,14 +104,14 @@ def test_water_entry_force_matches_the_core_law():
         s.enterInitializationMode()
         s.setReal([vr["beta_deg"]], [beta])
         s.exitInitializationMode()
-        names = {"added_mass": "added_mass", "dm_dS": "dm_ds", "F_unsteady": "unsteady", "F_drag": "drag",
-                 "F_buoyancy": "buoyancy", "F_hydro": "hydro", "Cd": "drag_coefficient",
-                 "wetted_area": "wetted_area", "submerged_volume": "submerged_volume"}
+        # The CLI and the FMU name the law's outputs from the same declaration.
+        names = [k for k in ref[0] if k not in ("depth", "velocity")]
+        assert len(names) == 9 and all(n in vr for n in names), names
         for row in ref:
             s.setReal([vr["depth"], vr["velocity"]], [row["depth"], row["velocity"]])
             got = s.getReal([vr[n] for n in names])
-            for (n, key), g in zip(names.items(), got):
-                want = row[key]
+            for n, g in zip(names, got):
+                want = row[n]
                 assert abs(g - want) <= 1e-9 * max(abs(want), 1e-300), (beta, row["depth"], row["velocity"], n, g, want)
         s.terminate()
         s.freeInstance()

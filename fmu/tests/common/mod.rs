@@ -6,7 +6,7 @@ use std::sync::Mutex;
 
 use gannet_fmu::exports::*;
 use gannet_fmu::fmi2::*;
-use gannet_fmu::models::Shipped;
+use gannet_fmu::models::Package;
 
 /// A host logger. The C type is variadic; gannet always passes ("%s", message), which on the
 /// x86_64 and aarch64 C ABIs arrives in the same registers as this fixed-argument function.
@@ -57,12 +57,12 @@ pub const ME: i32 = 0;
 pub const CS: i32 = 1;
 
 impl Fmu {
-    pub fn new(shipped: &Shipped, kind: i32) -> Fmu {
+    pub fn new(package: &Package, kind: i32) -> Fmu {
         let log = Box::new(Mutex::new(vec![]));
         let cb = callbacks(&log);
         let guid = CString::new(gannet_fmu::description::guid(
-            shipped.model.info(),
-            shipped.segments,
+            package.model.info(),
+            package.segments,
         ))
         .unwrap();
         let c = unsafe {
@@ -81,7 +81,7 @@ impl Fmu {
             "instantiate failed: {:?}",
             log.lock().unwrap()
         );
-        let names = shipped
+        let names = package
             .model
             .info()
             .variables

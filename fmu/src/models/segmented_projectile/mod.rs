@@ -4,4 +4,4 @@ mod equations;
 mod variables;
 
 pub use equations::SegmentedProjectile;
-pub use variables::Layout;
+pub use variables::Vars;

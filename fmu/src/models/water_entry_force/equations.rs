@@ -1,16 +1,18 @@
 //! The equations of `WaterEntryForce`: the core's law, evaluated at the inputs.
 
+use std::sync::Arc;
+
 use gannet_core::fits::Fits;
 use gannet_core::law::{Water, WaterEntryLaw};
 use gannet_core::nose::Nose;
 
-use super::variables::{self, vr};
-use crate::model::{Model, ModelInfo};
-use crate::models::fmu_error;
+use super::variables::{self, Vars};
+use crate::model::{Model, ModelInfo, core_error};
 
 #[derive(Clone)]
 pub struct WaterEntryForce {
-    info: std::sync::Arc<ModelInfo>,
+    info: Arc<ModelInfo>,
+    vars: Arc<Vars>,
     law: Option<WaterEntryLaw>,
 }
 
@@ -22,30 +24,38 @@ impl Default for WaterEntryForce {
 
 impl WaterEntryForce {
     pub fn new() -> Self {
+        let (info, vars) = variables::declare();
         WaterEntryForce {
-            info: std::sync::Arc::new(variables::info()),
+            info: Arc::new(info),
+            vars: Arc::new(vars),
             law: None,
         }
     }
 
     /// The law for the current parameters (the paper's fits or the user's).
-    pub fn law(v: &[f64]) -> Result<WaterEntryLaw, String> {
-        let nose = Nose::new(v[vr::BETA], v[vr::D], v[vr::H_BODY]);
-        nose.validate("nose").map_err(|e| fmu_error(&e))?;
-        let fits = if v[vr::USE_PAPER_FIT] != 0.0 {
-            Fits::paper(v[vr::BETA])
+    fn law(&self, values: &[f64]) -> Result<WaterEntryLaw, String> {
+        let (x, info) = (&*self.vars, &*self.info);
+        let beta = values[x.beta];
+        let nose = Nose::new(beta, values[x.diameter], values[x.body_length]);
+        let paper_fit = values[x.use_paper_fit] != 0.0;
+        let fits = if paper_fit {
+            Fits::paper(beta)
         } else {
             Fits {
-                drag_coefficient: v[vr::C_DS],
-                peak_depth_ratio: v[vr::LP_OVER_H],
-                added_mass_coefficient: v[vr::K],
-                decay: v[vr::TAU],
+                drag_coefficient: values[x.drag_coefficient],
+                peak_depth_ratio: values[x.peak_depth_ratio],
+                added_mass_coefficient: values[x.added_mass_coefficient],
+                decay: values[x.decay],
             }
         };
-        WaterEntryLaw::new(nose, fits, Water { rho: v[vr::RHO], g: v[vr::G] }).map_err(|e| {
-            let msg = fmu_error(&e);
-            if v[vr::USE_PAPER_FIT] != 0.0 && msg.contains("C_ds") {
-                format!("{msg}: the paper's fit at beta_deg = {} gives it; set use_paper_fit = false and your own values", v[vr::BETA])
+        let water = Water {
+            rho: values[x.density],
+            g: values[x.gravity],
+        };
+        WaterEntryLaw::new(nose, fits, water).map_err(|e| {
+            let msg = core_error(info, &e);
+            if paper_fit && msg.contains("C_ds") {
+                format!("{msg}: the paper's fit at beta_deg = {beta} gives it; set use_paper_fit = false and your own values")
             } else {
                 msg
             }
@@ -60,35 +70,30 @@ impl Model for WaterEntryForce {
 
     fn initialize(
         &mut self,
-        v: &mut [f64],
+        values: &mut [f64],
         _t0: f64,
         _tolerance: Option<f64>,
     ) -> Result<(), String> {
-        self.law = Some(Self::law(v)?);
+        self.law = Some(self.law(values)?);
         Ok(())
     }
 
-    fn evaluate(&mut self, v: &mut [f64], _t: f64) {
+    fn evaluate(&mut self, values: &mut [f64], _t: f64) {
         let Some(law) = &self.law else { return };
-        let f = law.evaluate(v[vr::DEPTH], v[vr::VELOCITY]);
-        let inertia = f.added_mass * v[vr::ACCELERATION];
-        v[vr::ADDED_MASS] = f.added_mass;
-        v[vr::DM_DS] = f.dm_ds;
-        v[vr::F_UNSTEADY] = f.unsteady;
-        v[vr::F_DRAG] = f.drag;
-        v[vr::F_BUOYANCY] = f.buoyancy;
-        v[vr::F_HYDRO] = f.hydro;
-        v[vr::F_ADDED_INERTIA] = inertia;
-        v[vr::F_TOTAL] = f.hydro + inertia;
-        v[vr::WETTED_AREA] = f.wetted_area;
-        v[vr::SUBMERGED_VOLUME] = f.submerged_volume;
-        v[vr::CD] = f.drag_coefficient;
-        v[vr::PEAK_DEPTH] = law.peak_depth();
+        let x = &*self.vars;
+        let f = law.evaluate(values[x.depth], values[x.velocity]);
+        for &(vr, out) in &x.law {
+            values[vr] = (out.value)(&f);
+        }
+        let inertia = f.added_inertia(values[x.acceleration]);
+        values[x.added_inertia] = inertia;
+        values[x.total] = f.hydro + inertia;
+        values[x.peak_depth] = law.peak_depth();
     }
 
-    fn event_indicators(&mut self, _v: &[f64], _out: &mut [f64]) {}
+    fn event_indicators(&mut self, _values: &[f64], _out: &mut [f64]) {}
 
-    fn do_step(&mut self, _v: &mut [f64], _t: f64, _h: f64) -> Result<(), String> {
+    fn do_step(&mut self, _values: &mut [f64], _t: f64, _h: f64) -> Result<(), String> {
         // No states: the outputs follow the inputs, evaluated after the step.
         Ok(())
     }

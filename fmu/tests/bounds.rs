@@ -1,0 +1,98 @@
+//! What a modelDescription declares is what the binary enforces: for every parameter with a
+//! declared `min` or `max` (inclusive in FMI 2.0), the bound itself is accepted and the nearest
+//! value outside it is refused, for both FMUs.
+
+mod common;
+
+use common::{Fmu, ME};
+use gannet_fmu::fmi2::fmi2Status::{fmi2Error, fmi2OK};
+use gannet_fmu::models::packages;
+
+/// `(name, min, max)` of every Real parameter, read from the XML as a host reads it.
+fn declared_bounds(xml: &str) -> Vec<(String, Option<f64>, Option<f64>)> {
+    let attr = |s: &str, key: &str| {
+        let k = format!(" {key}=\"");
+        s.find(&k).map(|i| {
+            let rest = &s[i + k.len()..];
+            rest[..rest.find('"').unwrap()].to_string()
+        })
+    };
+    let mut out = vec![];
+    let lines: Vec<&str> = xml.lines().collect();
+    for w in lines.windows(2) {
+        if w[0].contains("<ScalarVariable") && w[0].contains("causality=\"parameter\"") {
+            if !w[1].contains("<Real") {
+                continue;
+            }
+            let name = attr(w[0], "name").unwrap();
+            let num = |k| attr(w[1], k).map(|v| v.parse::<f64>().unwrap());
+            out.push((name, num("min"), num("max")));
+        }
+    }
+    out
+}
+
+#[test]
+fn every_declared_bound_is_the_binarys() {
+    let mut checked = 0;
+    for n in [1, 2, 5] {
+        for p in packages(n).unwrap() {
+            let xml = p.model_description();
+            for (name, min, max) in declared_bounds(&xml) {
+                for (bound, outside) in
+                    [(min, min.map(f64::next_down)), (max, max.map(f64::next_up))]
+                {
+                    let (Some(bound), Some(outside)) = (bound, outside) else {
+                        continue;
+                    };
+                    let f = Fmu::new(&p, ME);
+                    assert_eq!(
+                        f.set(&name, bound),
+                        fmi2OK,
+                        "{} {name} = {bound:e} (declared bound): {}",
+                        p.identifier(),
+                        f.last_log()
+                    );
+                    assert_eq!(
+                        f.set(&name, outside),
+                        fmi2Error,
+                        "{} {name} = {outside:e} (outside the declared bound)",
+                        p.identifier()
+                    );
+                    assert!(f.last_log().contains(&name), "{}", f.last_log());
+                    checked += 1;
+                }
+            }
+        }
+    }
+    // The law: beta (both ends), d, h_body, rho, g and the four fits; a projectile of N
+    // segments: beta (both ends), U0, d, h_body, rho, g, N masses and N - 1 stiffnesses and
+    // dampers.
+    let projectile = |n: usize| 7 + n + 2 * (n - 1);
+    assert_eq!(
+        checked,
+        3 * 10 + projectile(1) + projectile(2) + projectile(5)
+    );
+}
+
+#[test]
+fn a_closed_bound_initializes() {
+    // A closed end is a real value of the physics (no body behind the cone, no gravity, no
+    // spring, no damper, no drag): the model must run there, not only accept it.
+    for p in packages(2).unwrap() {
+        for (name, min, _) in declared_bounds(&p.model_description()) {
+            let Some(min) = min.filter(|&m| m == 0.0) else {
+                continue;
+            };
+            let f = Fmu::new(&p, ME);
+            assert_eq!(f.set(&name, min), fmi2OK);
+            assert_eq!(
+                f.init(0.0, None),
+                fmi2OK,
+                "{} {name} = {min}: {}",
+                p.identifier(),
+                f.last_log()
+            );
+        }
+    }
+}
