@@ -279,3 +279,52 @@ fn law_prints_the_force_law() {
     let e = fails(&["law", "--cone", "95", "--depth", "0.01", "--velocity", "1"]);
     assert!(e.contains("nose.beta_deg") && e.contains("95"), "{e}");
 }
+
+#[test]
+fn flags_fill_what_a_partial_scenario_leaves_out() {
+    let d = scratch("partial");
+    let f = d.join("entry_only.toml");
+    std::fs::write(&f, "[entry]\nspeed = 2.2\n").unwrap();
+    let json = |args: &[&str]| -> serde_json::Value { serde_json::from_str(&ok(args)).unwrap() };
+    let m = json(&[
+        "simulate",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--cone",
+        "45",
+        "--json",
+    ]);
+    assert_eq!(m["beta_deg"], 45.0);
+    assert_eq!(m["u0"], 2.2, "the file's entry");
+    assert_eq!(m["segments"], 1, "a scenario without a spring is rigid");
+    // Table 3's 45 deg row: the same drop as the flags alone give.
+    let flags = json(&[
+        "simulate", "--cone", "45", "--spring", "rigid", "--speed", "2.2", "--json",
+    ]);
+    assert_eq!(m["c_max_body"], flags["c_max_body"]);
+    // Without the cone, the error names what is missing.
+    let e = fails(&["simulate", "--scenario", f.to_str().unwrap()]);
+    assert!(e.contains("nose.beta_deg") && e.contains("missing"), "{e}");
+    // A flag's entry replaces the file's.
+    let m = json(&[
+        "simulate",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--cone",
+        "45",
+        "--height",
+        "0.5",
+        "--json",
+    ]);
+    assert!((m["u0"].as_f64().unwrap() - (2.0f64 * 9.81 * 0.5).sqrt()).abs() < 1e-12);
+    // Both entries in a file: said in words, not as Rust's Debug.
+    std::fs::write(&f, "[entry]\nspeed = 2.2\nheight = 0.5\n").unwrap();
+    let e = fails(&[
+        "simulate",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--cone",
+        "45",
+    ]);
+    assert!(e.contains("both speed = 2.2 and height = 0.5"), "{e}");
+}

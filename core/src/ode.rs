@@ -33,7 +33,8 @@ pub struct Tolerances {
 
 impl Default for Tolerances {
     /// Tight enough that the slamming peak `C_max` is converged to better than 0.01 %
-    /// (see the convergence test in `simulate`).
+    /// (`c_max_is_converged_to_a_hundredth_of_a_percent_at_default_tolerances` in
+    /// core/tests/paper.rs).
     fn default() -> Self {
         use crate::parameters::{ATOL, MAX_STEP, RTOL};
         Tolerances {

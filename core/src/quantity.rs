@@ -9,6 +9,16 @@ use std::fmt;
 
 use crate::error::{Error, InvalidParameter, Result};
 
+/// A number as people write it: `0.052`, `1e-6`, `1e6`.
+pub fn number(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && a.is_finite() && !(1e-3..1e6).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// One end of an allowed range.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Bound {
@@ -87,13 +97,13 @@ impl Range {
     pub fn interval(&self) -> String {
         let lo = match self.lower {
             None => "(-inf".to_string(),
-            Some(Bound::Closed(v)) => format!("[{v}"),
-            Some(Bound::Open(v)) => format!("({v}"),
+            Some(Bound::Closed(v)) => format!("[{}", number(v)),
+            Some(Bound::Open(v)) => format!("({}", number(v)),
         };
         let hi = match self.upper {
             None => "inf)".to_string(),
-            Some(Bound::Closed(v)) => format!("{v}]"),
-            Some(Bound::Open(v)) => format!("{v})"),
+            Some(Bound::Closed(v)) => format!("{}]", number(v)),
+            Some(Bound::Open(v)) => format!("{})", number(v)),
         };
         format!("{lo}, {hi}")
     }
@@ -103,10 +113,10 @@ impl fmt::Display for Range {
     /// In words, for error messages: `a finite number > 0`, `a number in (0, 90)`.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let side = |b: Bound, lower: bool| match (b, lower) {
-            (Bound::Closed(v), true) => format!(">= {v}"),
-            (Bound::Open(v), true) => format!("> {v}"),
-            (Bound::Closed(v), false) => format!("<= {v}"),
-            (Bound::Open(v), false) => format!("< {v}"),
+            (Bound::Closed(v), true) => format!(">= {}", number(v)),
+            (Bound::Open(v), true) => format!("> {}", number(v)),
+            (Bound::Closed(v), false) => format!("<= {}", number(v)),
+            (Bound::Open(v), false) => format!("< {}", number(v)),
         };
         match (self.lower, self.upper) {
             (None, None) => write!(f, "a finite number"),
@@ -207,6 +217,33 @@ impl Quantity {
     pub fn indexed_name(&self, index: usize) -> String {
         format!("{}[{}]", self.name, index + 1)
     }
+}
+
+/// A Markdown table of quantities: where each is set or found, its name, symbol, unit, range,
+/// default and meaning. The documentation's tables are made by this from the declarations.
+pub fn markdown_table<'a>(quantities: impl IntoIterator<Item = &'a Quantity>) -> String {
+    let mut t = String::from(
+        "| key | name | symbol | unit | allowed | default | meaning |\n|---|---|---|---|---|---|---|\n",
+    );
+    for q in quantities {
+        let allowed = if q.range == Range::FINITE {
+            "finite".to_string()
+        } else {
+            q.range.interval()
+        };
+        let default = q.default.map_or(String::new(), number);
+        // A `|` inside a cell ends it: the descriptions write |v|.
+        let cell = |s: &str| s.replace('|', "\\|");
+        t += &format!(
+            "| `{}` | `{}` | {} | {} | {allowed} | {default} | {} |\n",
+            q.key,
+            q.name,
+            cell(q.symbol),
+            q.unit,
+            cell(q.description)
+        );
+    }
+    t
 }
 
 #[cfg(test)]
