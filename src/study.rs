@@ -51,11 +51,11 @@ impl RunResult {
     }
 }
 
+/// A swept field's short label: the declared symbol (`beta`), else the key's last part.
 fn short(key: &str) -> &str {
-    match key {
-        "nose.beta_deg" => "beta",
-        "projectile.spring" => "spring",
-        k => k.rsplit('.').next().unwrap_or(k),
+    match gannet_core::parameters::ALL.iter().find(|q| q.key == key) {
+        Some(q) => q.symbol,
+        None => key.rsplit('.').next().unwrap_or(key),
     }
 }
 

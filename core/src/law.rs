@@ -300,7 +300,7 @@ mod tests {
     fn added_mass_tends_to_its_limit() {
         let l = law(60.0);
         let tau = l.fits().decay;
-        let lim = 1000.0 * l.kappa() * l.peak_depth().powi(3) * (1.0 + 6.0 / (tau * tau));
+        let lim = l.water().rho * l.kappa() * l.peak_depth().powi(3) * (1.0 + 6.0 / (tau * tau));
         let m = l.added_mass(1e6 * l.peak_depth()).0;
         assert!((m - lim).abs() < 1e-9 * lim);
     }
@@ -310,10 +310,10 @@ mod tests {
         let l = law(30.0);
         for s in [0.001, 0.02, 0.04, 0.2] {
             let f = l.evaluate(s, 2.0);
-            let cd = 2.0 * f.dm_ds / (1000.0 * f.wetted_area) + l.fits().drag_coefficient;
+            let cd = 2.0 * f.dm_ds / (l.water().rho * f.wetted_area) + l.fits().drag_coefficient;
             assert!((f.drag_coefficient - cd).abs() < 1e-12 * cd, "S {s}");
             // F_u + F_d = 0.5 rho C_d A_b v^2 while moving down.
-            let fcd = 0.5 * 1000.0 * f.drag_coefficient * f.wetted_area * 4.0;
+            let fcd = 0.5 * l.water().rho * f.drag_coefficient * f.wetted_area * 4.0;
             assert!((f.unsteady + f.drag - fcd).abs() < 1e-12 * fcd);
         }
     }
