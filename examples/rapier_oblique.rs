@@ -56,11 +56,12 @@ fn main() -> anyhow::Result<()> {
         "angle_deg",
     ])?;
     let (mut traj, mut fu, mut fd, mut fb, mut fc) = (vec![], vec![], vec![], vec![], vec![]);
-    let tip_local = Vector::new(
-        0.0,
-        0.5 * gannet_core::nose::Nose::paper(45.0).cone_height(),
-        0.0,
-    );
+    // The nose body's origin is mid-cone: the tip is half the cone's height up its axis.
+    let h = water
+        .law(p.nose)
+        .ok_or_else(|| anyhow::anyhow!("the nose is not attached"))?
+        .cone_height();
+    let tip_local = Vector::new(0.0, 0.5 * h, 0.0);
     for k in 0..20_000 {
         water.apply(&mut world)?;
         world.step();

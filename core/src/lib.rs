@@ -28,6 +28,7 @@ pub mod observe;
 pub mod ode;
 pub mod paper;
 pub mod parameters;
+pub mod peaks;
 pub mod presets;
 pub mod projectile;
 pub mod quantity;

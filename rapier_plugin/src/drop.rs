@@ -4,12 +4,15 @@
 use rapier3d_f64::math::Vector;
 use rapier3d_f64::pipeline::PhysicsWorld;
 
-use crate::error::Result;
+use crate::error::{PluginError, Result};
 use crate::hook::WaterEntryHook;
 use crate::projectile::SegmentedProjectileBuilder;
 use crate::water::Water;
 use crate::wetted::ForceLaw;
-use gannet_core::nose::Nose;
+use gannet_core::chain::Chain;
+use gannet_core::parameters::{BETA, GRAVITY, MASS};
+use gannet_core::peaks::first_local_maximum;
+use gannet_core::projectile::Projectile;
 
 /// One sample of a drop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -27,7 +30,8 @@ pub struct DropSample {
 #[derive(Debug, Clone, PartialEq)]
 pub struct DropResult {
     pub samples: Vec<DropSample>,
-    /// First local maximum of `C_body` and its `t* = t U0 / h`.
+    /// First local maximum of the sampled `C_body` ([`first_local_maximum`]) and its
+    /// `t* = t U0 / h`.
     pub c_max_body: Option<f64>,
     pub t_star_max_body: Option<f64>,
     pub c_max_nose: Option<f64>,
@@ -35,15 +39,10 @@ pub struct DropResult {
     pub warnings: Vec<String>,
 }
 
-/// First local maximum of a sampled series: `(value, time)`.
-pub fn first_peak(t: &[f64], c: &[f64]) -> Option<(f64, f64)> {
-    (1..c.len().saturating_sub(1))
-        .find(|&i| c[i] > c[i - 1] && c[i] >= c[i + 1])
-        .map(|i| (c[i], t[i]))
-}
-
 /// Drop `builder`'s projectile nose-first at `u0` from just above the water, in steps of `dt`,
-/// for `duration` after impact; `masses` are its segments' masses (rear first), for `C`.
+/// for `duration` after impact, in fresh water under the core's default gravity
+/// ([`GRAVITY`], 9.81 m/s^2). `beta_deg` is the builder's cone half-angle (checked) and
+/// `masses` are its bodies' masses (rear first, one per body), for `C`.
 pub fn vertical_drop(
     builder: SegmentedProjectileBuilder,
     beta_deg: f64,
@@ -56,6 +55,14 @@ pub fn vertical_drop(
 }
 
 /// [`vertical_drop`] with the nose's forces from `law` (an FMU of the law, say).
+///
+/// The coefficients are the core's (SPEC 4), on the core's projectile of these masses and the
+/// builder's links with the core's law for the nose in this scene: `C_body = m_1 f_1 / q`
+/// ([`Projectile::body_force`], the specific force `f = g - a` from rapier's accelerations and
+/// the scene's `g`) and `q` = [`Projectile::force_scale`]. `C_nose q = m_N f_N - L_(N-1)` is,
+/// by the nose's equation of motion (SPEC 3), the water's force on it `F_h + m_a a_N`: read
+/// from the forces the hook applied, since rapier's link force is internal to its multibody
+/// solver.
 pub fn vertical_drop_with_law(
     builder: SegmentedProjectileBuilder,
     beta_deg: f64,
@@ -67,24 +74,53 @@ pub fn vertical_drop_with_law(
 ) -> Result<DropResult> {
     let mut world = PhysicsWorld::default();
     world.integration_parameters.dt = dt;
-    let g = 9.81;
+    let g = GRAVITY.default_value();
     world.gravity = Vector::new(0.0, -g, 0.0);
     let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
     // Start the tip one step above the surface, moving so that it arrives at u0.
     let gap = u0 * dt;
     let v_start = (u0 * u0 - 2.0 * g * gap).max(0.0).sqrt();
+    let links = builder.chain();
     let p = builder
         .tip_at(Vector::new(0.0, gap, 0.0))
         .direction(-Vector::Y)
         .velocity(Vector::new(0.0, -v_start, 0.0))
         .build_with_law(&mut world, &mut hook, law)?;
-    let nose = Nose::paper(beta_deg);
-    let q = nose.force_scale(hook.water().density, u0);
-    let h = nose.cone_height();
     let n = p.segments.len();
+    let nose_law = *hook.law(p.nose).ok_or(PluginError::UnknownBody(p.nose))?;
+    if beta_deg != nose_law.nose().beta_deg {
+        return Err(BETA
+            .invalid(
+                None,
+                beta_deg,
+                format!("the builder's cone, {} deg", nose_law.nose().beta_deg),
+            )
+            .into());
+    }
+    if masses.len() != n {
+        return Err(MASS
+            .invalid(
+                None,
+                format!("{} masses", masses.len()),
+                format!("one per body of the projectile, {n}"),
+            )
+            .into());
+    }
+    let projectile = Projectile::new(
+        Chain {
+            masses: masses.to_vec(),
+            ..links
+        },
+        nose_law,
+    )?;
+    let q = projectile.force_scale(u0);
+    let h = projectile.law().cone_height();
     let mut samples = vec![];
     let vel = |w: &PhysicsWorld, i: usize| -w.bodies[p.segments[i]].linvel().y;
     let mut prev: Vec<f64> = (0..n).map(|i| vel(&world, i)).collect();
+    // The state derivative of the core's projectile: velocities, then accelerations (down
+    // positive) over the last step.
+    let mut dy = vec![0.0; projectile.state_len()];
     let mut t_impact: Option<f64> = None;
     let mut t = 0.0;
     let steps = ((duration + 2.0 * dt) / dt).ceil() as usize + 2;
@@ -92,27 +128,23 @@ pub fn vertical_drop_with_law(
         hook.apply(&mut world)?;
         world.step();
         t += dt;
-        let now: Vec<f64> = (0..n).map(|i| vel(&world, i)).collect();
-        let a: Vec<f64> = now
-            .iter()
-            .zip(&prev)
-            .map(|(v1, v0)| (v1 - v0) / dt)
-            .collect();
-        prev = now;
+        for (i, v0) in prev.iter_mut().enumerate() {
+            let v1 = vel(&world, i);
+            dy[i] = v1;
+            dy[n + i] = (v1 - *v0) / dt;
+            *v0 = v1;
+        }
         let d = hook.diagnostics(p.nose).unwrap_or_default();
         if t_impact.is_none() && d.depth > 0.0 {
             // The tip crossed the surface during this step: interpolate the crossing.
             t_impact = Some(t - d.depth / u0.max(1e-9));
         }
         let Some(t0) = t_impact else { continue };
-        // Specific forces f = g - a (down positive).
-        let f: Vec<f64> = a.iter().map(|ai| g - ai).collect();
-        let c_body = masses[0] * f[0] / q;
+        let c_body = projectile.body_force(&dy) / q;
         let c_nose = if n == 1 {
             c_body
         } else {
-            // C_nose q = m_N f_N - L_(N-1) = F_h + m_a a_N (SPEC 4): the water's force on the nose.
-            (d.unsteady + d.drag + d.buoyancy + d.added_mass * a[n - 1]) / q
+            (d.unsteady + d.drag + d.buoyancy + d.added_mass * dy[2 * n - 1]) / q
         };
         samples.push(DropSample {
             t: t - t0,
@@ -125,16 +157,13 @@ pub fn vertical_drop_with_law(
             break;
         }
     }
-    let ts: Vec<f64> = samples.iter().map(|s| s.t).collect();
-    let cb: Vec<f64> = samples.iter().map(|s| s.c_body).collect();
-    let cn: Vec<f64> = samples.iter().map(|s| s.c_nose).collect();
-    let body = first_peak(&ts, &cb);
-    let nose_pk = first_peak(&ts, &cn);
+    let body = first_local_maximum(samples.iter().map(|s| (s.t, s.c_body)));
+    let nose = first_local_maximum(samples.iter().map(|s| (s.t, s.c_nose)));
     Ok(DropResult {
-        c_max_body: body.map(|b| b.0),
-        t_star_max_body: body.map(|b| b.1 * u0 / h),
-        c_max_nose: nose_pk.map(|b| b.0),
-        t_star_max_nose: nose_pk.map(|b| b.1 * u0 / h),
+        c_max_body: body.map(|b| b.value),
+        t_star_max_body: body.map(|b| b.t * u0 / h),
+        c_max_nose: nose.map(|b| b.value),
+        t_star_max_nose: nose.map(|b| b.t * u0 / h),
         samples,
         warnings: hook.warnings().to_vec(),
     })

@@ -1,8 +1,7 @@
 //! Submerged volume and centre of buoyancy: exact for cones, cylinders and balls at any pose, by
-//! clipping the collider's parry mesh for everything else.
+//! clipping the collider's mesh for everything else ([`ClosedMesh`]).
 
 use parry3d_f64::mass_properties::MassProperties;
-use parry3d_f64::query::SplitResult;
 use parry3d_f64::shape::{TriMesh, TriMeshFlags};
 use rapier3d_f64::math::{Pose, Vector};
 
@@ -358,10 +357,6 @@ impl ClosedMesh {
         self
     }
 
-    pub fn mesh(&self) -> &TriMesh {
-        &self.mesh
-    }
-
     /// The part of the mesh placed at `pose` under the water, without building the cut: the
     /// volume and first moment of a closed surface are sums over its triangles of the tetrahedra
     /// they span with a reference point (divergence theorem), and with the reference point on the
@@ -436,48 +431,50 @@ impl ClosedMesh {
     }
 }
 
-/// The submerged part of a closed mesh placed at `pose` by parry's own clipping (the reference
-/// [`ClosedMesh::below`] is tested against): parry splits it by the surface plane and
-/// caps the cut; the volume and centroid are those of the part below.
-pub fn clipped(mesh: &TriMesh, pose: &Pose, water: &Water) -> Submerged {
-    // Only a mesh the surface actually crosses is split (the split allocates and triangulates
-    // the cap); a dry or a wholly wet one is answered from its vertices.
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for v in mesh.vertices() {
-        let d = water.depth(pose.transform_point(*v));
-        lo = lo.min(d);
-        hi = hi.max(d);
-    }
-    if hi <= 0.0 {
-        return Submerged::NONE;
-    }
-    let bias = water.surface_point.dot(water.up);
-    let split;
-    let below = if lo >= 0.0 {
-        mesh
-    } else {
-        split = match mesh.split(pose, water.up, bias, 1e-12) {
-            SplitResult::Pair(below, _) => below,
-            SplitResult::Negative => mesh.clone(),
-            SplitResult::Positive => return Submerged::NONE,
-        };
-        &split
-    };
-    let mp = MassProperties::from_trimesh(1.0, below.vertices(), below.indices());
-    if mp.mass() <= 0.0 {
-        return Submerged::NONE;
-    }
-    let centroid = pose.transform_point(mp.local_com);
-    Submerged {
-        volume: mp.mass(),
-        centroid,
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use parry3d_f64::query::SplitResult;
     use parry3d_f64::shape::Cone;
+
+    /// The submerged part of a closed mesh placed at `pose` by parry's own clipping, the
+    /// reference the exact sections and [`ClosedMesh::below`] are tested against: parry splits
+    /// it by the surface plane and caps the cut; the volume and centroid are those of the part
+    /// below.
+    fn clipped(mesh: &TriMesh, pose: &Pose, water: &Water) -> Submerged {
+        // Only a mesh the surface actually crosses is split (the split allocates and triangulates
+        // the cap); a dry or a wholly wet one is answered from its vertices.
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for v in mesh.vertices() {
+            let d = water.depth(pose.transform_point(*v));
+            lo = lo.min(d);
+            hi = hi.max(d);
+        }
+        if hi <= 0.0 {
+            return Submerged::NONE;
+        }
+        let bias = water.surface_point.dot(water.up);
+        let split;
+        let below = if lo >= 0.0 {
+            mesh
+        } else {
+            split = match mesh.split(pose, water.up, bias, 1e-12) {
+                SplitResult::Pair(below, _) => below,
+                SplitResult::Negative => mesh.clone(),
+                SplitResult::Positive => return Submerged::NONE,
+            };
+            &split
+        };
+        let mp = MassProperties::from_trimesh(1.0, below.vertices(), below.indices());
+        if mp.mass() <= 0.0 {
+            return Submerged::NONE;
+        }
+        let centroid = pose.transform_point(mp.local_com);
+        Submerged {
+            volume: mp.mass(),
+            centroid,
+        }
+    }
 
     fn cone_mesh(half_height: f64, radius: f64) -> TriMesh {
         let (v, i) = Cone::new(half_height, radius).to_trimesh(2048);
@@ -681,7 +678,7 @@ mod tests {
                 for y in [-0.5, -0.12, -0.05, 0.0, 0.03, 0.1, 0.5] {
                     let pose = Pose::from_parts(Vector::new(0.25, -0.1 + y, 0.15), rot);
                     let fast = closed.below(&pose, &water);
-                    let parry = clipped(closed.mesh(), &pose, &water);
+                    let parry = clipped(&closed.mesh, &pose, &water);
                     assert!(
                         (fast.volume - parry.volume).abs() < 1e-12,
                         "tilt {tilt_deg} y {y}: V {} vs {}",

@@ -10,33 +10,75 @@ use rapier3d_f64::pipeline::PhysicsWorld;
 
 use crate::error::{PluginError, Result};
 use crate::geometry::{self, ClosedMesh, Submerged};
+use crate::quantities::{ADDED_MASS_TOLERANCE, AXIAL_VELOCITY, CROSS_FLOW_FORCE};
 use crate::water::Water;
 use crate::wetted::{ForceLaw, WettedBody};
-use gannet_core::error::invalid;
+use gannet_core::law::WaterEntryLaw;
+use gannet_core::observe;
+use gannet_core::quantity::Quantity;
 
 /// What the hook computed for one body at the last [`WaterEntryHook::apply`].
+///
+/// Each value is a declared quantity, the core's where the core has it:
+/// [`Self::quantities`] pairs them with their declarations, for names and units.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Diagnostics {
-    /// Penetration `S` of the nose along its axis (m), negative above the water.
+    /// Penetration `S` of the nose along its axis (m), negative above the water: the core's
+    /// nose depth [`DEPTH`](gannet_core::observe::projectile::DEPTH) (for a tilted nose the
+    /// tip's depth over the cosine of the tilt, capped at 78 deg).
     pub depth: f64,
-    /// Axial velocity `dS/dt` (m/s).
+    /// Velocity of the tip along the nose axis `dS/dt` (m/s), [`AXIAL_VELOCITY`].
     pub axial_velocity: f64,
-    /// Added mass `m_a(S)` (kg), the law's; rapier's additional mass follows it within
-    /// [`WaterEntryHook::set_added_mass_tolerance`].
+    /// Added mass `m_a(S)` (kg), the law's
+    /// [`ADDED_MASS`](gannet_core::observe::law::ADDED_MASS); rapier's additional mass follows
+    /// it within [`WaterEntryHook::set_added_mass_tolerance`].
     pub added_mass: f64,
-    /// Unsteady force `F_u` (N), along the axis against the entry.
+    /// Unsteady force `F_u` (N), the law's
+    /// [`F_UNSTEADY`](gannet_core::observe::law::F_UNSTEADY), along the axis against the entry.
     pub unsteady: f64,
-    /// Steady drag `F_d` (N).
+    /// Steady drag `F_d` (N), the law's [`F_DRAG`](gannet_core::observe::law::F_DRAG), along
+    /// the axis against the entry.
     pub drag: f64,
-    /// Cross-flow drag magnitude (N), 0 unless enabled.
+    /// Cross-flow drag magnitude (N), [`CROSS_FLOW_FORCE`], 0 unless enabled.
     pub cross_flow: f64,
-    /// Buoyancy `F_b` (N), up.
+    /// Buoyancy `F_b = rho g V_s` (N), up: the core's
+    /// [`F_BUOYANCY`](gannet_core::observe::law::F_BUOYANCY), from the submerged volume of the
+    /// body's colliders and the scene's gravity.
     pub buoyancy: f64,
-    /// Submerged volume (m^3) and the projected wetted area `A_b` (m^2).
+    /// Submerged volume `V_s` (m^3) of the body's colliders, the core's
+    /// [`SUBMERGED_VOLUME`](gannet_core::observe::law::SUBMERGED_VOLUME).
     pub submerged_volume: f64,
+    /// Projected wetted area `A_b` (m^2) of the nose, the law's
+    /// [`WETTED_AREA`](gannet_core::observe::law::WETTED_AREA).
     pub wetted_area: f64,
     /// Whether the buoyancy came from clipping a collider's mesh (else: exact geometry).
     pub clipped: bool,
+}
+
+impl Diagnostics {
+    /// Every value with the quantity it is (the core's declaration where the core has one), in
+    /// the order of the fields: to print or tabulate them with their names and units.
+    ///
+    /// ```
+    /// # let d = gannet_rapier::hook::Diagnostics::default();
+    /// for (q, v) in d.quantities() {
+    ///     println!("{} = {v} {}", q.name, q.unit);
+    /// }
+    /// ```
+    pub fn quantities(&self) -> [(&'static Quantity, f64); 9] {
+        use observe::{law, projectile};
+        [
+            (&projectile::DEPTH.quantity, self.depth),
+            (&AXIAL_VELOCITY, self.axial_velocity),
+            (&law::ADDED_MASS.quantity, self.added_mass),
+            (&law::F_UNSTEADY.quantity, self.unsteady),
+            (&law::F_DRAG.quantity, self.drag),
+            (&CROSS_FLOW_FORCE, self.cross_flow),
+            (&law::F_BUOYANCY.quantity, self.buoyancy),
+            (&law::SUBMERGED_VOLUME.quantity, self.submerged_volume),
+            (&law::WETTED_AREA.quantity, self.wetted_area),
+        ]
+    }
 }
 
 /// What was added to a body, to take exactly that back next step.
@@ -65,12 +107,13 @@ struct Tracked {
     meshes: Vec<(ColliderHandle, ClosedMesh)>,
 }
 
-/// A nose with what `apply` needs every step worked out once.
+/// A nose: its description, where its forces come from, and the core's law for it in the scene
+/// (the forces' law itself unless attached with another [`ForceLaw`]), whose geometry the hook
+/// reads.
 struct TrackedNose {
     body: WettedBody,
     law: Box<dyn ForceLaw>,
-    cone_height: f64,
-    tan_beta: f64,
+    core: WaterEntryLaw,
 }
 
 /// The water and the bodies in it. One [`Self::apply`] per step does everything: it takes back
@@ -92,7 +135,8 @@ pub struct WaterEntryHook {
     clip_every_collider: bool,
 }
 
-/// The default of [`WaterEntryHook::set_added_mass_tolerance`].
+/// The default of [`WaterEntryHook::set_added_mass_tolerance`], declared in
+/// [`ADDED_MASS_TOLERANCE`].
 pub const DEFAULT_ADDED_MASS_TOLERANCE: f64 = 1e-3;
 
 impl WaterEntryHook {
@@ -108,22 +152,15 @@ impl WaterEntryHook {
     }
 
     /// How far the added mass rapier holds may lag the law's `m_a(S)`, as a fraction of the
-    /// body's total mass `m + m_a` (default 1e-3, allowed [0, 0.01]; 0 updates it every step).
+    /// body's total mass `m + m_a` ([`ADDED_MASS_TOLERANCE`]: default 1e-3, allowed [0, 0.01];
+    /// 0 updates it every step).
     ///
     /// Why: every change of a body's mass makes rapier recompute its mass properties from all
     /// its colliders at the next step (an eigen-decomposition per collider), which cost a lone
     /// body 14 % of its step. The lag changes the body's acceleration by at most this fraction;
     /// the forces themselves are the law's, every step.
     pub fn set_added_mass_tolerance(&mut self, tolerance: f64) -> Result<()> {
-        if !(tolerance.is_finite() && (0.0..=0.01).contains(&tolerance)) {
-            return Err(invalid(
-                "hook.added_mass_tolerance",
-                tolerance,
-                "a number in [0, 0.01]",
-            )
-            .into());
-        }
-        self.added_mass_tolerance = tolerance;
+        self.added_mass_tolerance = ADDED_MASS_TOLERANCE.check(tolerance)?;
         Ok(())
     }
 
@@ -254,8 +291,10 @@ impl WaterEntryHook {
         self.track(bodies, colliders, handle).map(|_| ())
     }
 
-    /// Make `handle` a wetted body: the law on its nose, and buoyancy. `g` is the scene's gravity
-    /// magnitude (the law's buoyancy stages use it; the applied buoyancy comes from geometry).
+    /// Make `handle` a wetted body: the core's law on its nose, and buoyancy. `g` is the
+    /// scene's gravity magnitude, the law's (its buoyancy stages use it; the applied buoyancy
+    /// comes from geometry and the gravity of each step); [`Self::attach_in`] reads it from
+    /// the world.
     pub fn attach(
         &mut self,
         bodies: &mut RigidBodySet,
@@ -265,11 +304,13 @@ impl WaterEntryHook {
         g: f64,
     ) -> Result<()> {
         let law = nose.law(self.water.density, g)?;
-        self.attach_with_law(bodies, colliders, handle, nose, Box::new(law))
+        self.attach_nose(bodies, colliders, handle, nose, Box::new(law), law)
     }
 
-    /// Attach with the nose's forces from another [`ForceLaw`] (an FMU of the law, say); the
-    /// description still gives the geometry.
+    /// Attach with the nose's forces from another [`ForceLaw`] (an FMU of the law, say). The
+    /// description still gives the geometry, through the core's law for it in this scene (of
+    /// gravity magnitude `g`, the scene's), which also checks the description;
+    /// [`Self::attach_with_law_in`] reads `g` from the world.
     pub fn attach_with_law(
         &mut self,
         bodies: &mut RigidBodySet,
@@ -277,8 +318,21 @@ impl WaterEntryHook {
         handle: RigidBodyHandle,
         nose: WettedBody,
         law: Box<dyn ForceLaw>,
+        g: f64,
     ) -> Result<()> {
-        nose.law(self.water.density, 9.81)?; // validates the description
+        let core = nose.law(self.water.density, g)?;
+        self.attach_nose(bodies, colliders, handle, nose, law, core)
+    }
+
+    fn attach_nose(
+        &mut self,
+        bodies: &mut RigidBodySet,
+        colliders: &ColliderSet,
+        handle: RigidBodyHandle,
+        nose: WettedBody,
+        law: Box<dyn ForceLaw>,
+        core: WaterEntryLaw,
+    ) -> Result<()> {
         let i = self.track(bodies, colliders, handle)?;
         self.tracked[i].nose = Some(TrackedNose {
             body: WettedBody {
@@ -286,13 +340,12 @@ impl WaterEntryHook {
                 ..nose
             },
             law,
-            cone_height: nose.cone_height(),
-            tan_beta: nose.beta_deg.to_radians().tan(),
+            core,
         });
         Ok(())
     }
 
-    /// [`Self::attach`] on a [`PhysicsWorld`].
+    /// [`Self::attach`] on a [`PhysicsWorld`], with its gravity.
     pub fn attach_in(
         &mut self,
         world: &mut PhysicsWorld,
@@ -301,6 +354,30 @@ impl WaterEntryHook {
     ) -> Result<()> {
         let g = world.gravity.length();
         self.attach(&mut world.bodies, &world.colliders, handle, nose, g)
+    }
+
+    /// [`Self::attach_with_law`] on a [`PhysicsWorld`], with its gravity.
+    pub fn attach_with_law_in(
+        &mut self,
+        world: &mut PhysicsWorld,
+        handle: RigidBodyHandle,
+        nose: WettedBody,
+        law: Box<dyn ForceLaw>,
+    ) -> Result<()> {
+        let g = world.gravity.length();
+        self.attach_with_law(&mut world.bodies, &world.colliders, handle, nose, law, g)
+    }
+
+    /// The core's law for the nose of `handle` in this water and the gravity it was attached
+    /// with: the law that gives its forces, or, attached with another [`ForceLaw`], the core's
+    /// for the same description (the hook's geometry of the nose). `None` if `handle` has no
+    /// nose here.
+    pub fn law(&self, handle: RigidBodyHandle) -> Option<&WaterEntryLaw> {
+        self.tracked
+            .iter()
+            .find(|t| t.handle == handle)
+            .and_then(|t| t.nose.as_ref())
+            .map(|n| &n.core)
     }
 
     /// The diagnostics of the last step for `handle`.
@@ -387,8 +464,9 @@ impl WaterEntryHook {
 
             if let Some(nose) = &t.nose {
                 // A warning when the step cannot resolve the impact time h / U0.
-                if approach > 0.0 && d.depth > -3.0 * nose.cone_height {
-                    let t_impact = nose.cone_height / approach;
+                let h = nose.core.cone_height();
+                if approach > 0.0 && d.depth > -3.0 * h {
+                    let t_impact = h / approach;
                     if params.dt > t_impact / 20.0 && !warned_coarse {
                         warned_coarse = true;
                         notes.push(format!(
@@ -552,8 +630,10 @@ fn water_forces(
         let cross_flow = nose.body.cross_flow_drag;
         if cross_flow > 0.0 && d.depth > 0.0 {
             let vn = v_tip - axis * d.axial_velocity;
-            let h = nose.cone_height;
-            let r = d.depth.min(h) * nose.tan_beta;
+            // The wetted side seen across the axis: the cone's triangle r(S) S, then the body's
+            // rectangle d (S - h) beyond the cone.
+            let h = nose.core.cone_height();
+            let r = nose.core.wetted_radius(d.depth);
             let side = r * d.depth.min(h) + nose.body.diameter * (d.depth - h).max(0.0);
             let fc = -vn * (0.5 * water.density * cross_flow * side * vn.length());
             d.cross_flow = fc.length();

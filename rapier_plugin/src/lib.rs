@@ -35,6 +35,7 @@ pub mod error;
 pub mod geometry;
 pub mod hook;
 pub mod projectile;
+pub mod quantities;
 pub mod water;
 pub mod wetted;
 

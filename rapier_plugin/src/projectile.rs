@@ -16,30 +16,41 @@ use rapier3d_f64::pipeline::PhysicsWorld;
 
 use crate::error::Result;
 use crate::hook::WaterEntryHook;
+use crate::quantities::{BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, SEGMENT_LENGTH};
 use crate::wetted::{ForceLaw, WettedBody};
-use gannet_core::error::{check, invalid};
+use gannet_core::chain::Chain;
+use gannet_core::error::invalid;
 use gannet_core::nose::Nose;
-use gannet_core::parameters::{BODY_LENGTH, DIAMETER};
+use gannet_core::parameters::{BODY_LENGTH, DAMPING, DIAMETER, MASS, STIFFNESS};
 use gannet_core::presets::{self, PAPER_DAMPING, Spring};
 
 /// One segment behind the nose: its mass and length (a cylinder of the nose's diameter).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Segment {
+    /// Mass (kg), the core's [`MASS`].
     pub mass: f64,
+    /// Length (m), [`SEGMENT_LENGTH`].
     pub length: f64,
 }
 
 /// A link between two consecutive segments.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Link {
-    /// Axial stiffness (N/m) and damping (N s/m).
+    /// Axial stiffness (N/m) and damping (N s/m), the core's [`STIFFNESS`] and [`DAMPING`].
     pub stiffness: f64,
     pub damping: f64,
-    /// Bending stiffness (N m/rad) and damping (N m s/rad); `None`: the link does not bend.
+    /// Bending stiffness (N m/rad) and damping (N m s/rad), [`BENDING_STIFFNESS`] and
+    /// [`BENDING_DAMPING`]; `None`: the link does not bend.
     pub bending: Option<(f64, f64)>,
 }
 
 /// Builds a [`SegmentedProjectile`], like rapier's own builders.
+///
+/// Its values are checked at [`Self::build`] with their declarations, the errors named as the
+/// core names them: element `i` of `segments ++ [nose]` (rear first, from 0) is
+/// `projectile.masses[i]` and `projectile.segment_lengths[i]`, link `j` is
+/// `projectile.stiffness[j]`, `projectile.damping[j]`, `projectile.bending_stiffness[j]` and
+/// `projectile.bending_damping[j]`.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SegmentedProjectileBuilder {
     beta_deg: f64,
@@ -110,7 +121,7 @@ impl SegmentedProjectileBuilder {
             tip: Vector::ZERO,
             direction: -Vector::Y,
             velocity: Vector::ZERO,
-            cross_flow_drag: 0.0,
+            cross_flow_drag: CROSS_FLOW_DRAG.default_value(),
         }
     }
 
@@ -155,20 +166,46 @@ impl SegmentedProjectileBuilder {
         self.velocity = v;
         self
     }
-    /// Cross-flow drag coefficient on the nose (0: off).
+    /// Cross-flow drag coefficient on the nose, [`CROSS_FLOW_DRAG`] (0: off).
     pub fn cross_flow_drag(mut self, c: f64) -> Self {
         self.cross_flow_drag = c;
         self
     }
 
-    fn validate(&self) -> Result<()> {
-        Nose::new(self.beta_deg, self.diameter, BODY_LENGTH.default_value()).validate()?;
-        check::positive("projectile.nose_mass", self.nose_mass)?;
-        for (i, s) in self.segments.iter().enumerate() {
-            check::positive(&format!("projectile.segments[{i}].mass"), s.mass)?;
-            check::positive(&format!("projectile.segments[{i}].length"), s.length)?;
+    /// The core's chain of the bodies this builds: masses rear first, nose last (a rigid
+    /// projectile is one body of their sum), the links' axial stiffness and damping. Not
+    /// checked: [`Self::build`] checks.
+    pub fn chain(&self) -> Chain {
+        let mut masses: Vec<f64> = self.segments.iter().map(|s| s.mass).collect();
+        masses.push(self.nose_mass);
+        if self.links.is_empty() {
+            return Chain::rigid(masses.iter().sum());
         }
+        Chain {
+            masses,
+            stiffness: self.links.iter().map(|l| l.stiffness).collect(),
+            damping: self.links.iter().map(|l| l.damping).collect(),
+        }
+    }
+
+    /// The core's nose: the cone, and the segments behind it as its body.
+    fn nose(&self) -> Nose {
+        Nose::new(
+            self.beta_deg,
+            self.diameter,
+            self.segments.iter().map(|s| s.length).sum(),
+        )
+    }
+
+    fn validate(&self) -> Result<()> {
         let n = self.segments.len() + 1;
+        for (i, s) in self.segments.iter().enumerate() {
+            MASS.check_at(Some(i), s.mass)?;
+            SEGMENT_LENGTH.check_at(Some(i), s.length)?;
+        }
+        MASS.check_at(Some(n - 1), self.nose_mass)?;
+        // The cone, the body behind it and the cross-flow drag.
+        self.wetted().validate()?;
         if !self.links.is_empty() && self.links.len() != n - 1 {
             return Err(invalid(
                 "projectile.links",
@@ -178,11 +215,11 @@ impl SegmentedProjectileBuilder {
             .into());
         }
         for (j, l) in self.links.iter().enumerate() {
-            check::non_negative(&format!("projectile.links[{j}].stiffness"), l.stiffness)?;
-            check::non_negative(&format!("projectile.links[{j}].damping"), l.damping)?;
+            STIFFNESS.check_at(Some(j), l.stiffness)?;
+            DAMPING.check_at(Some(j), l.damping)?;
             if let Some((k, c)) = l.bending {
-                check::non_negative(&format!("projectile.links[{j}].bending_stiffness"), k)?;
-                check::non_negative(&format!("projectile.links[{j}].bending_damping"), c)?;
+                BENDING_STIFFNESS.check_at(Some(j), k)?;
+                BENDING_DAMPING.check_at(Some(j), c)?;
             }
         }
         if !(self.direction.is_finite() && self.direction.length() > 1e-12) {
@@ -225,7 +262,7 @@ impl SegmentedProjectileBuilder {
         let dir = self.direction.normalize();
         // Bodies are built along their local +Y, rotated so that +Y is where the nose points.
         let rot = Rotation::from_rotation_arc(Vector::Y, dir);
-        let nose = Nose::new(self.beta_deg, self.diameter, BODY_LENGTH.default_value());
+        let nose = self.nose();
         let (h, r) = (nose.cone_height(), nose.radius());
         let rigid = self.links.is_empty();
         let mut handles = vec![];
@@ -256,7 +293,7 @@ impl SegmentedProjectileBuilder {
                     .insert_with_parent(c, body, &mut world.bodies);
                 off += s.length;
             }
-            attach(world, hook, body, self.wetted(h), law)?;
+            attach(world, hook, body, self.wetted(), law)?;
             return Ok(SegmentedProjectile {
                 segments: vec![body],
                 links: vec![],
@@ -349,7 +386,7 @@ impl SegmentedProjectileBuilder {
         for &b in &handles[..handles.len() - 1] {
             hook.float(&mut world.bodies, &world.colliders, b)?;
         }
-        attach(world, hook, nose_body, self.wetted(h), law)?;
+        attach(world, hook, nose_body, self.wetted(), law)?;
         Ok(SegmentedProjectile {
             rear: handles[0],
             nose: nose_body,
@@ -358,12 +395,14 @@ impl SegmentedProjectileBuilder {
         })
     }
 
-    fn wetted(&self, h: f64) -> WettedBody {
-        WettedBody::cone(self.beta_deg)
-            .diameter(self.diameter)
-            .tip(Vector::new(0.0, 0.5 * h, 0.0))
+    /// The nose body's wetted description: its tip half a cone height up its local +Y.
+    fn wetted(&self) -> WettedBody {
+        let nose = self.nose();
+        WettedBody::cone(nose.beta_deg)
+            .diameter(nose.diameter)
+            .tip(Vector::new(0.0, 0.5 * nose.cone_height(), 0.0))
             .axis(Vector::Y)
-            .body_length(self.segments.iter().map(|s| s.length).sum())
+            .body_length(nose.body_length)
             .cross_flow_drag(self.cross_flow_drag)
     }
 }
@@ -377,6 +416,6 @@ fn attach(
 ) -> Result<()> {
     match law {
         None => hook.attach_in(world, body, nose),
-        Some(l) => hook.attach_with_law(&mut world.bodies, &world.colliders, body, nose, l),
+        Some(l) => hook.attach_with_law_in(world, body, nose, l),
     }
 }

@@ -3,7 +3,8 @@
 use rapier3d_f64::math::Vector;
 
 use crate::error::Result;
-use gannet_core::error::{check, invalid};
+use gannet_core::error::invalid;
+use gannet_core::parameters::DENSITY;
 
 /// A half-space of water below a plane.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -12,17 +13,18 @@ pub struct Water {
     pub surface_point: Vector,
     /// Unit normal of the surface, pointing up out of the water.
     pub up: Vector,
-    /// Density (kg/m^3).
+    /// Density `rho` (kg/m^3), the core's [`DENSITY`].
     pub density: f64,
 }
 
 impl Water {
-    /// Fresh water (1000 kg/m^3) below the plane through `point` with upward normal `up`.
+    /// Water of the core's default density (fresh water, 1000 kg/m^3) below the plane through
+    /// `point` with upward normal `up`.
     pub fn surface(point: Vector, up: Vector) -> Self {
         Water {
             surface_point: point,
             up: up.normalize_or_zero(),
-            density: 1000.0,
+            density: DENSITY.default_value(),
         }
     }
 
@@ -31,8 +33,9 @@ impl Water {
         self
     }
 
+    /// The density in [`DENSITY`]'s range, and a finite surface with a unit normal.
     pub fn validate(&self) -> Result<()> {
-        check::positive("water.density", self.density)?;
+        DENSITY.check(self.density)?;
         if !(self.up.is_finite()
             && (self.up.length() - 1.0).abs() < 1e-9
             && self.surface_point.is_finite())

@@ -3,9 +3,10 @@
 use rapier3d_f64::math::Vector;
 
 use crate::error::Result;
-use gannet_core::error::{check, invalid};
+use crate::quantities::CROSS_FLOW_DRAG;
+use gannet_core::error::invalid;
 use gannet_core::fits::{FitOverrides, Fits};
-use gannet_core::law::{HydroForces, Water as LawWater, WaterEntryLaw};
+use gannet_core::law::{self, HydroForces, WaterEntryLaw};
 use gannet_core::nose::Nose;
 use gannet_core::parameters::{BODY_LENGTH, DIAMETER};
 
@@ -25,8 +26,9 @@ pub struct WettedBody {
     pub body_length: f64,
     /// Your own fits, replacing the paper's polynomials.
     pub fits: FitOverrides,
-    /// Cross-flow drag coefficient for velocity normal to the axis (an extension beyond the
-    /// paper, off when 0): `F_n = 0.5 rho C_n A_lat |v_n| v_n`, `A_lat` the wetted side area.
+    /// Cross-flow drag coefficient [`CROSS_FLOW_DRAG`] for velocity normal to the axis (an
+    /// extension beyond the paper, off when 0): `F_n = 0.5 rho C_n A_lat |v_n| v_n`, `A_lat`
+    /// the wetted side area.
     pub cross_flow_drag: f64,
 }
 
@@ -41,7 +43,7 @@ impl WettedBody {
             diameter: DIAMETER.default_value(),
             body_length: BODY_LENGTH.default_value(),
             fits: FitOverrides::default(),
-            cross_flow_drag: 0.0,
+            cross_flow_drag: CROSS_FLOW_DRAG.default_value(),
         }
     }
 
@@ -70,12 +72,24 @@ impl WettedBody {
         self
     }
 
-    /// Check the description and build the core's law for `rho` and `g`.
-    pub fn law(&self, rho: f64, g: f64) -> Result<WaterEntryLaw> {
-        let nose = Nose::new(self.beta_deg, self.diameter, self.body_length);
-        nose.validate()?;
-        check::non_negative("wetted.cross_flow_drag", self.cross_flow_drag)?;
-        if !(self.tip.is_finite() && self.axis.is_finite() && self.axis.length() > 1e-12) {
+    /// The core's nose: the cone and the body behind it.
+    pub fn nose(&self) -> Nose {
+        Nose::new(self.beta_deg, self.diameter, self.body_length)
+    }
+
+    /// The fits the core's law takes: the paper's at this angle, with yours in place.
+    fn law_fits(&self) -> Fits {
+        Fits::paper_with(self.beta_deg, &self.fits)
+    }
+
+    /// Check the description, without any water: the nose's geometry and the fits with the
+    /// core's declarations, the cross-flow drag with [`CROSS_FLOW_DRAG`], and a finite tip and
+    /// axis.
+    pub fn validate(&self) -> Result<()> {
+        self.nose().validate()?;
+        self.law_fits().validate()?;
+        CROSS_FLOW_DRAG.check(self.cross_flow_drag)?;
+        if !(self.axis.is_finite() && self.axis.length() > 1e-12) {
             return Err(invalid(
                 "wetted.axis",
                 format!("{:?}", self.axis),
@@ -83,11 +97,26 @@ impl WettedBody {
             )
             .into());
         }
+        if !self.tip.is_finite() {
+            return Err(invalid("wetted.tip", format!("{:?}", self.tip), "a finite point").into());
+        }
+        Ok(())
+    }
+
+    /// Check the description and build the core's law for it in water of density `rho` under
+    /// gravity `g` (the scene's), both checked with the core's declarations.
+    pub fn law(&self, rho: f64, g: f64) -> Result<WaterEntryLaw> {
+        self.validate()?;
         Ok(WaterEntryLaw::new(
-            nose,
-            Fits::paper_with(self.beta_deg, &self.fits),
-            LawWater { rho, g },
+            self.nose(),
+            self.law_fits(),
+            law::Water { rho, g },
         )?)
+    }
+
+    /// Cone height `h` (m).
+    pub fn cone_height(&self) -> f64 {
+        self.nose().cone_height()
     }
 }
 
@@ -101,12 +130,5 @@ pub trait ForceLaw {
 impl ForceLaw for WaterEntryLaw {
     fn forces(&mut self, depth: f64, velocity: f64) -> HydroForces {
         self.evaluate(depth, velocity)
-    }
-}
-
-impl WettedBody {
-    /// Cone height `h` (m).
-    pub fn cone_height(&self) -> f64 {
-        Nose::new(self.beta_deg, self.diameter, self.body_length).cone_height()
     }
 }

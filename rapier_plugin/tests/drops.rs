@@ -615,3 +615,235 @@ fn a_fast_body_raises_the_velocity_cap() {
         hook.warnings()
     );
 }
+
+#[test]
+fn the_scenes_gravity_is_the_one_used() {
+    // A world of 3.7 m/s^2. The buoyancy the hook applies is rho 3.7 V_s: a ball of 0.4 times
+    // water's density floats with 0.4 of its volume under, as under any gravity (a buoyancy of
+    // rho 9.81 V_s would float it with 0.15 under).
+    let g = 3.7;
+    let mut w = world(1e-3);
+    w.gravity = Vector::new(0.0, -g, 0.0);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let r = 0.05;
+    let volume = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
+    let b = w.bodies.insert(
+        RigidBodyBuilder::dynamic()
+            .linear_damping(5.0)
+            .angular_damping(5.0),
+    );
+    w.colliders.insert_with_parent(
+        ColliderBuilder::ball(r).mass(0.4 * 1000.0 * volume),
+        b,
+        &mut w.bodies,
+    );
+    hook.float(&mut w.bodies, &w.colliders, b).unwrap();
+    for _ in 0..20_000 {
+        hook.apply(&mut w).unwrap();
+        w.step();
+    }
+    let d = hook.diagnostics(b).unwrap();
+    assert!(
+        (d.submerged_volume - 0.4 * volume).abs() < 1e-3 * volume,
+        "floats with {} of its volume under",
+        d.submerged_volume / volume
+    );
+    let buoyancy = 1000.0 * g * d.submerged_volume;
+    assert!(
+        (d.buoyancy - buoyancy).abs() < 1e-12 * buoyancy,
+        "{} vs rho g V_s = {buoyancy}",
+        d.buoyancy
+    );
+    let f = w.bodies[b].user_force();
+    assert!(
+        (f - Vector::Y * buoyancy).length() < 1e-9 * buoyancy,
+        "{f:?}"
+    );
+
+    // The core's law for a nose attached in this world has its g (attach_in), also when the
+    // forces come from another law (attach_with_law_in): its buoyancy stages are rho 3.7 V_s.
+    let nose = gannet_core::nose::Nose::paper(60.0);
+    let p = SegmentedProjectileBuilder::paper(60.0, Spring::Rigid)
+        .unwrap()
+        .tip_at(Vector::new(0.0, 1.0, 0.0))
+        .build(&mut w, &mut hook)
+        .unwrap();
+    let law = *hook.law(p.nose).unwrap();
+    assert_eq!(law.water().g, g);
+    for s in [0.5 * nose.cone_height(), 2.0 * nose.cone_height(), 1.0] {
+        let expected = 1000.0 * g * nose.submerged_volume(s);
+        let f = law.evaluate(s, 0.0).buoyancy;
+        assert!(
+            (f - expected).abs() < 1e-12 * expected,
+            "S {s}: {f} vs {expected}"
+        );
+    }
+    // A user's law (here the core's at 9.81 m/s^2, which the hook only evaluates).
+    let user = WettedBody::cone(60.0).law(1000.0, 9.81).unwrap();
+    let other = w.bodies.insert(RigidBodyBuilder::dynamic());
+    w.colliders
+        .insert_with_parent(ColliderBuilder::cone(0.0075, 0.026), other, &mut w.bodies);
+    hook.attach_with_law_in(&mut w, other, WettedBody::cone(60.0), Box::new(user))
+        .unwrap();
+    assert_eq!(hook.law(other).unwrap().water().g, g);
+    // A scene's gravity the core refuses is refused, whichever law gives the forces.
+    w.gravity = Vector::new(0.0, f64::NAN, 0.0);
+    for with_user_law in [false, true] {
+        let e = if with_user_law {
+            hook.attach_with_law_in(&mut w, other, WettedBody::cone(60.0), Box::new(user))
+        } else {
+            hook.attach_in(&mut w, other, WettedBody::cone(60.0))
+        }
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("water.g") && e.contains("NaN"), "{e}");
+    }
+}
+
+/// The field and the declared quantity an error names.
+fn refused(e: PluginError) -> (String, &'static gannet_core::quantity::Quantity) {
+    match e {
+        PluginError::Invalid(gannet_core::Error::Invalid(p)) => (p.field, p.quantity.unwrap()),
+        e => panic!("not an invalid parameter: {e}"),
+    }
+}
+
+#[test]
+fn the_plugins_fields_are_checked_with_their_declarations() {
+    use gannet_core::parameters::{DAMPING, DENSITY, MASS, STIFFNESS};
+    use gannet_rapier::quantities::{
+        BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, SEGMENT_LENGTH,
+    };
+    let mut w = world(1e-4);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let sprung = |m0: f64, l0: f64, m_nose: f64| {
+        SegmentedProjectileBuilder::new(60.0, 0.052)
+            .segment(m0, l0)
+            .nose_mass(m_nose)
+    };
+    let cases = [
+        (
+            sprung(-0.5, 0.25, 0.06).link(10.0, 1.0),
+            "projectile.masses[0]",
+            &MASS,
+        ),
+        (
+            sprung(0.5, 0.25, 0.0).link(10.0, 1.0),
+            "projectile.masses[1]",
+            &MASS,
+        ),
+        (
+            sprung(0.5, -0.25, 0.06).link(10.0, 1.0),
+            "projectile.segment_lengths[0]",
+            &SEGMENT_LENGTH,
+        ),
+        (
+            sprung(0.5, 0.25, 0.06).link(-10.0, 1.0),
+            "projectile.stiffness[0]",
+            &STIFFNESS,
+        ),
+        (
+            sprung(0.5, 0.25, 0.06).link(10.0, f64::NAN),
+            "projectile.damping[0]",
+            &DAMPING,
+        ),
+        (
+            sprung(0.5, 0.25, 0.06).link(10.0, 1.0).bending(-5.0, 0.1),
+            "projectile.bending_stiffness[0]",
+            &BENDING_STIFFNESS,
+        ),
+        (
+            sprung(0.5, 0.25, 0.06).link(10.0, 1.0).bending(5.0, -0.1),
+            "projectile.bending_damping[0]",
+            &BENDING_DAMPING,
+        ),
+        (
+            sprung(0.5, 0.25, 0.06)
+                .link(10.0, 1.0)
+                .cross_flow_drag(-1.0),
+            "wetted.cross_flow_drag",
+            &CROSS_FLOW_DRAG,
+        ),
+    ];
+    for (builder, field, quantity) in cases {
+        let e = builder.build(&mut w, &mut hook).unwrap_err();
+        let text = e.to_string();
+        assert!(text.contains(&quantity.allowed()), "{text}");
+        let (f, q) = refused(e);
+        assert_eq!((f.as_str(), q), (field, quantity), "{text}");
+    }
+    assert_eq!(w.bodies.len(), 0, "nothing is built from a refused builder");
+
+    let mut bad = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y).density(-1.0));
+    let b = w.bodies.insert(RigidBodyBuilder::dynamic());
+    w.colliders
+        .insert_with_parent(ColliderBuilder::ball(0.1), b, &mut w.bodies);
+    let (f, q) = refused(bad.float(&mut w.bodies, &w.colliders, b).unwrap_err());
+    assert_eq!((f.as_str(), q), ("water.rho", &DENSITY));
+
+    // A drop's coefficients take one mass per body of the builder's projectile.
+    let e = vertical_drop(
+        SegmentedProjectileBuilder::paper(60.0, Spring::Firm).unwrap(),
+        60.0,
+        &[0.6],
+        3.1,
+        DT,
+        0.01,
+    )
+    .unwrap_err();
+    assert_eq!(refused(e).1, &MASS);
+    let chain = presets::prototype(60.0, Spring::Firm, presets::PAPER_DAMPING).unwrap();
+    let e = vertical_drop(
+        SegmentedProjectileBuilder::paper(60.0, Spring::Firm).unwrap(),
+        45.0,
+        &chain.masses,
+        3.1,
+        DT,
+        0.01,
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("nose.beta_deg") && e.contains("45"), "{e}");
+}
+
+#[test]
+fn diagnostics_are_the_declared_quantities() {
+    let mut w = world(1e-5);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let p = SegmentedProjectileBuilder::paper(45.0, Spring::Rigid)
+        .unwrap()
+        .tip_at(Vector::new(0.0, -0.01, 0.0))
+        .velocity(Vector::new(1.0, -3.0, 0.0))
+        .cross_flow_drag(1.2)
+        .build(&mut w, &mut hook)
+        .unwrap();
+    hook.apply(&mut w).unwrap();
+    let d = hook.diagnostics(p.nose).unwrap();
+    let table: Vec<(&str, &str, f64)> = d
+        .quantities()
+        .iter()
+        .map(|(q, v)| (q.name, q.unit, *v))
+        .collect();
+    assert_eq!(
+        table,
+        [
+            ("S", "m", d.depth),
+            ("axial_velocity", "m/s", d.axial_velocity),
+            ("added_mass", "kg", d.added_mass),
+            ("F_unsteady", "N", d.unsteady),
+            ("F_drag", "N", d.drag),
+            ("F_cross_flow", "N", d.cross_flow),
+            ("F_buoyancy", "N", d.buoyancy),
+            ("submerged_volume", "m3", d.submerged_volume),
+            ("wetted_area", "m2", d.wetted_area),
+        ]
+    );
+    assert!(table.iter().all(|r| r.2 != 0.0), "{table:?}");
+    // The nose's values are its law's at its depth.
+    let law = hook.law(p.nose).unwrap();
+    let f = law.evaluate(d.depth, d.axial_velocity);
+    assert_eq!(
+        (d.added_mass, d.unsteady, d.drag, d.wetted_area),
+        (f.added_mass, f.unsteady, f.drag, law.wetted_area(d.depth))
+    );
+}

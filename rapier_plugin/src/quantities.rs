@@ -1,0 +1,163 @@
+//! The quantities the plugin adds to the core's, declared once as the core declares its own
+//! ([`gannet_core::parameters`], [`gannet_core::observe`]): the inputs of a rapier scene that
+//! the core's model does not have, and the outputs only the hook computes.
+//!
+//! A field that is a model quantity is checked with the core's declaration instead: a segment's
+//! or the nose's mass with [`MASS`](gannet_core::parameters::MASS), a link's stiffness and
+//! damping with [`STIFFNESS`](gannet_core::parameters::STIFFNESS) and
+//! [`DAMPING`](gannet_core::parameters::DAMPING), the water's density with
+//! [`DENSITY`](gannet_core::parameters::DENSITY).
+
+use gannet_core::quantity::{Bound, Quantity, Range};
+
+use crate::hook::DEFAULT_ADDED_MASS_TOLERANCE;
+
+/// Length of a segment behind the nose (a cylinder of the nose's diameter), rear body first.
+pub static SEGMENT_LENGTH: Quantity = Quantity {
+    key: "projectile.segment_lengths",
+    name: "segment_length",
+    symbol: "l_i",
+    unit: "m",
+    description: "length of a segment behind the nose (a cylinder of the nose's diameter), rear body first",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// Bending stiffness of a link (a 3-D neck); the twist gets a torsion spring as stiff.
+pub static BENDING_STIFFNESS: Quantity = Quantity {
+    key: "projectile.bending_stiffness",
+    name: "k_bending",
+    symbol: "k_b,j",
+    unit: "N.m/rad",
+    description: "bending (and torsion) stiffness of a link between two segments",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Bending damping of a link (a 3-D neck), with its twist.
+pub static BENDING_DAMPING: Quantity = Quantity {
+    key: "projectile.bending_damping",
+    name: "c_bending",
+    symbol: "c_b,j",
+    unit: "N.m.s/rad",
+    description: "bending (and torsion) damping of a link between two segments",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Cross-flow drag coefficient `C_n` of a wetted nose, for velocity normal to its axis: an
+/// extension beyond the paper, off when 0.
+pub static CROSS_FLOW_DRAG: Quantity = Quantity {
+    key: "wetted.cross_flow_drag",
+    name: "C_n",
+    symbol: "C_n",
+    unit: "1",
+    description: "cross-flow drag coefficient, F_n = 0.5 rho C_n A_lat |v_n| v_n with A_lat the wetted side area (beyond the paper; 0: off)",
+    range: Range::NON_NEGATIVE,
+    default: Some(0.0),
+};
+
+/// How far the added mass rapier holds may lag the law's `m_a(S)`, as a fraction of the body's
+/// total mass `m + m_a`, set by
+/// [`set_added_mass_tolerance`](crate::hook::WaterEntryHook::set_added_mass_tolerance).
+pub static ADDED_MASS_TOLERANCE: Quantity = Quantity {
+    key: "hook.added_mass_tolerance",
+    name: "added_mass_tolerance",
+    symbol: "eps_m",
+    unit: "1",
+    description: "lag allowed between the added mass rapier holds and the law's, as a fraction of m + m_a (0: updated every step)",
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(0.01)),
+    default: Some(DEFAULT_ADDED_MASS_TOLERANCE),
+};
+
+/// The nose tip's velocity along the nose axis, `dS/dt`.
+pub static AXIAL_VELOCITY: Quantity = Quantity::output(
+    "axial_velocity",
+    "axial_velocity",
+    "dS/dt",
+    "m/s",
+    "velocity of the nose tip along the nose axis, into the water positive",
+);
+
+/// The magnitude of the cross-flow drag on a wetted nose.
+pub static CROSS_FLOW_FORCE: Quantity = Quantity::output(
+    "F_cross_flow",
+    "F_cross_flow",
+    "F_n",
+    "N",
+    "magnitude of the cross-flow drag on the wetted nose, against the velocity normal to its axis (0 unless enabled)",
+);
+
+/// Every input the plugin adds.
+pub static INPUTS: [&Quantity; 5] = [
+    &SEGMENT_LENGTH,
+    &BENDING_STIFFNESS,
+    &BENDING_DAMPING,
+    &CROSS_FLOW_DRAG,
+    &ADDED_MASS_TOLERANCE,
+];
+
+/// Every output the plugin adds.
+pub static OUTPUTS: [&Quantity; 2] = [&AXIAL_VELOCITY, &CROSS_FLOW_FORCE];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_allowed_and_names_are_the_plugins_own() {
+        for q in INPUTS {
+            if let Some(d) = q.default {
+                assert!(
+                    q.range.contains(d),
+                    "{}: default {d} outside {}",
+                    q.key,
+                    q.range
+                );
+            }
+        }
+        let core = gannet_core::parameters::ALL
+            .iter()
+            .copied()
+            .chain(gannet_core::observe::law::ALL.iter().map(|o| &o.quantity));
+        let all: Vec<&Quantity> = INPUTS.iter().chain(&OUTPUTS).copied().collect();
+        for q in &all {
+            assert_eq!(
+                all.iter().filter(|o| o.name == q.name).count(),
+                1,
+                "{}",
+                q.name
+            );
+            assert_eq!(
+                all.iter().filter(|o| o.key == q.key).count(),
+                1,
+                "{}",
+                q.key
+            );
+            for c in core.clone() {
+                assert!(
+                    c.name != q.name && c.key != q.key,
+                    "{} is the core's",
+                    q.key
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn errors_name_the_field_the_value_and_the_range() {
+        let e = ADDED_MASS_TOLERANCE.check(0.5).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "invalid hook.added_mass_tolerance: 0.5 (allowed: a number in [0, 0.01])"
+        );
+        let e = SEGMENT_LENGTH
+            .check_at(Some(2), -1.0)
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            e,
+            "invalid projectile.segment_lengths[2]: -1 (allowed: a finite number > 0 m)"
+        );
+    }
+}
