@@ -3,6 +3,13 @@
 
 use crate::simulate::Peak;
 
+/// Whether the middle of three consecutive samples is a local maximum: above the one before,
+/// not below the one after (a plateau peaks at its first sample).
+#[inline]
+pub fn is_local_maximum(before: f64, at: f64, after: f64) -> bool {
+    at > before && at >= after
+}
+
 /// The first local maximum of `(t, value)` samples in time order: the first sample above the
 /// one before it and not below the one after it (the solver's peak tracker brackets a peak the
 /// same way before refining it on the dense solution). `None` when the samples never rise then
@@ -11,7 +18,7 @@ pub fn first_local_maximum(samples: impl IntoIterator<Item = (f64, f64)>) -> Opt
     let mut it = samples.into_iter();
     let (mut a, mut b) = (it.next()?, it.next()?);
     for c in it {
-        if b.1 > a.1 && b.1 >= c.1 {
+        if is_local_maximum(a.1, b.1, c.1) {
             return Some(Peak { t: b.0, value: b.1 });
         }
         (a, b) = (b, c);

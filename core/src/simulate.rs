@@ -137,7 +137,7 @@ impl PeakTracker {
         }
         let out = if self.count >= 2 {
             let (a, b) = (self.last[0], self.last[1]);
-            (b.1 > a.1 && b.1 >= v).then_some((a.0, b.0, t, b.1))
+            crate::peaks::is_local_maximum(a.1, b.1, v).then_some((a.0, b.0, t, b.1))
         } else {
             None
         };
