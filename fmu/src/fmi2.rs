@@ -30,13 +30,6 @@ pub enum fmi2Status {
 
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum fmi2Type {
-    fmi2ModelExchange = 0,
-    fmi2CoSimulation = 1,
-}
-
-#[repr(C)]
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum fmi2StatusKind {
     fmi2DoStepStatus = 0,
     fmi2PendingStatus = 1,

@@ -71,7 +71,7 @@ pub mod mask {
         | m(EventMode)
         | m(ContinuousTimeMode)
         | m(StepComplete);
-    pub const SET_OTHER: u32 =
+    pub const SET_DISCRETE: u32 =
         m(Instantiated) | m(InitializationMode) | m(EventMode) | m(StepComplete);
     pub const ENTER_EVENT: u32 = m(EventMode) | m(ContinuousTimeMode);
     pub const EVENT: u32 = m(EventMode);
