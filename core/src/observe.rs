@@ -37,6 +37,19 @@ const fn law_out(
     }
 }
 
+const fn indexed(
+    name: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    description: &'static str,
+    value: fn(&Instant<'_>, usize) -> f64,
+) -> Indexed {
+    Indexed {
+        quantity: Quantity::output(name, name, symbol, unit, description),
+        value,
+    }
+}
+
 const fn out(
     name: &'static str,
     symbol: &'static str,
@@ -240,56 +253,41 @@ pub mod projectile {
     );
 
     /// Segment `i`'s displacement since impact.
-    pub static POSITION: Indexed = Indexed {
-        quantity: Quantity::output(
-            "x",
-            "x",
-            "x_i",
-            "m",
-            "displacement of a segment since impact, down positive",
-        ),
-        value: |o, i| o.y[i],
-    };
-    pub static VELOCITY: Indexed = Indexed {
-        quantity: Quantity::output(
-            "v",
-            "v",
-            "v_i",
-            "m/s",
-            "velocity of a segment, down positive",
-        ),
-        value: |o, i| o.y[o.projectile.segments() + i],
-    };
-    pub static ACCELERATION: Indexed = Indexed {
-        quantity: Quantity::output(
-            "a",
-            "a",
-            "a_i",
-            "m/s2",
-            "acceleration of a segment, down positive",
-        ),
-        value: |o, i| o.dy[o.projectile.segments() + i],
-    };
-    pub static SPECIFIC_FORCE: Indexed = Indexed {
-        quantity: Quantity::output(
-            "f",
-            "f",
-            "f_i",
-            "m/s2",
-            "specific force g - a of a segment, what an accelerometer reads",
-        ),
-        value: |o, i| o.projectile.specific_force(o.dy, i),
-    };
-    pub static LINK_FORCE: Indexed = Indexed {
-        quantity: Quantity::output(
-            "L",
-            "L",
-            "L_j",
-            "N",
-            "force k_j e_j + c_j de_j/dt of a link, tension positive",
-        ),
-        value: |o, j| o.projectile.link_force(o.y, j),
-    };
+    pub static POSITION: Indexed = indexed(
+        "x",
+        "x_i",
+        "m",
+        "displacement of a segment since impact, down positive",
+        |o, i| o.y[i],
+    );
+    pub static VELOCITY: Indexed = indexed(
+        "v",
+        "v_i",
+        "m/s",
+        "velocity of a segment, down positive",
+        |o, i| o.y[o.projectile.segments() + i],
+    );
+    pub static ACCELERATION: Indexed = indexed(
+        "a",
+        "a_i",
+        "m/s2",
+        "acceleration of a segment, down positive",
+        |o, i| o.dy[o.projectile.segments() + i],
+    );
+    pub static SPECIFIC_FORCE: Indexed = indexed(
+        "f",
+        "f_i",
+        "m/s2",
+        "specific force g - a of a segment, what an accelerometer reads",
+        |o, i| o.projectile.specific_force(o.dy, i),
+    );
+    pub static LINK_FORCE: Indexed = indexed(
+        "L",
+        "L_j",
+        "N",
+        "force k_j e_j + c_j de_j/dt of a link, tension positive",
+        |o, j| o.projectile.link_force(o.y, j),
+    );
 
     /// The scalar outputs of a time series before the law's, in order.
     pub static HEAD: [&Output; 5] = [&TIME, &T_STAR, &DEPTH, &C_BODY, &C_NOSE];

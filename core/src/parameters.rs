@@ -277,27 +277,7 @@ mod tests {
 
     #[test]
     fn defaults_are_allowed_and_names_unique() {
-        for q in ALL {
-            if let Some(d) = q.default {
-                assert!(
-                    q.range.contains(d),
-                    "{}: default {d} outside {}",
-                    q.key,
-                    q.range
-                );
-            }
-            assert_eq!(
-                ALL.iter().filter(|o| o.name == q.name).count(),
-                1,
-                "{}",
-                q.name
-            );
-            assert_eq!(
-                ALL.iter().filter(|o| o.key == q.key).count(),
-                1,
-                "{}",
-                q.key
-            );
-        }
+        let p = crate::quantity::declaration_problems(ALL);
+        assert!(p.is_empty(), "{p:?}");
     }
 }

@@ -219,6 +219,28 @@ impl Quantity {
     }
 }
 
+/// What is wrong with a list of declarations, if anything: a default outside its range, or a
+/// name or key given twice. The declaring crates' tests assert that this is empty.
+pub fn declaration_problems<'a>(quantities: impl IntoIterator<Item = &'a Quantity>) -> Vec<String> {
+    let all: Vec<&Quantity> = quantities.into_iter().collect();
+    let mut problems = vec![];
+    for (i, q) in all.iter().enumerate() {
+        if let Some(d) = q.default.filter(|&d| !q.range.contains(d)) {
+            problems.push(format!(
+                "{}: default {d} is outside {}",
+                q.key,
+                q.range.interval()
+            ));
+        }
+        for other in &all[..i] {
+            if other.name == q.name || other.key == q.key {
+                problems.push(format!("{} / {}: declared twice", q.key, q.name));
+            }
+        }
+    }
+    problems
+}
+
 /// A Markdown table of quantities: where each is set or found, its name, symbol, unit, range,
 /// default and meaning. The documentation's tables are made by this from the declarations.
 pub fn markdown_table<'a>(quantities: impl IntoIterator<Item = &'a Quantity>) -> String {
@@ -250,15 +272,7 @@ pub fn markdown_table<'a>(quantities: impl IntoIterator<Item = &'a Quantity>) ->
 mod tests {
     use super::*;
 
-    static BETA: Quantity = Quantity {
-        key: "nose.beta_deg",
-        name: "beta_deg",
-        symbol: "beta",
-        unit: "deg",
-        description: "cone half-angle",
-        range: Range::between(Bound::Open(0.0), Bound::Open(90.0)),
-        default: Some(60.0),
-    };
+    use crate::parameters::BETA;
 
     #[test]
     fn open_and_closed_ends() {
@@ -294,5 +308,13 @@ mod tests {
         };
         assert_eq!(p.field, "nose.beta_deg[2]");
         assert_eq!(p.quantity, Some(&BETA));
+    }
+
+    #[test]
+    fn a_bad_declaration_is_found() {
+        let mut twice = BETA;
+        twice.default = Some(95.0);
+        let p = declaration_problems([&BETA, &twice]);
+        assert_eq!(p.len(), 2, "{p:?}");
     }
 }

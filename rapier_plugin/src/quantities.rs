@@ -106,42 +106,14 @@ mod tests {
 
     #[test]
     fn defaults_are_allowed_and_names_are_the_plugins_own() {
-        for q in INPUTS {
-            if let Some(d) = q.default {
-                assert!(
-                    q.range.contains(d),
-                    "{}: default {d} outside {}",
-                    q.key,
-                    q.range
-                );
-            }
-        }
+        // Declared once with the core's: no name or key of the core's again.
         let core = gannet_core::parameters::ALL
             .iter()
             .copied()
             .chain(gannet_core::observe::law::ALL.iter().map(|o| &o.quantity));
-        let all: Vec<&Quantity> = INPUTS.iter().chain(&OUTPUTS).copied().collect();
-        for q in &all {
-            assert_eq!(
-                all.iter().filter(|o| o.name == q.name).count(),
-                1,
-                "{}",
-                q.name
-            );
-            assert_eq!(
-                all.iter().filter(|o| o.key == q.key).count(),
-                1,
-                "{}",
-                q.key
-            );
-            for c in core.clone() {
-                assert!(
-                    c.name != q.name && c.key != q.key,
-                    "{} is the core's",
-                    q.key
-                );
-            }
-        }
+        let all = INPUTS.iter().chain(&OUTPUTS).copied().chain(core);
+        let p = gannet_core::quantity::declaration_problems(all);
+        assert!(p.is_empty(), "{p:?}");
     }
 
     #[test]

@@ -296,13 +296,9 @@ fn forces_do_not_pile_up_and_other_forces_stay() {
     );
 }
 
-#[test]
-fn a_scene_that_resets_its_forces_every_step_keeps_the_water() {
-    // The rapier habit of `reset_forces` every step, then the hook, then the scene's own forces,
-    // on a ball that settles afloat (its buoyancy then the same every step): the water's force
-    // is there at every step, and the ball floats at its analytic submerged volume.
-    let mut w = world(1e-3);
-    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+/// A damped ball of radius 5 cm at 0.4 times water's density, floated by `hook`: its handle and
+/// volume.
+fn floating_ball(w: &mut PhysicsWorld, hook: &mut WaterEntryHook) -> (RigidBodyHandle, f64) {
     let r = 0.05;
     let volume = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
     let b = w.bodies.insert(
@@ -316,6 +312,17 @@ fn a_scene_that_resets_its_forces_every_step_keeps_the_water() {
         &mut w.bodies,
     );
     hook.float(&mut w.bodies, &w.colliders, b).unwrap();
+    (b, volume)
+}
+
+#[test]
+fn a_scene_that_resets_its_forces_every_step_keeps_the_water() {
+    // The rapier habit of `reset_forces` every step, then the hook, then the scene's own forces,
+    // on a ball that settles afloat (its buoyancy then the same every step): the water's force
+    // is there at every step, and the ball floats at its analytic submerged volume.
+    let mut w = world(1e-3);
+    let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let (b, volume) = floating_ball(&mut w, &mut hook);
     let mine = Vector::new(0.0, 0.0, 0.25);
     for i in 0..5000 {
         w.bodies[b].reset_forces(false);
@@ -625,19 +632,7 @@ fn the_scenes_gravity_is_the_one_used() {
     let mut w = world(1e-3);
     w.gravity = Vector::new(0.0, -g, 0.0);
     let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
-    let r = 0.05;
-    let volume = 4.0 / 3.0 * std::f64::consts::PI * r.powi(3);
-    let b = w.bodies.insert(
-        RigidBodyBuilder::dynamic()
-            .linear_damping(5.0)
-            .angular_damping(5.0),
-    );
-    w.colliders.insert_with_parent(
-        ColliderBuilder::ball(r).mass(0.4 * 1000.0 * volume),
-        b,
-        &mut w.bodies,
-    );
-    hook.float(&mut w.bodies, &w.colliders, b).unwrap();
+    let (b, volume) = floating_ball(&mut w, &mut hook);
     for _ in 0..20_000 {
         hook.apply(&mut w).unwrap();
         w.step();
