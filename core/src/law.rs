@@ -250,6 +250,92 @@ impl WaterEntryLaw {
     }
 }
 
+impl WaterEntryLaw {
+    /// `d2m/dS2` (kg/m^2): `6 rho kappa S` below the peak depth; past it the slope decays as
+    /// `exp(-tau u)`, `u = sqrt(S/L_p - 1)`, whose derivative `-tau exp(-tau u) / (2 L_p u)`
+    /// tends to minus infinity at `L_p` (the law's kink): at `L_p` itself, the value from below.
+    #[inline]
+    fn added_mass_curvature(&self, depth: f64) -> f64 {
+        let rho = self.water.rho;
+        if depth <= 0.0 {
+            0.0
+        } else if depth <= self.peak_depth {
+            6.0 * rho * self.kappa * depth
+        } else {
+            let u = (depth * self.inv_peak_depth - 1.0).max(0.0).sqrt();
+            let tau = self.fits.decay;
+            if u == 0.0 {
+                return 6.0 * rho * self.kappa * depth;
+            }
+            -self.peak_slope * tau * (-tau * u).exp() * 0.5 * self.inv_peak_depth / u
+        }
+    }
+
+    /// The waterline area `dV_s/dS` (m^2): the cone's section, the body's, then nothing.
+    #[inline]
+    fn waterline_area(&self, depth: f64) -> f64 {
+        let h = self.cone_height;
+        if depth <= 0.0 || depth >= self.full_depth() {
+            0.0
+        } else {
+            std::f64::consts::PI * self.tan2 * depth.min(h).powi(2)
+        }
+    }
+
+    /// The law's partial derivatives at depth `S` and velocity `v`: every field of
+    /// [`HydroForces`] differentiated by `S` (first) and by `v` (second), in the same units per
+    /// metre and per m/s. At a kink (`S = 0`, `L_p`, `h`, `h + h_body`) the derivative from
+    /// below. Exact, for the Jacobians of a stiff solver and of an FMU's directional derivatives.
+    pub fn partials(&self, depth: f64, velocity: f64) -> (HydroForces, HydroForces) {
+        if depth <= 0.0 {
+            return (HydroForces::default(), HydroForces::default());
+        }
+        let (rho, g, cds) = (self.water.rho, self.water.g, self.fits.drag_coefficient);
+        let (_, dm) = self.added_mass(depth);
+        let d2m = self.added_mass_curvature(depth);
+        let area = self.wetted_area(depth);
+        let d_area = if depth < self.cone_height {
+            2.0 * std::f64::consts::PI * self.tan2 * depth
+        } else {
+            0.0
+        };
+        let d_volume = self.waterline_area(depth);
+        let v = velocity;
+        let ahead = v.max(0.0);
+        // F_u = dm/dS v max(v, 0); F_d = 0.5 rho C_ds A_b v |v|; F_b = rho g V_s (SPEC 3).
+        let (du_ds, du_dv) = (d2m * v * ahead, 2.0 * dm * ahead);
+        let (dd_ds, dd_dv) = (
+            0.5 * rho * cds * d_area * v * v.abs(),
+            rho * cds * area * v.abs(),
+        );
+        let db_ds = rho * g * d_volume;
+        // C_d = 2 dm/dS / (rho A_b) + C_ds, constant on the cone below L_p (see `evaluate`).
+        let dcd_ds = if depth < self.cone_height.min(self.peak_depth) {
+            0.0
+        } else {
+            2.0 * (d2m * area - dm * d_area) / (rho * area * area)
+        };
+        let by_depth = HydroForces {
+            added_mass: dm,
+            dm_ds: d2m,
+            unsteady: du_ds,
+            drag: dd_ds,
+            buoyancy: db_ds,
+            hydro: du_ds + dd_ds + db_ds,
+            drag_coefficient: dcd_ds,
+            wetted_area: d_area,
+            submerged_volume: d_volume,
+        };
+        let by_velocity = HydroForces {
+            unsteady: du_dv,
+            drag: dd_dv,
+            hydro: du_dv + dd_dv,
+            ..HydroForces::default()
+        };
+        (by_depth, by_velocity)
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -315,6 +401,52 @@ mod tests {
             // F_u + F_d = 0.5 rho C_d A_b v^2 while moving down.
             let fcd = 0.5 * l.water().rho * f.drag_coefficient * f.wetted_area * 4.0;
             assert!((f.unsteady + f.drag - fcd).abs() < 1e-12 * fcd);
+        }
+    }
+
+    /// Central differences of every output of the law against [`WaterEntryLaw::partials`], on
+    /// the cone before and past `L_p`, on the body, moving down and up.
+    #[test]
+    fn partials_are_the_laws_derivatives() {
+        for beta in [30.0, 60.0, 80.0] {
+            let l = law(beta);
+            let (lp, h) = (l.peak_depth(), l.cone_height());
+            for s in [
+                0.3 * lp,
+                0.9 * lp,
+                1.5 * lp,
+                3.0 * lp,
+                0.5 * h,
+                1.5 * h,
+                2.0 * l.full_depth(),
+            ] {
+                for v in [-1.5, 0.7, 3.1] {
+                    let (ds, dv) = l.partials(s, v);
+                    let (es, ev) = (1e-7 * s, 1e-6);
+                    let fs = |f: fn(&HydroForces) -> f64| {
+                        (f(&l.evaluate(s + es, v)) - f(&l.evaluate(s - es, v))) / (2.0 * es)
+                    };
+                    let fv = |f: fn(&HydroForces) -> f64| {
+                        (f(&l.evaluate(s, v + ev)) - f(&l.evaluate(s, v - ev))) / (2.0 * ev)
+                    };
+                    for o in crate::observe::law::ALL {
+                        let (a, b) = ((o.value)(&ds), fs(o.value));
+                        // A central difference is good to ~1e-6 of the function's scale here.
+                        let scale = (o.value)(&l.evaluate(s, v)).abs().max(a.abs()) / s + 1e-9;
+                        assert!(
+                            (a - b).abs() <= 1e-5 * scale.max(a.abs()),
+                            "beta {beta} S {s} v {v} d{}/dS: {a} vs {b}",
+                            o.quantity.name
+                        );
+                        let (a, b) = ((o.value)(&dv), fv(o.value));
+                        assert!(
+                            (a - b).abs() <= 1e-6 * (1.0 + a.abs()),
+                            "beta {beta} S {s} v {v} d{}/dv: {a} vs {b}",
+                            o.quantity.name
+                        );
+                    }
+                }
+            }
         }
     }
 

@@ -21,6 +21,7 @@
 pub mod chain;
 pub mod error;
 pub mod fits;
+pub mod jacobian;
 pub mod law;
 pub mod metrics;
 pub mod nose;
