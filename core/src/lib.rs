@@ -24,6 +24,7 @@ pub mod fits;
 pub mod jacobian;
 pub mod law;
 pub mod metrics;
+pub mod neck;
 pub mod nose;
 pub mod observe;
 pub mod ode;

@@ -212,6 +212,83 @@ pub static OUTPUT_INTERVAL: Quantity = Quantity {
     default: Some(1e-4),
 };
 
+/// Segments of a neck design, the rear body and the head with them.
+pub static NECK_SEGMENTS: Quantity = Quantity {
+    key: "projectile.neck.segments",
+    name: "N",
+    symbol: "N",
+    unit: "1",
+    description: "segments of a neck design: the rear body, N - 2 neck segments, the head (nose)",
+    range: Range::between(Bound::Closed(2.0), Bound::Closed(1e6)),
+    default: None,
+};
+
+/// A neck design's rear body (the accelerometer's).
+pub static REAR_MASS: Quantity = Quantity {
+    key: "projectile.neck.body_mass",
+    name: "m_body",
+    symbol: "m_1",
+    unit: "kg",
+    description: "mass of the rear body of a neck design (the paper's body and firm spring by default)",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// A neck design's head, the wetted nose.
+pub static HEAD_MASS: Quantity = Quantity {
+    key: "projectile.neck.head_mass",
+    name: "m_head",
+    symbol: "m_N",
+    unit: "kg",
+    description: "mass of the head (the nose) of a neck design (the paper's cone and bearing by default)",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// The neck's own mass, its N - 2 segments together.
+pub static NECK_MASS: Quantity = Quantity {
+    key: "projectile.neck.mass",
+    name: "m_neck",
+    symbol: "m_neck",
+    unit: "kg",
+    description: "mass of the N - 2 neck segments together",
+    range: Range::NON_NEGATIVE,
+    default: Some(0.0),
+};
+
+/// The whole neck's stiffness, its links in series (SPEC 10).
+pub static NECK_STIFFNESS: Quantity = Quantity {
+    key: "projectile.neck.stiffness",
+    name: "k_neck",
+    symbol: "k_neck",
+    unit: "N/m",
+    description: "stiffness of the whole neck, its links in series (or one value per link)",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// The whole neck's damping, its links in series.
+pub static NECK_DAMPING: Quantity = Quantity {
+    key: "projectile.neck.damping",
+    name: "c_neck",
+    symbol: "c_neck",
+    unit: "N.s/m",
+    description: "damping of the whole neck, its links in series (or one value per link)",
+    range: Range::NON_NEGATIVE,
+    default: Some(0.0),
+};
+
+/// A ratio or weight of a neck's profile.
+pub static PROFILE_RATIO: Quantity = Quantity {
+    key: "projectile.neck.profile",
+    name: "profile_ratio",
+    symbol: "r",
+    unit: "1",
+    description: "ratio of a linear or geometric profile along the neck, or a weight of a listed one",
+    range: Range::POSITIVE,
+    default: None,
+};
+
 /// Depth `S` of the nose tip below the undisturbed surface, an input of the law (SPEC 1).
 pub static DEPTH: Quantity = Quantity {
     key: "depth",
@@ -246,7 +323,7 @@ pub static ACCELERATION: Quantity = Quantity {
 };
 
 /// Every input, in the order the documentation lists them.
-pub static ALL: [&Quantity; 22] = [
+pub static ALL: [&Quantity; 29] = [
     &BETA,
     &DIAMETER,
     &BODY_LENGTH,
@@ -259,6 +336,13 @@ pub static ALL: [&Quantity; 22] = [
     &MASS,
     &STIFFNESS,
     &DAMPING,
+    &NECK_SEGMENTS,
+    &REAR_MASS,
+    &HEAD_MASS,
+    &NECK_MASS,
+    &NECK_STIFFNESS,
+    &NECK_DAMPING,
+    &PROFILE_RATIO,
     &SPEED,
     &HEIGHT,
     &DURATION,

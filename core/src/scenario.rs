@@ -11,6 +11,7 @@ use crate::chain::Chain;
 use crate::error::{Error, Result, invalid};
 use crate::fits::{FitOverrides, Fits};
 use crate::law::{Water, WaterEntryLaw};
+use crate::neck::NeckSpec;
 use crate::nose::Nose;
 use crate::ode::Tolerances;
 use crate::parameters::{
@@ -50,6 +51,8 @@ pub struct ProjectileSpec {
     /// Link damping (N s/m), one value or one per link; the paper's 10 N s/m for a prototype,
     /// 0 for a custom projectile.
     pub damping: Option<PerLink>,
+    /// A neck described as a design (segments, masses, stiffness and damping profiles).
+    pub neck: Option<NeckSpec>,
 }
 
 /// `[nose]`.
@@ -288,6 +291,22 @@ impl ScenarioSpec {
 
     fn chain(&self, beta_deg: f64) -> Result<(Chain, Option<Spring>)> {
         let p = &self.projectile;
+        if let Some(neck) = &p.neck {
+            let others = [
+                ("projectile.spring", p.spring.is_some()),
+                ("projectile.masses", p.masses.is_some()),
+                ("projectile.stiffness", p.stiffness.is_some()),
+                ("projectile.damping", p.damping.is_some()),
+            ];
+            if let Some((field, _)) = others.iter().find(|(_, given)| *given) {
+                return Err(invalid(
+                    *field,
+                    "given with [projectile.neck]",
+                    "absent: a neck design gives its own masses, stiffness and damping",
+                ));
+            }
+            return Ok((neck.chain(beta_deg)?, None));
+        }
         match (&p.masses, &p.spring) {
             (Some(_), Some(s)) => Err(invalid(
                 "projectile.spring",
@@ -495,6 +514,26 @@ mod tests {
         let c = s.projectile.chain();
         assert_eq!(c.stiffness, vec![5000.0; 3]);
         assert_eq!(c.damping, vec![1.0, 2.0, 3.0]);
+    }
+
+    #[test]
+    fn a_neck_design_builds_its_chain() {
+        let s = ScenarioSpec::from_toml(&format!(
+            "{BASE}[projectile.neck]\nsegments = 6\nmass = 0.04\nstiffness = 8160\ndamping = 10\n"
+        ))
+        .unwrap()
+        .build()
+        .unwrap();
+        let want = presets::neck(60.0, Spring::Firm, 10.0, 6, 0.04).unwrap();
+        assert_eq!(s.projectile.chain(), &want);
+        let e = ScenarioSpec::from_toml(&format!(
+            "{BASE}[projectile]\nspring = \"firm\"\n[projectile.neck]\nsegments = 3\nstiffness = 1\n"
+        ))
+        .unwrap()
+        .build()
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("projectile.spring") && e.contains("neck"), "{e}");
     }
 
     #[test]
