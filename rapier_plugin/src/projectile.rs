@@ -16,13 +16,16 @@ use rapier3d_f64::pipeline::PhysicsWorld;
 
 use crate::error::Result;
 use crate::hook::WaterEntryHook;
-use crate::quantities::{BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, SEGMENT_LENGTH};
+use crate::quantities::{
+    BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, NECK_SEGMENT_LENGTH, SEGMENT_LENGTH,
+};
 use crate::wetted::{ForceLaw, WettedBody};
 use gannet_core::chain::Chain;
 use gannet_core::error::invalid;
 use gannet_core::nose::Nose;
 use gannet_core::parameters::{BODY_LENGTH, DAMPING, DIAMETER, MASS, STIFFNESS};
 use gannet_core::presets::{self, PAPER_DAMPING, Spring};
+use gannet_core::scenario::Scenario;
 
 /// One segment behind the nose: its mass and length (a cylinder of the nose's diameter).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -106,6 +109,64 @@ impl SegmentedProjectileBuilder {
             damping: chain.damping[0],
             bending: None,
         }];
+        Ok(b)
+    }
+
+    /// The projectile of a scenario (a paper prototype, a custom chain or a neck design, see
+    /// [`gannet_core::scenario`]): its nose, masses, springs and dampers. The rear body is a
+    /// cylinder of the nose's body length `h_body`, each neck segment one of
+    /// [`NECK_SEGMENT_LENGTH`] (0.02 m). A rigid projectile is one body, its cone weighing as the
+    /// paper's cone and bearing where the cone has a prototype, else by its share of the volume.
+    pub fn from_scenario(scenario: &Scenario) -> Result<Self> {
+        let p = &scenario.projectile;
+        let nose = p.law().nose();
+        let chain = p.chain();
+        let mut b = Self::new(nose.beta_deg, nose.diameter);
+        let body_length = if nose.body_length > 0.0 {
+            nose.body_length
+        } else {
+            BODY_LENGTH.default_value()
+        };
+        let n = chain.len();
+        if n == 1 {
+            let total = chain.masses[0];
+            let cone = match presets::cone_mass(nose.beta_deg) {
+                Ok(c) => c + presets::BEARING_MASS,
+                Err(_) => {
+                    let cone_volume = nose.base_area() * nose.cone_height() / 3.0;
+                    total * cone_volume / (cone_volume + nose.base_area() * body_length)
+                }
+            };
+            b.nose_mass = cone.min(0.5 * total);
+            b.segments = vec![Segment {
+                mass: total - b.nose_mass,
+                length: body_length,
+            }];
+            return Ok(b);
+        }
+        b.nose_mass = chain.masses[n - 1];
+        b.segments = chain.masses[..n - 1]
+            .iter()
+            .enumerate()
+            .map(|(i, &mass)| Segment {
+                mass,
+                length: if i == 0 {
+                    body_length
+                } else {
+                    NECK_SEGMENT_LENGTH.default_value()
+                },
+            })
+            .collect();
+        b.links = chain
+            .stiffness
+            .iter()
+            .zip(&chain.damping)
+            .map(|(&stiffness, &damping)| Link {
+                stiffness,
+                damping,
+                bending: None,
+            })
+            .collect();
         Ok(b)
     }
 

@@ -23,6 +23,18 @@ pub static SEGMENT_LENGTH: Quantity = Quantity {
     default: None,
 };
 
+/// Length of each neck segment of a projectile built from a scenario (the 1-D model has no
+/// lengths; the segments' buoyancy in a scene does).
+pub static NECK_SEGMENT_LENGTH: Quantity = Quantity {
+    key: "projectile.neck_segment_length",
+    name: "neck_segment_length",
+    symbol: "l_neck",
+    unit: "m",
+    description: "length of each neck segment of a projectile built from a scenario",
+    range: Range::POSITIVE,
+    default: Some(0.02),
+};
+
 /// Bending stiffness of a link (a 3-D neck); the twist gets a torsion spring as stiff.
 pub static BENDING_STIFFNESS: Quantity = Quantity {
     key: "projectile.bending_stiffness",
@@ -89,8 +101,9 @@ pub static CROSS_FLOW_FORCE: Quantity = Quantity::output(
 );
 
 /// Every input the plugin adds.
-pub static INPUTS: [&Quantity; 5] = [
+pub static INPUTS: [&Quantity; 6] = [
     &SEGMENT_LENGTH,
+    &NECK_SEGMENT_LENGTH,
     &BENDING_STIFFNESS,
     &BENDING_DAMPING,
     &CROSS_FLOW_DRAG,

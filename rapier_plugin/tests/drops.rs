@@ -842,3 +842,25 @@ fn diagnostics_are_the_declared_quantities() {
         (f.added_mass, f.unsteady, f.drag, law.wetted_area(d.depth))
     );
 }
+
+#[test]
+fn a_scenario_builds_the_same_projectile_in_rapier() {
+    use gannet_core::scenario::ScenarioSpec;
+    // The paper's prototypes: what `paper` builds.
+    for spring in [Spring::Rigid, Spring::Firm, Spring::Soft] {
+        let sc = ScenarioSpec::prototype(60.0, spring, 3.1).build().unwrap();
+        let b = SegmentedProjectileBuilder::from_scenario(&sc).unwrap();
+        assert_eq!(b, SegmentedProjectileBuilder::paper(60.0, spring).unwrap());
+    }
+    // A neck design: its chain, segment for segment, and a drop of it in rapier.
+    let sc = ScenarioSpec::from_toml(
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3.1\n[projectile.neck]\nsegments = 5\nmass = 0.03\nmass_profile = { linear = 2.0 }\nstiffness = 8160\nstiffness_profile = { geometric = 1.5 }\ndamping = 10\n",
+    )
+    .unwrap()
+    .build()
+    .unwrap();
+    let b = SegmentedProjectileBuilder::from_scenario(&sc).unwrap();
+    assert_eq!(&b.chain(), sc.projectile.chain());
+    let r = vertical_drop(b, 60.0, &sc.projectile.chain().masses, 3.1, 1e-5, 0.01).unwrap();
+    assert!(r.c_max_nose.is_some_and(|c| c > 1.0), "{:?}", r.c_max_nose);
+}
