@@ -126,6 +126,10 @@ struct PeakTracker {
     /// The value where the nose first reached `S = L_p`, the paper's fallback for runs without
     /// a local maximum (sharp cones behind a spring).
     at_peak_depth: Option<Peak>,
+    /// An event point the samples rose into: a maximum on the law's kink if the value falls
+    /// just past it, which the next step's end need not show (the value may fall and recover
+    /// within that step).
+    kink: Option<Peak>,
 }
 
 impl PeakTracker {
@@ -425,11 +429,14 @@ impl Simulation {
         } else {
             Observable::ALL.len()
         };
+        let at_event = self.events.last().is_some_and(|e| e.t + t_imp == t);
         for (i, obs) in Observable::ALL.iter().enumerate().take(tracked) {
             let v = obs.value(&self.p, self.solver.y(), self.solver.dy());
             if at_lp {
                 self.trackers[i].at_peak_depth = Some(Peak { t, value: v });
             }
+            let rising = self.trackers[i].count > 0 && v > self.trackers[i].last[1].1;
+            let kink = self.trackers[i].kink.take();
             if let Some((ta, tb, tc, vb)) = self.trackers[i].push(t, v) {
                 // After the first peak only a rival of the largest is worth locating: refinement
                 // moves a sampled maximum by far less than 1 %.
@@ -438,7 +445,30 @@ impl Simulation {
                     let peak = self.refine(*obs, ta, tb, tc, vb);
                     self.trackers[i].record(peak);
                 }
+            } else if let Some(k) = kink {
+                // The samples rose into the kink and on past it: the value can fall just past
+                // the kink and recover within the step. Take the largest value just past it
+                // (the step onto the event can end a sliver before the solution's own kink): a
+                // maximum if the value falls after it.
+                let w = 1e-3 * (t - k.t);
+                let peak = self.refine(*obs, k.t, k.t, k.t + w, k.value);
+                if self.value_at(*obs, peak.t + w) < peak.value {
+                    self.trackers[i].record(peak);
+                }
             }
+            if at_event && rising {
+                self.trackers[i].kink = Some(Peak { t, value: v });
+            }
+        }
+    }
+
+    /// An observable on the dense output of the last two steps.
+    fn value_at(&mut self, obs: Observable, t: f64) -> f64 {
+        if self.solver.dense(t, &mut self.buf_y) {
+            self.p.rhs(t, &self.buf_y, &mut self.buf_dy);
+            obs.value(&self.p, &self.buf_y, &self.buf_dy)
+        } else {
+            f64::NEG_INFINITY
         }
     }
 

@@ -2,6 +2,7 @@
 
 use gannet_core::chain::Chain;
 use gannet_core::law::EventKind;
+use gannet_core::metrics::PeakKind;
 use gannet_core::ode::Tolerances;
 use gannet_core::paper::{self, TABLE3, TABLE3_CHECKED};
 use gannet_core::prelude::*;
@@ -257,4 +258,32 @@ fn events_are_located_in_order() {
         ]
     );
     assert!(law.peak_depth() > law.cone_height());
+}
+
+/// A sharp rigid cone's slamming peak is on the kink of `dm/dS` at `S = L_p` (the paper's
+/// convention for 10 to 25 deg) at every impact speed, also where the value falls just past
+/// the kink and recovers within the solver's next step (12 deg at 5.4 m/s, where a later
+/// buoyancy-driven maximum at t* = 3 was reported before).
+#[test]
+fn a_sharp_cones_first_peak_is_on_the_kink() {
+    for beta in [10.0, 12.0, 25.0] {
+        for u0 in presets::IMPACT_SPEEDS {
+            let p = paper::prototype(beta, Spring::Rigid).unwrap();
+            let mut sim = Simulation::new(p, Entry::Speed(u0), Tolerances::default()).unwrap();
+            sim.advance_to(0.1, None).unwrap();
+            let m = sim.metrics();
+            let kink = sim
+                .events()
+                .iter()
+                .find(|e| e.kind == EventKind::PeakDepth)
+                .unwrap()
+                .t;
+            let t = m.t_max_body.unwrap();
+            assert!(
+                (t - kink).abs() < 1e-6 * kink,
+                "{beta} deg {u0} m/s: peak at {t} s, kink at {kink} s"
+            );
+            assert_eq!(m.peak_kind_body, PeakKind::LocalMaximum);
+        }
+    }
 }

@@ -12,7 +12,7 @@ use crate::error::{PluginError, Result};
 use crate::geometry::{self, ClosedMesh, Submerged};
 use crate::quantities::{ADDED_MASS_TOLERANCE, AXIAL_VELOCITY, CROSS_FLOW_FORCE};
 use crate::water::Water;
-use crate::wetted::{ForceLaw, WettedBody};
+use crate::wetted::{Buoyancy, ForceLaw, WettedBody};
 use gannet_core::law::WaterEntryLaw;
 use gannet_core::observe;
 use gannet_core::quantity::Quantity;
@@ -553,10 +553,14 @@ fn water_forces(
     let mut d = Diagnostics::default();
     let mut approach = 0.0;
 
-    // Buoyancy of every collider, at its centre of buoyancy.
+    // Buoyancy of every collider, at its centre of buoyancy (unless the law gives the nose's).
     let mut volume = 0.0;
     let mut moment = Vector::ZERO;
-    for &ch in body.colliders() {
+    let geometric = t
+        .nose
+        .as_ref()
+        .is_none_or(|n| n.body.buoyancy == Buoyancy::Geometry);
+    for &ch in body.colliders().iter().filter(|_| geometric) {
         let c = &colliders[ch];
         let cp = *c.position();
         let exact = if clip_all {
@@ -627,6 +631,15 @@ fn water_forces(
         let fa = -axis * (f.unsteady + f.drag);
         force += fa;
         torque += (tip - com).cross(fa);
+        if nose.body.buoyancy == Buoyancy::Law && f.buoyancy > 0.0 {
+            // At the wetted cone's centroid, 3/4 of its length back from the tip.
+            let at = tip - axis * (0.75 * d.depth.min(nose.core.cone_height()));
+            let fb = up * f.buoyancy;
+            force += fb;
+            torque += (at - com).cross(fb);
+            d.buoyancy = f.buoyancy;
+            d.submerged_volume = f.submerged_volume;
+        }
         let cross_flow = nose.body.cross_flow_drag;
         if cross_flow > 0.0 && d.depth > 0.0 {
             let vn = v_tip - axis * d.axial_velocity;

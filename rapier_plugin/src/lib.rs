@@ -45,6 +45,6 @@ pub mod prelude {
     pub use crate::hook::{Diagnostics, WaterEntryHook};
     pub use crate::projectile::{SegmentedProjectile, SegmentedProjectileBuilder};
     pub use crate::water::Water;
-    pub use crate::wetted::WettedBody;
+    pub use crate::wetted::{Buoyancy, WettedBody};
     pub use gannet_core::presets::Spring;
 }

@@ -19,7 +19,7 @@ use crate::hook::WaterEntryHook;
 use crate::quantities::{
     BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, NECK_SEGMENT_LENGTH, SEGMENT_LENGTH,
 };
-use crate::wetted::{ForceLaw, WettedBody};
+use crate::wetted::{Buoyancy, ForceLaw, WettedBody};
 use gannet_core::chain::Chain;
 use gannet_core::error::invalid;
 use gannet_core::nose::Nose;
@@ -67,6 +67,7 @@ pub struct SegmentedProjectileBuilder {
     direction: Vector,
     velocity: Vector,
     cross_flow_drag: f64,
+    buoyancy: Buoyancy,
 }
 
 /// The bodies and joints of a built projectile.
@@ -183,7 +184,17 @@ impl SegmentedProjectileBuilder {
             direction: -Vector::Y,
             velocity: Vector::ZERO,
             cross_flow_drag: CROSS_FLOW_DRAG.default_value(),
+            buoyancy: Buoyancy::Geometry,
         }
+    }
+
+    /// Where the projectile's buoyancy comes from: every segment by its own geometry
+    /// ([`Buoyancy::Geometry`], the default), or the paper's convention ([`Buoyancy::Law`]): the
+    /// law's buoyancy of the cone and the body behind it, all on the nose, the other segments
+    /// none.
+    pub fn buoyancy(mut self, b: Buoyancy) -> Self {
+        self.buoyancy = b;
+        self
     }
 
     /// The nose's mass (kg).
@@ -444,8 +455,10 @@ impl SegmentedProjectileBuilder {
                 gv[2] = self.velocity.z;
             }
         }
-        for &b in &handles[..handles.len() - 1] {
-            hook.float(&mut world.bodies, &world.colliders, b)?;
+        if self.buoyancy == Buoyancy::Geometry {
+            for &b in &handles[..handles.len() - 1] {
+                hook.float(&mut world.bodies, &world.colliders, b)?;
+            }
         }
         attach(world, hook, nose_body, self.wetted(), law)?;
         Ok(SegmentedProjectile {
@@ -465,6 +478,7 @@ impl SegmentedProjectileBuilder {
             .axis(Vector::Y)
             .body_length(nose.body_length)
             .cross_flow_drag(self.cross_flow_drag)
+            .buoyancy(self.buoyancy)
     }
 }
 

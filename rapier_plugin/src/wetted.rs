@@ -30,6 +30,22 @@ pub struct WettedBody {
     /// extension beyond the paper, off when 0): `F_n = 0.5 rho C_n A_lat |v_n| v_n`, `A_lat`
     /// the wetted side area.
     pub cross_flow_drag: f64,
+    /// Where the body's buoyancy comes from: its colliders (the default) or the law.
+    pub buoyancy: Buoyancy,
+}
+
+/// Where a wetted body's buoyancy comes from.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub enum Buoyancy {
+    /// Its colliders' submerged volume (exact, or by clipping their meshes) at their centre of
+    /// buoyancy, and every other floating body of the scene its own: a projectile's segments
+    /// float by their own geometry.
+    #[default]
+    Geometry,
+    /// The law's `F_b = rho g V_s(S)` on the nose alone, for the cone and the body of length
+    /// `h_body` behind it along the nose's penetration: the paper's convention, in which the
+    /// nose carries a whole projectile's buoyancy.
+    Law,
 }
 
 impl WettedBody {
@@ -44,6 +60,7 @@ impl WettedBody {
             body_length: BODY_LENGTH.default_value(),
             fits: FitOverrides::default(),
             cross_flow_drag: CROSS_FLOW_DRAG.default_value(),
+            buoyancy: Buoyancy::Geometry,
         }
     }
 
@@ -65,6 +82,10 @@ impl WettedBody {
     }
     pub fn fits(mut self, f: FitOverrides) -> Self {
         self.fits = f;
+        self
+    }
+    pub fn buoyancy(mut self, b: Buoyancy) -> Self {
+        self.buoyancy = b;
         self
     }
     pub fn cross_flow_drag(mut self, c: f64) -> Self {

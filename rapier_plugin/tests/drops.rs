@@ -864,3 +864,64 @@ fn a_scenario_builds_the_same_projectile_in_rapier() {
     let r = vertical_drop(b, 60.0, &sc.projectile.chain().masses, 3.1, 1e-5, 0.01).unwrap();
     assert!(r.c_max_nose.is_some_and(|c| c > 1.0), "{:?}", r.c_max_nose);
 }
+
+#[test]
+fn the_papers_buoyancy_reproduces_the_core() {
+    // With the paper's convention (the law's buoyancy of cone and body on the nose, no other
+    // segment floating), the scene is the core's model: every prototype's body peak within 1 %
+    // at dt = 1e-5 s (with each segment floating by its own geometry, the default, the sprung
+    // prototypes' peaks are up to 4 % above: their rear body's own buoyancy is not the law's).
+    use gannet_core::metrics::PeakKind;
+    use gannet_core::simulate::{Entry, RunOptions, simulate};
+    use gannet_rapier::wetted::Buoyancy;
+    let mut worst: (f64, String) = (0.0, String::new());
+    let mut compared = 0;
+    for beta in presets::CONE_ANGLES {
+        for spring in [Spring::Rigid, Spring::Firm, Spring::Soft] {
+            for u0 in presets::IMPACT_SPEEDS {
+                let p = gannet_core::paper::prototype(beta, spring).unwrap();
+                let full = simulate(&p, Entry::Speed(u0), &RunOptions::default()).unwrap();
+                // The scene runs up to just past the core's first peak (a local maximum, or the
+                // value at S = L_p where C_body has none).
+                let duration = 1.2 * full.t_max_body.unwrap();
+                let opts = RunOptions {
+                    duration,
+                    ..Default::default()
+                };
+                let core = simulate(&p, Entry::Speed(u0), &opts).unwrap();
+                let b = SegmentedProjectileBuilder::paper(beta, spring)
+                    .unwrap()
+                    .buoyancy(Buoyancy::Law);
+                let r = vertical_drop(b, beta, &p.chain().masses, u0, 1e-5, duration).unwrap();
+                let c = core.c_max_body.unwrap();
+                let a = match (core.peak_kind_body, r.c_max_body) {
+                    (PeakKind::LocalMaximum, Some(a)) => a,
+                    // No local maximum: the value where the scene's nose reached L_p.
+                    (PeakKind::AtPeakDepth, _) => {
+                        r.samples
+                            .iter()
+                            .find(|s| s.depth >= core.peak_depth)
+                            .unwrap()
+                            .c_body
+                    }
+                    (kind, a) => panic!("{beta} {spring:?} {u0}: core {kind:?}, scene {a:?}"),
+                };
+                let dev = (a - c) / c;
+                if dev.abs() > worst.0 {
+                    worst = (
+                        dev.abs(),
+                        format!("{beta} deg {spring:?} {u0} m/s: {a} vs {c}"),
+                    );
+                }
+                compared += 1;
+            }
+        }
+    }
+    assert_eq!(compared, 90);
+    assert!(
+        worst.0 < 0.01,
+        "worst {:.3} %: {}",
+        100.0 * worst.0,
+        worst.1
+    );
+}
