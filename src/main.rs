@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 mod args;
 mod commands;
 mod fmu_package;
+mod optimizer;
 mod series;
 mod study;
 
@@ -33,6 +34,8 @@ enum Command {
     Fmu(commands::fmu::FmuArgs),
     /// The paper's study in one command: table, 90-run study, force-time plots, figures, summary.
     Paper(commands::paper::PaperArgs),
+    /// Minimise a metric of a drop over design fields, subject to bounds on other metrics.
+    Optimize(commands::optimize::OptimizeArgs),
 }
 
 fn main() -> ExitCode {
@@ -44,6 +47,7 @@ fn main() -> ExitCode {
         Command::Fmu(a) => commands::fmu::run(a),
         Command::Law(a) => commands::law::run(a),
         Command::Paper(a) => commands::paper::run(a),
+        Command::Optimize(a) => commands::optimize::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,5 +1,6 @@
 pub mod fmu;
 pub mod law;
+pub mod optimize;
 pub mod paper;
 pub mod simulate;
 pub mod sweep;

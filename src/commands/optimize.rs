@@ -1,0 +1,277 @@
+//! `gannet optimize`: minimise a metric of a drop over scenario fields within bounds.
+
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+use anyhow::{Context, Result, bail};
+use clap::Args;
+use gannet_core::observe::projectile::{C_BODY, T_STAR};
+use gannet_core::presets::Spring;
+use gannet_core::scenario::ScenarioSpec;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+
+use crate::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
+use crate::series;
+use gannet::plot::{self, Mark, Panel, Series};
+
+#[derive(Debug, Args)]
+pub struct OptimizeArgs {
+    /// The base design (a scenario file); the varied fields are set on it.
+    #[arg(long, value_name = "FILE")]
+    pub scenario: PathBuf,
+    /// A field and its bounds, FIELD=LO..HI (repeatable): projectile.stiffness=2000..30000.
+    #[arg(long, value_name = "FIELD=LO..HI", required = true)]
+    pub vary: Vec<String>,
+    /// The metric to minimise (a name of `simulate --json`, e.g. c_global_max_body).
+    #[arg(long, value_name = "METRIC")]
+    pub minimize: String,
+    /// A bound on another metric, "METRIC<=VALUE" or "METRIC>=VALUE" (repeatable).
+    #[arg(long = "subject-to", value_name = "METRIC<=VALUE")]
+    pub subject_to: Vec<String>,
+    /// Impact speeds (m/s) the design must do well at, comma-separated [default: the scenario's].
+    #[arg(long, value_name = "m/s,..", value_delimiter = ',')]
+    pub speeds: Vec<f64>,
+    /// How the speeds combine in the objective (constraints hold at every speed).
+    #[arg(long, value_enum, default_value_t = Aggregate::Worst)]
+    pub aggregate: Aggregate,
+    /// Designs to evaluate at most (each one drop per speed).
+    #[arg(long, value_name = "N", default_value_t = 200)]
+    pub max_evaluations: usize,
+    /// Folder for best.toml, history.csv and the plots.
+    #[arg(long, value_name = "DIR", default_value = "optimize")]
+    pub out: PathBuf,
+    /// Print one JSON object (best, metrics, evaluations, feasible) instead of text.
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn problem(a: &OptimizeArgs, bar: ProgressBar) -> Result<Problem> {
+    let text = std::fs::read_to_string(&a.scenario)
+        .with_context(|| format!("reading scenario {}", a.scenario.display()))?;
+    // Parsed once through the checked reader, so that its errors name the file.
+    ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.scenario.display()))?;
+    let base: toml::Table = toml::from_str(&text)?;
+    for &u in &a.speeds {
+        gannet_core::parameters::SPEED
+            .check(u)
+            .context("--speeds")?;
+    }
+    if !(1..=100_000).contains(&a.max_evaluations) {
+        bail!(
+            "--max-evaluations {}: allowed 1..=100000",
+            a.max_evaluations
+        );
+    }
+    let p = Problem {
+        base,
+        variables: a
+            .vary
+            .iter()
+            .map(|s| Variable::parse(s))
+            .collect::<Result<_>>()?,
+        objective: metric(&a.minimize).context("--minimize")?,
+        constraints: a
+            .subject_to
+            .iter()
+            .map(|s| Constraint::parse(s))
+            .collect::<Result<_>>()?,
+        speeds: a.speeds.clone(),
+        aggregate: a.aggregate,
+        history: Mutex::new(vec![]),
+        max_evaluations: a.max_evaluations,
+        on_evaluation: Box::new(move || bar.inc(1)),
+    };
+    p.check()?;
+    Ok(p)
+}
+
+pub fn run(a: &OptimizeArgs) -> Result<()> {
+    let bar = ProgressBar::new(a.max_evaluations as u64);
+    if std::io::stderr().is_terminal() {
+        bar.set_draw_target(ProgressDrawTarget::stderr());
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} designs, {elapsed} elapsed")
+                .expect("a valid template"),
+        );
+    } else {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    let p = problem(a, bar.clone())?;
+    minimise(&p)?;
+    bar.finish_and_clear();
+    let best = p.best().context("no design could be evaluated")?;
+    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
+    let best_file = a.out.join("best.toml");
+    let best_spec = p.scenario(&best.values, None)?;
+    std::fs::write(&best_file, toml::to_string(&best_spec)?)
+        .with_context(|| format!("writing {}", best_file.display()))?;
+    write_history(&p, &a.out.join("history.csv"))?;
+    draw(&p, &best_spec, &a.out)?;
+    let worst = worst_metrics(&p, &best);
+    if a.json {
+        let mut bestv = serde_json::Map::new();
+        for (v, x) in p.variables.iter().zip(&best.values) {
+            bestv.insert(v.field.clone(), (*x).into());
+        }
+        let out = serde_json::json!({
+            "best": bestv,
+            "objective": best.objective,
+            "metrics": serde_json::to_value(worst)?,
+            "evaluations": p.evaluations() * p.speeds.len().max(1),
+            "designs": p.evaluations(),
+            "feasible": best.feasible,
+            "scenario": best_file,
+        });
+        println!("{}", serde_json::to_string(&out)?);
+        return Ok(());
+    }
+    println!(
+        "{} = {} ({} designs, {} drops){}",
+        p.objective.quantity.name,
+        best.objective.map_or("-".into(), |v| format!("{v:.6}")),
+        p.evaluations(),
+        p.evaluations() * p.speeds.len().max(1),
+        if best.feasible {
+            ""
+        } else {
+            ": NO design met the constraints; the least violating is shown"
+        }
+    );
+    for (v, x) in p.variables.iter().zip(&best.values) {
+        println!("  {} = {x:.6}", v.field);
+    }
+    for (c, v) in p.constraints.iter().zip(&best.constrained) {
+        println!(
+            "  {} = {} ({} {})",
+            c.metric.quantity.name,
+            v.map_or("-".into(), |v| format!("{v:.6}")),
+            if c.at_most { "<=" } else { ">=" },
+            c.bound
+        );
+    }
+    println!(
+        "wrote {}, {}, {}",
+        best_file.display(),
+        a.out.join("history.csv").display(),
+        a.out.join("optimize.png").display()
+    );
+    Ok(())
+}
+
+/// The metrics of the speed where the objective is worst.
+fn worst_metrics<'a>(
+    p: &Problem,
+    best: &'a Evaluation,
+) -> Option<&'a gannet_core::metrics::Metrics> {
+    best.metrics.iter().max_by(|a, b| {
+        let f = |m| (p.objective.value)(m).unwrap_or(f64::NEG_INFINITY);
+        f(a).total_cmp(&f(b))
+    })
+}
+
+fn write_history(p: &Problem, path: &Path) -> Result<()> {
+    let mut w =
+        csv::Writer::from_path(path).with_context(|| format!("writing {}", path.display()))?;
+    let mut head = vec!["evaluation".to_string()];
+    head.extend(p.variables.iter().map(|v| v.field.clone()));
+    let q = &p.objective.quantity;
+    head.push(format!("{} [{}]", q.name, q.unit));
+    head.extend(
+        p.constraints
+            .iter()
+            .map(|c| format!("{} [{}]", c.metric.quantity.name, c.metric.quantity.unit)),
+    );
+    head.push("feasible".into());
+    w.write_record(&head)?;
+    let h = p.history.lock().unwrap_or_else(|e| e.into_inner());
+    let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.9e}"));
+    for (i, e) in h.iter().enumerate() {
+        let mut row = vec![(i + 1).to_string()];
+        row.extend(e.values.iter().map(|x| format!("{x:.9e}")));
+        row.push(opt(e.objective));
+        row.extend(e.constrained.iter().map(|v| opt(*v)));
+        row.push(e.feasible.to_string());
+        w.write_record(&row)?;
+    }
+    w.flush()?;
+    Ok(())
+}
+
+/// The objective against the evaluations, and the best design's C_body(t*) against the rigid
+/// projectile and the paper's firm spring on the same nose.
+fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
+    let h = p.history.lock().unwrap_or_else(|e| e.into_inner());
+    let mut so_far = f64::INFINITY;
+    let mut tried = vec![];
+    let mut running = vec![];
+    for (i, e) in h.iter().enumerate() {
+        if let Some(f) = e.objective {
+            tried.push(((i + 1) as f64, f));
+            if e.feasible {
+                so_far = so_far.min(f);
+            }
+        }
+        if so_far.is_finite() {
+            running.push(((i + 1) as f64, so_far));
+        }
+    }
+    drop(h);
+    let q = &p.objective.quantity;
+    let history = Panel {
+        title: format!("{} over the search", q.name),
+        x_label: "evaluation".into(),
+        y_label: format!("{} ({})", q.name, q.unit),
+        series: vec![
+            Series {
+                label: "design tried".into(),
+                points: tried,
+                mark: Mark::Points,
+                colour: 7,
+            },
+            Series {
+                label: "best feasible so far".into(),
+                points: running,
+                mark: Mark::Line,
+                colour: 0,
+            },
+        ],
+        ..Default::default()
+    };
+    let beta = best.beta_deg()?;
+    let speed = p.speeds.first().copied();
+    let mut curves = Panel {
+        title: format!("C_body of the best design, beta = {beta} deg"),
+        x_label: "t* = t U0 / h (-)".into(),
+        y_label: "C_body (-)".into(),
+        ..Default::default()
+    };
+    let mut designs = vec![("best design".to_string(), best.clone(), 0)];
+    for (spring, colour) in [(Spring::Rigid, 3), (Spring::Firm, 2)] {
+        let mut s = best.clone();
+        s.projectile = Default::default();
+        s.projectile.spring = Some(spring.label());
+        designs.push((format!("paper, {}", spring.label()), s, colour));
+    }
+    for (label, mut s, colour) in designs {
+        if let Some(u) = speed {
+            s.entry = gannet_core::scenario::EntrySpec {
+                speed: Some(u),
+                height: None,
+            };
+        }
+        let Ok(sc) = s.build() else { continue };
+        let h = sc.projectile.law().cone_height();
+        let u0 = sc.entry.impact_speed(sc.projectile.law().water().g);
+        let mut sc = sc;
+        sc.run.duration = sc.run.duration.min(12.0 * h / u0).max(4.0 * h / u0);
+        let ts = series::record(&sc, h / u0 / 100.0)?;
+        curves.series.push(Series {
+            label,
+            points: ts.xy(T_STAR.quantity.name, C_BODY.quantity.name),
+            mark: Mark::Line,
+            colour,
+        });
+    }
+    plot::draw(&out.join("optimize.png"), &[history, curves], 1, 2)
+}
