@@ -48,7 +48,10 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         env!("CARGO_PKG_VERSION"),
         info.event_indicators
     );
-    let flags = r#"canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false""#;
+    let flags = format!(
+        r#"canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="{}""#,
+        info.provides_directional_derivatives()
+    );
     let _ = writeln!(
         x,
         r#"  <ModelExchange modelIdentifier="{id}" completedIntegratorStepNotNeeded="true" {flags}/>"#
@@ -160,19 +163,31 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         .filter(|(_, v)| v.causality == Causality::Output)
         .map(|(i, _)| i + 1)
         .collect();
-    let list = |name: &str, idx: &[usize], x: &mut String| {
+    // An output's or a derivative's dependencies (indices of states and inputs), when declared:
+    // each "dependent", the general kind (FMI 2.0, section 3.2.2).
+    let list = |name: &str, idx: &[usize], deps: bool, x: &mut String| {
         if idx.is_empty() {
             return;
         }
         let _ = writeln!(x, "    <{name}>");
         for i in idx {
-            let _ = writeln!(x, r#"      <Unknown index="{i}"/>"#);
+            let mut a = String::new();
+            if let Some(d) = info.variables[i - 1].dependencies.as_ref().filter(|_| deps) {
+                let ids: Vec<String> = d.iter().map(|k| (k + 1).to_string()).collect();
+                let kinds = vec!["dependent"; d.len()].join(" ");
+                let _ = write!(
+                    a,
+                    r#" dependencies="{}" dependenciesKind="{kinds}""#,
+                    ids.join(" ")
+                );
+            }
+            let _ = writeln!(x, r#"      <Unknown index="{i}"{a}/>"#);
         }
         let _ = writeln!(x, "    </{name}>");
     };
-    list("Outputs", &outputs, &mut x);
+    list("Outputs", &outputs, true, &mut x);
     let ders: Vec<usize> = info.derivatives.iter().map(|d| d + 1).collect();
-    list("Derivatives", &ders, &mut x);
+    list("Derivatives", &ders, true, &mut x);
     // SPEC 8: outputs, states and derivatives whose initial is calculated, ascending.
     let mut initial: Vec<usize> = info
         .variables
@@ -187,7 +202,8 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         .map(|(i, _)| i + 1)
         .collect();
     initial.sort_unstable();
-    list("InitialUnknowns", &initial, &mut x);
+    // Their dependencies are not declared: at initialization they depend on the parameters too.
+    list("InitialUnknowns", &initial, false, &mut x);
     let _ = writeln!(x, "  </ModelStructure>");
     let _ = writeln!(x, "</fmiModelDescription>");
     x

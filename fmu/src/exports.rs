@@ -318,15 +318,22 @@ export! {
         Ok(fmi2OK)
     }
 
-    fn fmi2GetDirectionalDerivative(
-        _unknown: *const fmi2ValueReference,
-        _n_unknown: usize,
-        _known: *const fmi2ValueReference,
-        _n_known: usize,
-        _dv_known: *const fmi2Real,
-        _dv_unknown: *mut fmi2Real,
-    ) in mask::ANY => |inst| {
-        unsupported(inst, FUNCTION, "providesDirectionalDerivative = false")
+    /// # Safety
+    /// `unknown` and `dv_unknown` point to `n_unknown` elements, `known` and `dv_known` to
+    /// `n_known`.
+    unsafe fn fmi2GetDirectionalDerivative(
+        unknown: *const fmi2ValueReference,
+        n_unknown: usize,
+        known: *const fmi2ValueReference,
+        n_known: usize,
+        dv_known: *const fmi2Real,
+        dv_unknown: *mut fmi2Real,
+    ) in mask::GET => |inst| {
+        let (unknown, known) = unsafe { (slice(unknown, n_unknown, "vUnknown_ref")?, slice(known, n_known, "vKnown_ref")?) };
+        let seed = unsafe { slice(dv_known, n_known, "dvKnown")? };
+        let out = unsafe { slice_mut(dv_unknown, n_unknown, "dvUnknown")? };
+        inst.directional_derivative(unknown, known, seed, out).map_err(Fail::Why)?;
+        Ok(fmi2OK)
     }
 }
 

@@ -9,6 +9,7 @@
 //! generated from its declaration by [`description`]. The physics is the core's.
 
 pub mod description;
+pub mod directional;
 pub mod exports;
 pub mod fmi2;
 pub mod instance;

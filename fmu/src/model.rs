@@ -34,6 +34,16 @@ impl ModelInfo {
     pub fn index(&self, name: &str) -> Option<usize> {
         self.variables.iter().position(|v| v.name == name)
     }
+
+    /// Whether the model gives directional derivatives: it declares the dependencies of every
+    /// output and derivative (a model implementing [`Model::tangent`] does).
+    pub fn provides_directional_derivatives(&self) -> bool {
+        let unknowns = self.variables.iter().enumerate().filter(|(i, v)| {
+            v.causality == crate::variables::Causality::Output || self.derivatives.contains(i)
+        });
+        unknowns.clone().next().is_some()
+            && unknowns.into_iter().all(|(_, v)| v.dependencies.is_some())
+    }
 }
 
 /// The core's error in the model's own names: a field the core names by its quantity (and
@@ -100,4 +110,22 @@ pub trait Model: Send + Sync {
 
     /// Restore what [`Model::save`] wrote.
     fn restore(&mut self, s: &serde_json::Value) -> Result<(), String>;
+
+    /// Directional derivatives, exact: with `seed` the changes of the knowns (indexed by value
+    /// reference, zero but for states and inputs), write into `out` (same indexing) the
+    /// first-order change of every output and derivative, at the current `values` (after
+    /// [`Model::initialize`]). By default not provided.
+    fn tangent(
+        &mut self,
+        values: &[f64],
+        t: f64,
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let _ = (values, t, seed, out);
+        Err(format!(
+            "{} does not provide directional derivatives",
+            self.info().identifier
+        ))
+    }
 }

@@ -53,6 +53,9 @@ pub struct Variable {
     pub description: String,
     /// For a derivative: the value reference of its state.
     pub derivative_of: Option<usize>,
+    /// For an output or a derivative: the value references of the states and inputs it depends
+    /// on (`ModelStructure`'s `dependencies`), when the model declares them; `None`: all.
+    pub dependencies: Option<Vec<usize>>,
 }
 
 impl Variable {
@@ -75,6 +78,7 @@ impl Variable {
             range: Range::FINITE,
             description: String::new(),
             derivative_of: None,
+            dependencies: None,
         }
     }
 

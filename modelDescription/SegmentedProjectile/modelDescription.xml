@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-a7d15128d28d9942a20a7ac86386052b}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
-  <ModelExchange modelIdentifier="SegmentedProjectile" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="SegmentedProjectile" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-f4f450643dfc96c4aa03d41c963a6b62}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+  <ModelExchange modelIdentifier="SegmentedProjectile" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="SegmentedProjectile" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
@@ -193,31 +193,31 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="27"/>
-      <Unknown index="28"/>
-      <Unknown index="29"/>
-      <Unknown index="30"/>
-      <Unknown index="31"/>
-      <Unknown index="32"/>
-      <Unknown index="33"/>
-      <Unknown index="34"/>
-      <Unknown index="35"/>
-      <Unknown index="36"/>
-      <Unknown index="37"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
+      <Unknown index="27" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="28" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="29" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="30" dependencies="12 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="31" dependencies="12 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="32" dependencies="12 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="33" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="34" dependencies="12" dependenciesKind="dependent"/>
+      <Unknown index="35" dependencies="13 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="36" dependencies="11 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="37" dependencies="12 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="38" dependencies="11 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="39" dependencies="11 12 13 14 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="40" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="41" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
     </Outputs>
     <Derivatives>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
-      <Unknown index="26"/>
+      <Unknown index="19" dependencies="13" dependenciesKind="dependent"/>
+      <Unknown index="20" dependencies="14" dependenciesKind="dependent"/>
+      <Unknown index="21" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="22" dependencies="11 12 13 14" dependenciesKind="dependent dependent dependent dependent"/>
+      <Unknown index="23" dependencies="12 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="24" dependencies="12 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="25" dependencies="13 14" dependenciesKind="dependent dependent"/>
+      <Unknown index="26" dependencies="12 14" dependenciesKind="dependent dependent"/>
     </Derivatives>
     <InitialUnknowns>
       <Unknown index="11"/>

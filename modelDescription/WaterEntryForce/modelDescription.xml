@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-0765344a99d1aba90c21fb6ef3f79a0b}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <ModelExchange modelIdentifier="WaterEntryForce" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
-  <CoSimulation modelIdentifier="WaterEntryForce" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-80c93ab38bc85f36c01f7c63975c8ee0}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <ModelExchange modelIdentifier="WaterEntryForce" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
+  <CoSimulation modelIdentifier="WaterEntryForce" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="m/s"><BaseUnit m="1" s="-1"/></Unit>
@@ -128,18 +128,18 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="14"/>
-      <Unknown index="15"/>
-      <Unknown index="16"/>
-      <Unknown index="17"/>
-      <Unknown index="18"/>
-      <Unknown index="19"/>
-      <Unknown index="20"/>
-      <Unknown index="21"/>
-      <Unknown index="22"/>
-      <Unknown index="23"/>
-      <Unknown index="24"/>
-      <Unknown index="25"/>
+      <Unknown index="14" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="15" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="16" dependencies="11 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="17" dependencies="11 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="18" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="19" dependencies="11 12" dependenciesKind="dependent dependent"/>
+      <Unknown index="20" dependencies="11 13" dependenciesKind="dependent dependent"/>
+      <Unknown index="21" dependencies="11 12 13" dependenciesKind="dependent dependent dependent"/>
+      <Unknown index="22" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="23" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="24" dependencies="11" dependenciesKind="dependent"/>
+      <Unknown index="25" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="14"/>

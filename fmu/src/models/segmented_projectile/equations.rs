@@ -34,7 +34,8 @@ struct Run {
 
 impl SegmentedProjectile {
     pub fn new(n: usize) -> Self {
-        let (info, vars) = variables::declare(n);
+        let (mut info, vars) = variables::declare(n);
+        super::derivatives::declare_dependencies(&mut info, &vars);
         SegmentedProjectile {
             info: Arc::new(info),
             vars: Arc::new(vars),
@@ -157,5 +158,20 @@ impl Model for SegmentedProjectile {
     fn restore(&mut self, s: &serde_json::Value) -> Result<(), String> {
         self.run = serde_json::from_value(s.clone()).map_err(|e| e.to_string())?;
         Ok(())
+    }
+
+    fn tangent(
+        &mut self,
+        values: &[f64],
+        _t: f64,
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let p = self
+            .run
+            .projectile
+            .as_ref()
+            .ok_or("the model is not initialized")?;
+        super::derivatives::tangent(p, &self.vars, values, seed, out)
     }
 }

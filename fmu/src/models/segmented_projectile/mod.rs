@@ -1,5 +1,6 @@
 //! `SegmentedProjectile`: the paper's N-segment projectile (SPEC 3) entering the water.
 
+mod derivatives;
 mod equations;
 mod variables;
 

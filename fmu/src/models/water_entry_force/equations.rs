@@ -24,7 +24,8 @@ impl Default for WaterEntryForce {
 
 impl WaterEntryForce {
     pub fn new() -> Self {
-        let (info, vars) = variables::declare();
+        let (mut info, vars) = variables::declare();
+        super::derivatives::declare_dependencies(&mut info, &vars);
         WaterEntryForce {
             info: Arc::new(info),
             vars: Arc::new(vars),
@@ -108,6 +109,18 @@ impl Model for WaterEntryForce {
 
     fn restore(&mut self, s: &serde_json::Value) -> Result<(), String> {
         self.law = serde_json::from_value(s.clone()).map_err(|e| e.to_string())?;
+        Ok(())
+    }
+
+    fn tangent(
+        &mut self,
+        values: &[f64],
+        _t: f64,
+        seed: &[f64],
+        out: &mut [f64],
+    ) -> Result<(), String> {
+        let law = self.law.as_ref().ok_or("the model is not initialized")?;
+        super::derivatives::tangent(law, &self.vars, values, seed, out);
         Ok(())
     }
 }
