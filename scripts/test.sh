@@ -21,6 +21,7 @@ python3 -m venv .venv
 cargo build --release --locked
 for n in 1 2 5; do
   target/release/gannet fmu --segments "$n" --out "target/fmu-test/n$n" >/dev/null
+  target/release/gannet fmu --fmi-version 3 --segments "$n" --out "target/fmu-test/fmi3/n$n" >/dev/null
 done
 GANNET_BIN="$PWD/target/release/gannet" GANNET_FMU_DIR="$PWD/target/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider

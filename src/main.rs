@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 mod args;
 mod commands;
 mod fmu_package;
+mod fmu_package3;
 mod series;
 mod study;
 
@@ -29,7 +30,7 @@ enum Command {
     Sweep(commands::sweep::SweepArgs),
     /// Evaluate the force law on a grid of depths and velocities.
     Law(commands::law::LawArgs),
-    /// Package the FMI 2.0 FMUs (WaterEntryForce, SegmentedProjectile), ME and CS.
+    /// Package the FMUs (WaterEntryForce, SegmentedProjectile), ME and CS: FMI 2.0, or 3.0 with --fmi-version 3.
     Fmu(commands::fmu::FmuArgs),
     /// The paper's study in one command: table, 90-run study, force-time plots, figures, summary.
     Paper(commands::paper::PaperArgs),

@@ -3,6 +3,7 @@
 //! Every export checks its pointers, the instance and the state machine, runs inside
 //! `catch_unwind` and answers a status: nothing panics across the C boundary.
 
+pub mod fmi3;
 mod shared;
 
 use std::ffi::{c_char, c_int};

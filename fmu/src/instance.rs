@@ -138,6 +138,11 @@ pub struct Instance {
     pub outputs_stale: bool,
     /// Reused buffer for the event indicators and states.
     pub scratch: Vec<f64>,
+    /// An FMI 3.0 instance logs through this callback (set by fmi3Instantiate*) instead.
+    pub logger3: crate::fmi3::fmi3LogMessageCallback,
+    /// FMI 3.0 co-simulation: the host enters event mode (fmi3InstantiateCoSimulation's
+    /// `eventModeUsed`).
+    pub event_mode_used: bool,
 }
 
 // The host owns the environment pointer; an instance is used by one thread at a time (FMI 2.0,
@@ -171,6 +176,8 @@ impl Instance {
             dirty: true,
             outputs_stale: false,
             scratch: vec![],
+            logger3: None,
+            event_mode_used: false,
         }
     }
 
@@ -185,8 +192,14 @@ impl Instance {
         if status < fmi2Status::fmi2Error && !self.enabled(category) {
             return;
         }
-        let Some(logger) = self.logger else { return };
         let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
+        if let Some(logger3) = self.logger3 {
+            let (cat, msg) = (clean(category), clean(message));
+            // SAFETY: the host gave this callback at fmi3Instantiate*.
+            unsafe { logger3(self.environment, status.into(), cat.as_ptr(), msg.as_ptr()) };
+            return;
+        }
+        let Some(logger) = self.logger else { return };
         let (name, cat, msg) = (clean(&self.name), clean(category), clean(message));
         let fmt = c"%s";
         // SAFETY: the host gave this logger at fmi2Instantiate; the format takes one string.

@@ -21,11 +21,18 @@ pub struct FmuArgs {
     /// Instead, write the N = 2 modelDescription.xml files into DIR/MODEL/ (the checked-in copies).
     #[arg(long, value_name = "DIR")]
     pub descriptions: Option<PathBuf>,
+    /// FMI version of the FMUs: 2 (FMI 2.0) or 3 (FMI 3.0). With --descriptions both are written,
+    /// 3.0 into DIR/fmi3/MODEL/.
+    #[arg(long, value_name = "VERSION", default_value_t = 2, value_parser = clap::value_parser!(u8).range(2..=3))]
+    pub fmi_version: u8,
 }
 
 pub fn run(a: &FmuArgs) -> Result<()> {
     if let Some(d) = &a.descriptions {
         for f in fmu_package::write_descriptions(d)? {
+            println!("wrote {}", f.display());
+        }
+        for f in crate::fmu_package3::write_descriptions(d)? {
             println!("wrote {}", f.display());
         }
         return Ok(());
@@ -34,7 +41,11 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         Some(l) => l.clone(),
         None => fmu_package::default_library()?,
     };
-    for f in fmu_package::package(&a.out, a.segments, &lib)? {
+    let written = match a.fmi_version {
+        3 => crate::fmu_package3::package(&a.out, a.segments, &lib)?,
+        _ => fmu_package::package(&a.out, a.segments, &lib)?,
+    };
+    for f in written {
         println!("wrote {}", f.display());
     }
     Ok(())
