@@ -4,23 +4,85 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-# The `fmi` crate (an FMI importer the tests use) generates its bindings with bindgen: libclang.
-if ! dpkg -s libclang-dev >/dev/null 2>&1; then
-  apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq libclang-dev >/dev/null
+# What the tests need beyond Rust:
+# - libclang-dev: the tests and the example that load the FMUs through the `fmi` crate (the
+#   feature `fmi-import`) build its bindings with bindgen, which loads libclang;
+# - python3-venv: the FMUs are tested in fmpy, pinned in a venv (`python3 -m venv` needs
+#   ensurepip, which Debian ships in python3-venv).
+have_libclang() {
+  [[ -n ${LIBCLANG_PATH:-} ]] && return 0 # the user's own libclang, as bindgen takes it
+  if command -v dpkg >/dev/null 2>&1; then
+    dpkg -s libclang-dev >/dev/null 2>&1
+  else
+    compgen -G '/usr/lib*/libclang*.so*' || compgen -G '/usr/lib*/*/libclang*.so*' ||
+      compgen -G '/usr/local/lib*/libclang*.so*'
+  fi >/dev/null
+}
+missing=()
+have_libclang || missing+=(libclang-dev)
+if ! python3 -c 'import ensurepip, venv' >/dev/null 2>&1; then
+  missing+=(python3-venv)
+fi
+if ((${#missing[@]})); then
+  if [[ $(id -u) -eq 0 ]]; then
+    as_root=()
+  elif command -v sudo >/dev/null 2>&1; then
+    as_root=(sudo)
+  else
+    as_root=(none)
+  fi
+  if [[ ${as_root[0]:-} == none ]] || ! command -v apt-get >/dev/null 2>&1; then
+    {
+      echo "scripts/test.sh: missing ${missing[*]}, which cannot be installed here (that needs"
+      echo "apt-get, as root or through sudo). Install it, then run this again:"
+      for p in "${missing[@]}"; do
+        case $p in
+          libclang-dev) cat <<'EOF'
+  libclang-dev  libclang, which bindgen loads to generate the `fmi` crate's bindings (the
+                feature `fmi-import`: tests/fmi_crate.rs, examples/rapier_fmu.rs). Debian,
+                Ubuntu: `apt-get install libclang-dev`; elsewhere your distribution's
+                libclang, or set LIBCLANG_PATH to the folder that holds libclang.so.
+EOF
+            ;;
+          python3-venv) cat <<'EOF'
+  python3-venv  `python3 -m venv` (ensurepip), for the venv of pinned fmpy that tests the
+                FMUs. Debian, Ubuntu: `apt-get install python3-venv`.
+EOF
+            ;;
+        esac
+      done
+    } >&2
+    exit 1
+  fi
+  echo "scripts/test.sh: installing ${missing[*]} with apt-get${as_root:+ (${as_root[*]})}" >&2
+  "${as_root[@]}" apt-get update -qq
+  "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
-cargo fmt --all --check
-cargo clippy --workspace --all-targets --locked -- -D warnings
-RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
-cargo test --workspace --release --locked
+# One feature set for the lints, the docs, the tests and fmpy, so that they share one build
+# (the feature `fmi-import` changes the features of shared dependencies, and with them every
+# crate built on those).
+features=(--features gannet/fmi-import)
 
-# fmpy, pinned in tests/fmpy/requirements.txt.
+cargo fmt --all --check
+cargo clippy --workspace --all-targets --locked "${features[@]}" -- -D warnings
+# Without the feature too: what a clone without libclang builds (every example but rapier_fmu).
+cargo clippy --workspace --all-targets --locked -- -D warnings
+RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked "${features[@]}"
+cargo test --workspace --release --locked "${features[@]}"
+
+# fmpy, pinned in tests/fmpy/requirements.txt (numpy, matplotlib for examples/fmpy_drop.py,
+# pytest).
 python3 -m venv .venv
 .venv/bin/pip install --quiet --disable-pip-version-check -r tests/fmpy/requirements.txt
-cargo build --release --locked
+
+# The binary the Rust tests just ran (cargo test builds it for tests/cli.rs, in this profile
+# and with these features): no second build.
+target_dir=$(cargo metadata --format-version 1 --no-deps --locked |
+  python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
+gannet="$target_dir/release/gannet"
 for n in 1 2 5; do
-  target/release/gannet fmu --segments "$n" --out "target/fmu-test/n$n" >/dev/null
+  "$gannet" fmu --segments "$n" --out "$target_dir/fmu-test/n$n" >/dev/null
 done
-GANNET_BIN="$PWD/target/release/gannet" GANNET_FMU_DIR="$PWD/target/fmu-test" \
+GANNET_BIN="$gannet" GANNET_FMU_DIR="$target_dir/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider

@@ -89,6 +89,8 @@ fn oblique_and_neck_examples_write_their_csv_and_plot() {
     }
 }
 
+/// rapier_fmu loads the FMU through the `fmi` crate: built only with the feature `fmi-import`.
+#[cfg(feature = "fmi-import")]
 #[test]
 fn rapier_fmu_agrees_with_the_native_hook() {
     let d = scratch("fmu");
