@@ -90,3 +90,54 @@ fn descriptions_declare_what_fmpy_checks() {
         }
     }
 }
+
+#[test]
+fn documentation_cites_the_paper_and_shows_the_model() {
+    for n in [1, 2, 5] {
+        for m in packages(n).unwrap() {
+            let id = m.identifier();
+            let html = m.documentation();
+            // The paper, its authors and title; the write-up by its file in the repository.
+            for s in [
+                "Boom",
+                "Truscott",
+                "Fish",
+                "Habtour",
+                "Tuning body shape and stiffness to mitigate water-entry forces",
+                "<code>docs/model.md</code>",
+            ] {
+                assert!(html.contains(s), "{id}: {s} missing");
+            }
+            // The law's equations with the paper's numbers, for both models.
+            for s in [
+                "m_a = &rho; &kappa; S<sup>3</sup>",
+                "dm/dS = 3 &rho; &kappa; L_p<sup>2</sup> exp(-&tau; u)",
+                "F_d = 0.5 &rho; C_ds A_b v |v|",
+                "V_s = &pi; R<sup>2</sup> (h / 3 + h_body)",
+                "(3.10)",
+                "(A 1)",
+            ] {
+                assert!(html.contains(s), "{id}: {s} missing");
+            }
+            // The chain only where there is one.
+            let chain = html.contains("(m_N + m_a(S)) a_N = m_N g - F_h - L_(N-1)");
+            assert_eq!(chain, id == "SegmentedProjectile", "{id}: chain equations");
+            if chain {
+                assert!(html.contains(&format!("The projectile of {n} segment(s)")));
+            }
+            // Plain HTML: no script, every table closed, nothing unescaped from the equations.
+            assert!(!html.contains("<script"), "{id}: no JS");
+            assert_eq!(
+                html.matches("<table>").count(),
+                html.matches("</table>").count(),
+                "{id}: tables"
+            );
+            assert_eq!(
+                html.matches("<tr>").count(),
+                html.matches("</tr>").count(),
+                "{id}: rows"
+            );
+            assert!(html.trim_end().ends_with("</html>"));
+        }
+    }
+}
