@@ -1,4 +1,4 @@
-//! The N-segment spring-damper chain (SPEC 3, paper Appendix B) and its eigenfrequencies.
+//! The N-segment spring-damper chain (docs/model.md section 4, paper appendix B) and its eigenfrequencies.
 
 use nalgebra::{DMatrix, SymmetricEigen};
 use serde::{Deserialize, Serialize};
@@ -78,7 +78,7 @@ impl Chain {
     }
 
     /// The non-zero natural frequencies (rad/s), ascending: square roots of the eigenvalues of
-    /// `M^-1 K` (SPEC 4), from the symmetric `M^-1/2 K M^-1/2`.
+    /// `M^-1 K` (docs/model.md section 5), from the symmetric `M^-1/2 K M^-1/2`.
     ///
     /// The rigid-body mode (eigenvalue 0) and the modes of unsprung links are left out.
     pub fn eigenfrequencies(&self) -> Vec<f64> {

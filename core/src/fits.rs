@@ -1,4 +1,4 @@
-//! The four fitted parameters of the law (SPEC 3, paper Appendix A, Table 6).
+//! The four fitted parameters of the law (paper appendix A, eqs. A 1-A 4 and Table 4; docs/model.md section 3.2).
 
 use serde::{Deserialize, Serialize};
 
@@ -31,7 +31,7 @@ pub struct FitOverrides {
 }
 
 impl Fits {
-    /// The paper's polynomial fits at `beta_deg` (Table 6).
+    /// The paper's polynomial fits at `beta_deg` (Table 4).
     ///
     /// `C_ds` takes beta in radians, the other three in degrees (Errata E3).
     pub fn paper(beta_deg: f64) -> Self {

@@ -1,4 +1,4 @@
-//! The water-entry force law: added mass, unsteady drag, steady drag and buoyancy (SPEC 3).
+//! The water-entry force law: added mass, unsteady drag, steady drag and buoyancy (docs/model.md section 3).
 
 use serde::{Deserialize, Serialize};
 
@@ -73,7 +73,7 @@ pub struct HydroForces {
 
 impl HydroForces {
     /// The added mass's inertia `m_a a` (N, up positive) at acceleration `a` (down positive):
-    /// with it, `F_h + m_a a` is the whole force of the water on the nose (SPEC 4, `C_nose q`).
+    /// with it, `F_h + m_a a` is the whole force of the water on the nose (`C_nose q`).
     pub fn added_inertia(&self, acceleration: f64) -> f64 {
         self.added_mass * acceleration
     }
@@ -157,7 +157,7 @@ impl WaterEntryLaw {
         self.cone_height + self.nose.body_length
     }
 
-    /// Added mass and its slope `(m_a, dm/dS)` at depth `S` (SPEC 3).
+    /// Added mass and its slope `(m_a, dm/dS)` at depth `S` (paper eqs. 3.8-3.13).
     #[inline]
     pub fn added_mass(&self, depth: f64) -> (f64, f64) {
         let rho = self.water.rho;
@@ -184,13 +184,13 @@ impl WaterEntryLaw {
         nose::submerged_volume(depth, self.tan2, self.cone_height, self.nose.body_length)
     }
 
-    /// Wetted radius `r(S) = min(S, h) tan(beta)` (m), zero out of the water (SPEC 2).
+    /// Wetted radius `r(S) = min(S, h) tan(beta)` (m), zero out of the water.
     #[inline]
     pub fn wetted_radius(&self, depth: f64) -> f64 {
         depth.clamp(0.0, self.cone_height) * self.tan2.sqrt()
     }
 
-    /// Projected wetted area `A_b(S) = pi r(S)^2` (m^2), SPEC 2.
+    /// Projected wetted area `A_b(S) = pi r(S)^2` (m^2).
     #[inline]
     pub fn wetted_area(&self, depth: f64) -> f64 {
         let r2 = depth.clamp(0.0, self.cone_height).powi(2) * self.tan2;

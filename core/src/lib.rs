@@ -1,11 +1,20 @@
 //! # gannet-core
 //!
 //! The water-entry force law of a conical nose (Boom, Truscott, Fish & Habtour, "Tuning body
-//! shape and stiffness to mitigate water-entry forces"), as pinned down by the project's SPEC:
-//! a depth-dependent added mass, the unsteady drag of its growth, a steady drag and a
-//! three-stage buoyancy ([`law`]); the N-segment spring-damper chain it drives ([`chain`],
-//! [`projectile`]); an event-locating Dormand-Prince solver ([`ode`]); and every quantity the paper
-//! reports ([`simulate`]).
+//! shape and stiffness to mitigate water-entry forces"): a depth-dependent added mass, the
+//! unsteady drag of its growth, a steady drag and a three-stage buoyancy ([`law`]); the
+//! N-segment spring-damper chain it drives ([`chain`], [`projectile`]); an event-locating
+//! Dormand-Prince solver ([`ode`]); and every quantity the paper reports ([`simulate`]).
+//!
+//! The model is written up in the repository's `docs/model.md` (beside this crate's folder,
+//! `core/`): the equations with the paper's numbers, the conventions (SI units, depth and
+//! accelerations down positive, forces from the water up positive, segments numbered from the
+//! rear body 1 to the nose N, `t* = t U0 / h`, `C = F / (0.5 rho A U0^2)` from the specific
+//! force `f = g - a`), the errata E1-E7 and interpretations I1-I7 that these docs cite, with the
+//! evidence for each, the paper's prototypes and the model's range of validity. Where these docs
+//! say "docs/model.md section n", that is the file's section n. Every input and output with its
+//! unit, range and default is in `docs/quantities.md`, generated from [`parameters`],
+//! [`observe`] and [`metrics`].
 //!
 //! ```
 //! use gannet_core::prelude::*;

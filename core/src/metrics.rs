@@ -1,4 +1,4 @@
-//! The paper's quantities of one run (SPEC 4), declared once: each metric's name, unit and
+//! The paper's quantities of one run (docs/model.md section 5), declared once: each metric's name, unit and
 //! meaning with how to read it from [`Metrics`]. The CSV of a sweep, the JSON of `simulate` and
 //! the documentation read the table [`ALL`].
 
@@ -33,7 +33,7 @@ pub struct Metrics {
     pub peak_kind_body: PeakKind,
     /// How `c_max_nose` was found.
     pub peak_kind_nose: PeakKind,
-    /// First peak of `C_body = m_1 f_1 / q` (SPEC 4); where `C_body` has no local maximum
+    /// First peak of `C_body = m_1 f_1 / q`; where `C_body` has no local maximum
     /// (a sharp cone behind a spring) its value at `S = L_p`, the paper's convention.
     pub c_max_body: Option<f64>,
     /// Its time after impact (s).

@@ -1,4 +1,4 @@
-//! Geometry of the conical nose and the cylindrical body behind it (SPEC 2).
+//! Geometry of the conical nose and the cylindrical body behind it (docs/model.md section 2).
 
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
@@ -13,7 +13,7 @@ pub struct Nose {
     pub beta_deg: f64,
     /// Base diameter `d` (m).
     pub diameter: f64,
-    /// Length of the cylindrical body behind the cone (m); SPEC 5 default 0.25 m.
+    /// Length of the cylindrical body behind the cone (m); 0.25 m by default (the paper does not give it: docs/model.md, I6).
     pub body_length: f64,
 }
 
@@ -60,7 +60,7 @@ impl Nose {
         self.beta_deg.to_radians().tan()
     }
 
-    /// Cone height `h = R / tan(beta)` (m), SPEC 2.
+    /// Cone height `h = R / tan(beta)` (m).
     pub fn cone_height(&self) -> f64 {
         self.radius() / self.tan_beta()
     }
@@ -70,12 +70,12 @@ impl Nose {
         PI * self.radius() * self.radius()
     }
 
-    /// The force scale `q = 0.5 rho A U0^2` (N) of the coefficients `C = F / q` (SPEC 4).
+    /// The force scale `q = 0.5 rho A U0^2` (N) of the coefficients `C = F / q`.
     pub fn force_scale(&self, rho: f64, u0: f64) -> f64 {
         0.5 * rho * self.base_area() * u0 * u0
     }
 
-    /// Submerged volume `V_s(S)` (m^3), SPEC 2 with Errata E2.
+    /// Submerged volume `V_s(S)` (m^3), paper eq. 3.5 with erratum E2 (docs/model.md).
     pub fn submerged_volume(&self, depth: f64) -> f64 {
         let t2 = self.tan_beta().powi(2);
         let h = self.cone_height();
@@ -83,7 +83,7 @@ impl Nose {
     }
 }
 
-/// `V_s(S)` from `tan^2(beta)`, `h` and `h_body` (SPEC 2, Errata E2): the law caches these.
+/// `V_s(S)` from `tan^2(beta)`, `h` and `h_body` (erratum E2): the law caches these.
 #[inline]
 pub(crate) fn submerged_volume(depth: f64, tan2: f64, h: f64, body_length: f64) -> f64 {
     if depth <= 0.0 {

@@ -63,7 +63,7 @@ const fn out(
     }
 }
 
-/// The law's outputs at one depth and velocity (forces up positive, SPEC 3).
+/// The law's outputs at one depth and velocity (forces up positive, docs/model.md section 1).
 pub mod law {
     use super::*;
 
@@ -189,7 +189,7 @@ impl<'a> Instant<'a> {
     }
 }
 
-/// The projectile's outputs at one instant (SPEC 3 and 4).
+/// The projectile's outputs at one instant (docs/model.md sections 4 and 5).
 pub mod projectile {
     use super::*;
 

@@ -1,4 +1,4 @@
-//! The paper's reported numbers and the study that reproduces them (SPEC 6).
+//! The paper's reported numbers and the study that reproduces them (docs/model.md section 8).
 
 use serde::Serialize;
 
@@ -92,7 +92,7 @@ const fn row(
     }
 }
 
-/// The cone angles whose Table 3 model values are slamming peaks that SPEC 6 asks to match
+/// The cone angles whose Table 3 model values are slamming peaks that the project requires to match
 /// within 2 % (10 to 40 degrees are transition values, informational).
 pub const TABLE3_CHECKED: [f64; 5] = [45.0, 50.0, 60.0, 70.0, 80.0];
 
@@ -127,7 +127,7 @@ pub struct Table3Result {
     /// `(ours - paper model) / paper model`.
     pub c_max_deviation: f64,
     pub t_star_max_deviation: f64,
-    /// Whether SPEC 6 checks this row (a slamming peak) or it is informational.
+    /// Whether the project checks this row (within 2 %) or it is informational.
     pub checked: bool,
 }
 
@@ -155,7 +155,7 @@ pub fn table3() -> Result<Vec<Table3Result>> {
         .collect()
 }
 
-/// The claims of the paper's sections 5.3 and 6 at 5.4 m/s, recomputed (SPEC 6).
+/// The claims of the paper's sections 5.3 and 6 at 5.4 m/s, recomputed (docs/model.md section 8).
 #[derive(Debug, Clone, Serialize)]
 pub struct Claims {
     /// Body jerk reduction of a 45 deg rigid nose against the 80 deg rigid one (paper: ~98 %).

@@ -3,7 +3,7 @@
 
 use crate::quantity::{Bound, Quantity, Range};
 
-/// Cone half-angle `beta` (SPEC 1: degrees at every interface).
+/// Cone half-angle `beta` (degrees at every interface).
 pub static BETA: Quantity = Quantity {
     key: "nose.beta_deg",
     name: "beta_deg",
@@ -36,7 +36,7 @@ pub static BODY_LENGTH: Quantity = Quantity {
     default: Some(0.25),
 };
 
-/// Steady drag coefficient `C_ds` (paper Table 6; the polynomial takes beta in radians).
+/// Steady drag coefficient `C_ds` (paper Table 4; the polynomial takes beta in radians).
 pub static DRAG_COEFFICIENT: Quantity = Quantity {
     key: "nose.fit.drag_coefficient",
     name: "C_ds",
@@ -212,7 +212,7 @@ pub static OUTPUT_INTERVAL: Quantity = Quantity {
     default: Some(1e-4),
 };
 
-/// Depth `S` of the nose tip below the undisturbed surface, an input of the law (SPEC 1).
+/// Depth `S` of the nose tip below the undisturbed surface, an input of the law (down positive).
 pub static DEPTH: Quantity = Quantity {
     key: "depth",
     name: "depth",

@@ -1,4 +1,4 @@
-//! The paper's prototypes (SPEC 5, Tables 1 and 2).
+//! The paper's prototypes (Tables 1 and 2; docs/model.md section 6).
 
 use serde::{Deserialize, Serialize};
 
@@ -98,7 +98,7 @@ pub fn cone_mass(beta_deg: f64) -> Result<f64> {
     Ok(CONE_MASSES[i] + w * (CONE_MASSES[i + 1] - CONE_MASSES[i]))
 }
 
-/// The paper's prototype chain for a cone and a spring (SPEC 5):
+/// The paper's prototype chain for a cone and a spring (docs/model.md section 6):
 /// rigid `M = body + rigid piece + cone + bearing`; sprung `m1 = body + spring`,
 /// `m2 = cone + bearing`, damper `damping` (N s/m).
 pub fn prototype(beta_deg: f64, spring: Spring, damping: f64) -> Result<Chain> {
@@ -115,7 +115,7 @@ pub fn prototype(beta_deg: f64, spring: Spring, damping: f64) -> Result<Chain> {
 }
 
 /// A neck of `segments` (>= 2) between the paper's rear body and nose for `beta_deg` and `spring`
-/// (SPEC 10): `neck_mass` shared evenly over the N - 2 segments between them, the spring and the
+/// (docs/model.md section 4): `neck_mass` shared evenly over the N - 2 segments between them, the spring and the
 /// damper `damping` shared in series over the N - 1 links (each link N - 1 times stiffer and
 /// more damped, so that the chain's static stiffness and damping stay the prototype's). For
 /// N = 2 it is the prototype itself.

@@ -1,4 +1,4 @@
-//! The segmented projectile: the chain of SPEC 3 with the law acting on its nose.
+//! The segmented projectile: the chain of docs/model.md section 4 with the law acting on its nose.
 
 use crate::chain::Chain;
 use crate::error::Result;
@@ -16,7 +16,7 @@ pub mod work {
     pub const BUOYANCY: usize = 1;
     /// `int sum c_j (de_j/dt)^2 dt`, dissipated in the dampers (J).
     pub const DAMPERS: usize = 2;
-    /// `int 0.5 dm/dS v^2 |v| dt`, dissipated by the unsteady term (J) (SPEC 4).
+    /// `int 0.5 dm/dS v^2 |v| dt`, dissipated by the unsteady term (J) (docs/model.md section 5).
     pub const UNSTEADY: usize = 3;
 }
 
@@ -32,7 +32,7 @@ pub struct Projectile {
     eigenfrequencies: Vec<f64>,
 }
 
-/// The energy terms of SPEC 4 at one instant (J).
+/// The energy terms (docs/model.md section 5) at one instant (J).
 #[derive(Debug, Clone, Copy, Default, PartialEq, serde::Serialize)]
 pub struct Energy {
     /// `sum 0.5 m_i v_i^2`.
@@ -50,7 +50,7 @@ pub struct Energy {
 }
 
 impl Energy {
-    /// The sprung energy `E_kinetic + E_spring` of SPEC 4.
+    /// The sprung energy `E_kinetic + E_spring` (paper eq. 5.2).
     pub fn mechanical(&self) -> f64 {
         self.kinetic + self.spring
     }
@@ -153,7 +153,7 @@ impl Projectile {
         self.law.water().g - dy[self.segments() + i]
     }
 
-    /// Dynamic pressure scale times area, `q = 0.5 rho A U0^2` (N) (SPEC 4).
+    /// Dynamic pressure scale times area, `q = 0.5 rho A U0^2` (N).
     pub fn force_scale(&self, u0: f64) -> f64 {
         self.law.nose().force_scale(self.law.water().rho, u0)
     }
@@ -164,7 +164,7 @@ impl Projectile {
         self.chain.masses[0] * self.specific_force(dy, 0)
     }
 
-    /// Nose force `m_N f_N - L_{N-1}` (N): `C_nose` times `q` (SPEC 4). For N = 1 it is the body force.
+    /// Nose force `m_N f_N - L_{N-1}` (N): `C_nose` times `q` (paper eq. 4.5). For N = 1 it is the body force.
     #[inline]
     pub fn nose_force(&self, y: &[f64], dy: &[f64]) -> f64 {
         let n = self.segments();
@@ -176,7 +176,7 @@ impl Projectile {
         }
     }
 
-    /// The energy terms at this state (SPEC 4).
+    /// The energy terms at this state (docs/model.md section 5).
     pub fn energy(&self, y: &[f64]) -> Energy {
         let n = self.segments();
         let g = self.law.water().g;
@@ -202,7 +202,7 @@ impl Projectile {
         }
     }
 
-    /// Initial energy `E0 = 0.5 (sum m_i) U0^2` (SPEC 4).
+    /// Initial energy `E0 = 0.5 (sum m_i) U0^2` (paper eq. 5.1).
     pub fn initial_energy(&self, u0: f64) -> f64 {
         0.5 * self.chain.total_mass() * u0 * u0
     }
@@ -225,7 +225,7 @@ impl OdeSystem for Projectile {
 }
 
 impl Projectile {
-    /// The state derivative (SPEC 3: `m_i a_i = m_i g + L_i - L_{i-1}`; nose
+    /// The state derivative (docs/model.md section 4: `m_i a_i = m_i g + L_i - L_{i-1}`; nose
     /// `(m_N + m_a) a_N = m_N g - F_h - L_{N-1}`), returning the law's forces it used so that a
     /// caller needing both evaluates the law once. Linear in N, no allocation.
     #[inline]

@@ -1,4 +1,4 @@
-//! SPEC 6: the numbers the model must reproduce, and the solver's own consistency checks.
+//! docs/model.md section 8: the numbers the model must reproduce, and the solver's own consistency checks.
 
 use gannet_core::chain::Chain;
 use gannet_core::law::EventKind;

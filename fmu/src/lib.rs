@@ -6,7 +6,8 @@
 //! The FMI glue is written once: the state machine, logging and FMU states in [`instance`], the
 //! 44 exported functions in [`exports`]. Each model lives in two small files under [`models`]
 //! (its variables, its equations) and implements [`model::Model`]; its modelDescription.xml is
-//! generated from its declaration by [`description`]. The physics is the core's.
+//! generated from its declaration by [`description`]. The physics is the core's; the model,
+//! its conventions and errata are written up in the repository's `docs/model.md`.
 
 pub mod description;
 pub mod exports;

@@ -56,11 +56,11 @@ pub fn vertical_drop(
 
 /// [`vertical_drop`] with the nose's forces from `law` (an FMU of the law, say).
 ///
-/// The coefficients are the core's (SPEC 4), on the core's projectile of these masses and the
+/// The coefficients are the core's (docs/model.md section 5), on the core's projectile of these masses and the
 /// builder's links with the core's law for the nose in this scene: `C_body = m_1 f_1 / q`
 /// ([`Projectile::body_force`], the specific force `f = g - a` from rapier's accelerations and
 /// the scene's `g`) and `q` = [`Projectile::force_scale`]. `C_nose q = m_N f_N - L_(N-1)` is,
-/// by the nose's equation of motion (SPEC 3), the water's force on it `F_h + m_a a_N`: read
+/// by the nose's equation of motion (docs/model.md section 4), the water's force on it `F_h + m_a a_N`: read
 /// from the forces the hook applied, since rapier's link force is internal to its multibody
 /// solver.
 pub fn vertical_drop_with_law(

@@ -293,7 +293,7 @@ fn antiderivatives(u: f64, r: f64) -> (f64, f64, f64) {
 }
 
 /// A closed, oriented triangle mesh of a shape, for clipping (the cut is capped only for
-/// `TriMeshFlags::ORIENTED`, SPEC 9).
+/// `TriMeshFlags::ORIENTED`).
 pub fn oriented_mesh(vertices: Vec<Vector>, indices: Vec<[u32; 3]>) -> Option<TriMesh> {
     TriMesh::with_flags(
         vertices,
@@ -331,7 +331,7 @@ pub struct ClosedMesh {
 }
 
 impl ClosedMesh {
-    /// `None` unless parry accepts the mesh as oriented (SPEC 9) and it encloses a volume.
+    /// `None` unless parry accepts the mesh as oriented (`TriMeshFlags::ORIENTED`) and it encloses a volume.
     pub fn new(vertices: Vec<Vector>, indices: Vec<[u32; 3]>) -> Option<Self> {
         let mesh = oriented_mesh(vertices, indices)?;
         let solid = MassProperties::from_trimesh(1.0, mesh.vertices(), mesh.indices());

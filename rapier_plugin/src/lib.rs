@@ -3,7 +3,9 @@
 //! Water-entry forces for rapier3d scenes: the wetted nose of a rigid body gets the paper's
 //! depth-dependent added mass, unsteady and steady drag, and every floating body its buoyancy,
 //! from one call per step before `PhysicsPipeline::step`. And a builder for segmented
-//! projectiles (springs as multibody joints, N segments, bending necks).
+//! projectiles (springs as multibody joints, N segments, bending necks). The force law is the
+//! core's; the model, its conventions and errata are written up in the repository's
+//! `docs/model.md`.
 //!
 //! Built on `rapier3d-f64` and `parry3d-f64`: the slam happens over millimetres of penetration
 //! in a scene of metres, with forces that change by 10^3 within a millisecond, and the hook is

@@ -2,8 +2,8 @@
 //! axial spring-dampers (and optional bending springs), with the nose attached to the hook.
 //!
 //! Links are multibody joints whose motors use `MotorModel::ForceBased` with target position 0:
-//! the force is then `k e + c de/dt` in N, the physical spring of SPEC 3 (the default
-//! acceleration-based model would scale it by mass, SPEC 9). Multibody joints integrate the
+//! the force is then `k e + c de/dt` in N, the physical spring of the chain's equations (docs/model.md section 4; the default
+//! acceleration-based motor model of rapier would scale it by mass). Multibody joints integrate the
 //! springs implicitly, which keeps stiff springs on light segments stable.
 
 use rapier3d_f64::dynamics::{
@@ -80,7 +80,7 @@ pub struct SegmentedProjectile {
 }
 
 impl SegmentedProjectileBuilder {
-    /// The paper's prototype for a cone and a spring (SPEC 5): rigid is one body (cone and 0.25 m
+    /// The paper's prototype for a cone and a spring (docs/model.md section 6): rigid is one body (cone and 0.25 m
     /// body), sprung is the rear body and the nose on a spring of the preset's stiffness with the
     /// paper's 10 N s/m damper.
     pub fn paper(beta_deg: f64, spring: Spring) -> Result<Self> {

@@ -11,7 +11,7 @@ use gannet_core::nose::Nose;
 use gannet_core::parameters::{BODY_LENGTH, DIAMETER};
 
 /// The nose of a rigid body, in the body's local frame: where its tip is, where it points, and
-/// the law's geometry and fits (SPEC 2-3).
+/// the law's geometry and fits (docs/model.md sections 2-3).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WettedBody {
     /// Nose tip (local frame).
