@@ -125,5 +125,14 @@ def test_bad_parameter_is_refused_by_fmpy_with_a_message(capfd):
 
 def test_fmpy_drop_example_runs(tmp_path):
     png = tmp_path / "drop.png"
-    subprocess.run([sys.executable, str(ROOT / "examples" / "fmpy_drop.py"), fmu("SegmentedProjectile"), str(png)], check=True)
-    assert png.stat().st_size > 10_000
+    out = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / "fmpy_drop.py"), fmu("SegmentedProjectile"), str(png)],
+        check=True, capture_output=True, text=True,
+    ).stdout
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+    # Its peaks are the native solver's (60 deg, firm spring, 3.1 m/s), in both interfaces.
+    c_native = native("firm", 3.1)["c_max_body"]
+    for fmi_type in ["ModelExchange", "CoSimulation"]:
+        line = next(l for l in out.splitlines() if l.startswith(f"{fmi_type}: first peak of C_body"))
+        c = float(line.split("C_body")[1].split()[0])
+        assert abs(c - c_native) < 0.01 * c_native, f"{line} against the native {c_native}"
