@@ -92,8 +92,9 @@ const fn row(
     }
 }
 
-/// The cone angles whose Table 3 model values are slamming peaks that the project requires to match
-/// within 2 % (10 to 40 degrees are transition values, informational).
+/// The cone angles whose Table 3 model values are slamming peaks that the project requires to
+/// match within 2 %. The rows of 10 to 40 degrees are informational: for 10 to 25 degrees the
+/// paper's model column gives the value at the transition `S = L_p`, not a peak.
 pub const TABLE3_CHECKED: [f64; 5] = [45.0, 50.0, 60.0, 70.0, 80.0];
 
 /// The impact speed of Table 3 (m/s).
