@@ -3,7 +3,7 @@
 
 use crate::quantity::{Bound, Quantity, Range};
 
-/// Cone half-angle `beta` (SPEC 1: degrees at every interface).
+/// Cone half-angle `beta` (degrees at every interface).
 pub static BETA: Quantity = Quantity {
     key: "nose.beta_deg",
     name: "beta_deg",
@@ -36,7 +36,7 @@ pub static BODY_LENGTH: Quantity = Quantity {
     default: Some(0.25),
 };
 
-/// Steady drag coefficient `C_ds` (paper Table 6; the polynomial takes beta in radians).
+/// Steady drag coefficient `C_ds` (paper Table 4; the polynomial takes beta in radians).
 pub static DRAG_COEFFICIENT: Quantity = Quantity {
     key: "nose.fit.drag_coefficient",
     name: "C_ds",
@@ -256,7 +256,7 @@ pub static NECK_MASS: Quantity = Quantity {
     default: Some(0.0),
 };
 
-/// The whole neck's stiffness, its links in series (SPEC 10).
+/// The whole neck's stiffness, its links in series (links in series).
 pub static NECK_STIFFNESS: Quantity = Quantity {
     key: "projectile.neck.stiffness",
     name: "k_neck",
@@ -289,7 +289,7 @@ pub static PROFILE_RATIO: Quantity = Quantity {
     default: None,
 };
 
-/// Depth `S` of the nose tip below the undisturbed surface, an input of the law (SPEC 1).
+/// Depth `S` of the nose tip below the undisturbed surface, an input of the law (down positive).
 pub static DEPTH: Quantity = Quantity {
     key: "depth",
     name: "depth",

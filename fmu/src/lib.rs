@@ -8,7 +8,8 @@
 //! 44 exported FMI 2.0 functions in [`exports`], the FMI 3.0 ones in [`exports::fmi3`],
 //! directional derivatives in [`directional`]. Each model lives in two small files under [`models`]
 //! (its variables, its equations) and implements [`model::Model`]; its modelDescription.xml is
-//! generated from its declaration by [`description`]. The physics is the core's.
+//! generated from its declaration by [`description`]. The physics is the core's; the model,
+//! its conventions and errata are written up in the repository's `docs/model.md`.
 
 pub mod description;
 pub mod description3;
