@@ -328,3 +328,115 @@ fn flags_fill_what_a_partial_scenario_leaves_out() {
     ]);
     assert!(e.contains("both speed = 2.2 and height = 0.5"), "{e}");
 }
+
+/// The optimiser against a brute-force scan of a one-variable design: the 80 deg nose at
+/// 5.4 m/s on a spring of 8160 N/m, its damper varied in 0..100 N s/m to minimise the body's
+/// largest force (an interior minimum: too little damping rings, too much is rigid).
+#[test]
+fn optimize_finds_the_scans_minimum() {
+    use gannet_core::scenario::ScenarioSpec;
+    use gannet_core::simulate::simulate;
+    let d = scratch("optimize");
+    let base = "[nose]\nbeta_deg = 80\n[entry]\nspeed = 5.4\n[projectile]\nmasses = [0.5268, 0.05998]\nstiffness = 8160\ndamping = 10\n";
+    let f = d.join("base.toml");
+    std::fs::write(&f, base).unwrap();
+    let scan = |c: f64| {
+        let s = ScenarioSpec::from_toml(&base.replace("damping = 10", &format!("damping = {c}")))
+            .unwrap()
+            .build()
+            .unwrap();
+        simulate(&s.projectile, s.entry, &s.run)
+            .unwrap()
+            .c_global_max_body
+            .unwrap()
+    };
+    let (c_best, f_best) = (0..=1000)
+        .map(|i| 0.1 * i as f64)
+        .map(|c| (c, scan(c)))
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap();
+    assert!(c_best > 5.0 && c_best < 50.0, "interior: {c_best}");
+    let out: serde_json::Value = serde_json::from_str(&ok(&[
+        "optimize",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--vary",
+        "projectile.damping=0..100",
+        "--minimize",
+        "c_global_max_body",
+        "--out",
+        d.to_str().unwrap(),
+        "--json",
+    ]))
+    .unwrap();
+    let c = out["best"]["projectile.damping"].as_f64().unwrap();
+    let obj = out["metrics"]["c_global_max_body"].as_f64().unwrap();
+    // The scan's grid is 0.1 N s/m: the optimiser is at least as low, and next to it.
+    assert!(obj <= f_best * (1.0 + 1e-9), "{obj} vs scan {f_best}");
+    assert!((c - c_best).abs() < 0.2, "{c} vs scan {c_best}");
+    assert!(out["evaluations"].as_u64().unwrap() <= 200);
+    assert_eq!(out["feasible"], true);
+    // The best design is a scenario that simulate accepts, and gives the same number.
+    let again: serde_json::Value = serde_json::from_str(&ok(&[
+        "simulate",
+        "--scenario",
+        d.join("best.toml").to_str().unwrap(),
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(again["c_global_max_body"].as_f64().unwrap(), obj);
+    assert!(is_png(&d.join("optimize.png")));
+    // A constraint no design meets is reported, not hidden.
+    let out: serde_json::Value = serde_json::from_str(&ok(&[
+        "optimize",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--vary",
+        "projectile.damping=0..100",
+        "--minimize",
+        "c_global_max_body",
+        "--subject-to",
+        "c_global_max_body<=0.5",
+        "--max-evaluations",
+        "30",
+        "--out",
+        d.to_str().unwrap(),
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(out["feasible"], false);
+    // Bad requests name what is wrong.
+    let e = fails(&[
+        "optimize",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--vary",
+        "projectile.damping=5..1",
+        "--minimize",
+        "c_max_body",
+    ]);
+    assert!(e.contains("--vary") && e.contains("LO < HI"), "{e}");
+    let e = fails(&[
+        "optimize",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--vary",
+        "projectile.damping=0..1",
+        "--minimize",
+        "c_maxx",
+    ]);
+    assert!(
+        e.contains("c_maxx") && e.contains("c_global_max_body"),
+        "{e}"
+    );
+    let e = fails(&[
+        "optimize",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--vary",
+        "projectile.damping=-5..1",
+        "--minimize",
+        "c_max_body",
+    ]);
+    assert!(e.contains("projectile.damping") && e.contains("-5"), "{e}");
+}
