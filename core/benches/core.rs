@@ -7,6 +7,7 @@ use gannet_core::ode::OdeSystem;
 use gannet_core::paper;
 use gannet_core::prelude::*;
 use gannet_core::presets::{CONE_ANGLES, IMPACT_SPEEDS};
+use gannet_core::solver::SolverChoice;
 
 /// A neck of `n` segments: the paper's rear body and 60 deg nose, with 50 g of neck between
 /// them, the firm spring's 8.16 N/mm shared out in series (each link `(n - 1)` times stiffer),
@@ -18,6 +19,17 @@ fn neck(n: usize) -> Projectile {
     let c = 0.1 * (chain.stiffness[0] * chain.masses[1]).sqrt();
     chain.damping.fill(c);
     Projectile::new(chain, law).unwrap()
+}
+
+/// The targets' neck (SPEC 10): the paper's rear body and 60 deg nose with 40 g of neck between
+/// them, the firm spring and the paper's damper both shared in series over the N - 1 links.
+fn shared_neck(n: usize) -> Projectile {
+    let law = WaterEntryLaw::paper(Nose::paper(60.0), Water::default()).unwrap();
+    Projectile::new(
+        presets::neck(60.0, Spring::Firm, 10.0, n, 0.040).unwrap(),
+        law,
+    )
+    .unwrap()
 }
 
 fn law(c: &mut Criterion) {
@@ -68,14 +80,46 @@ fn drops(c: &mut Criterion) {
 fn chains(c: &mut Criterion) {
     let mut g = c.benchmark_group("chain drop, 10 ms at 3.1 m/s");
     g.sample_size(10);
-    let opts = RunOptions {
-        duration: 0.01,
-        ..Default::default()
-    };
-    for n in [100usize, 1000] {
-        let p = neck(n);
-        g.bench_with_input(BenchmarkId::from_parameter(n), &p, |b, p| {
-            b.iter(|| black_box(simulate(p, Entry::Speed(3.1), &opts).unwrap()))
+    for solver in [SolverChoice::Explicit, SolverChoice::Implicit] {
+        let opts = RunOptions {
+            duration: 0.01,
+            solver,
+            ..Default::default()
+        };
+        for n in [100usize, 1000] {
+            let p = neck(n);
+            g.bench_with_input(BenchmarkId::new(solver.name(), n), &p, |b, p| {
+                b.iter(|| black_box(simulate(p, Entry::Speed(3.1), &opts).unwrap()))
+            });
+        }
+    }
+    g.finish();
+    // The targets: 0.1 s, the spring and the damper shared. The explicit solver's step falls as
+    // 1/N here (N = 1000 does not finish in 10 minutes): it is measured at N = 10 and 100 only.
+    let mut g = c.benchmark_group("shared neck, 0.1 s at 3.1 m/s");
+    g.sample_size(10);
+    for (solver, sizes) in [
+        (SolverChoice::Explicit, &[10usize, 100][..]),
+        (SolverChoice::Implicit, &[10, 100, 1000, 10_000][..]),
+    ] {
+        let opts = RunOptions {
+            solver,
+            ..Default::default()
+        };
+        for &n in sizes {
+            let p = shared_neck(n);
+            g.bench_with_input(BenchmarkId::new(solver.name(), n), &p, |b, p| {
+                b.iter(|| black_box(simulate(p, Entry::Speed(3.1), &opts).unwrap()))
+            });
+        }
+    }
+    g.finish();
+    let mut g = c.benchmark_group("lowest 5 eigenfrequencies (tridiagonal bisection)");
+    g.sample_size(10);
+    for n in [1000usize, 10_000, 100_000] {
+        let chain = presets::neck(60.0, Spring::Firm, 10.0, n, 0.040).unwrap();
+        g.bench_with_input(BenchmarkId::from_parameter(n), &chain, |b, c| {
+            b.iter(|| black_box(c.lowest_eigenfrequencies(5)))
         });
     }
     g.finish();

@@ -19,6 +19,7 @@
 //! ```
 
 pub mod chain;
+pub mod eigen;
 pub mod error;
 pub mod fits;
 pub mod jacobian;
@@ -35,6 +36,8 @@ pub mod projectile;
 pub mod quantity;
 pub mod scenario;
 pub mod simulate;
+pub mod solver;
+pub mod stiff;
 
 pub use error::{Error, InvalidParameter, Result};
 

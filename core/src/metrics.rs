@@ -10,7 +10,8 @@ use crate::quantity::Quantity;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
 #[serde(rename_all = "snake_case")]
 pub enum PeakKind {
-    /// The first local maximum after impact.
+    /// The first local maximum after impact that rises above the value at impact by more than
+    /// [`crate::simulate::PEAK_PROMINENCE`] of the force scale (a ripple does not).
     LocalMaximum,
     /// No local maximum: the value where the nose reached `S = L_p`.
     AtPeakDepth,
@@ -33,7 +34,8 @@ pub struct Metrics {
     pub peak_kind_body: PeakKind,
     /// How `c_max_nose` was found.
     pub peak_kind_nose: PeakKind,
-    /// First peak of `C_body = m_1 f_1 / q` (SPEC 4); where `C_body` has no local maximum
+    /// First peak of `C_body = m_1 f_1 / q` (SPEC 4): its first local maximum more than
+    /// [`crate::simulate::PEAK_PROMINENCE`] above its value at impact; where it has no such maximum
     /// (a sharp cone behind a spring) its value at `S = L_p`, the paper's convention.
     pub c_max_body: Option<f64>,
     /// Its time after impact (s).
@@ -61,7 +63,8 @@ pub struct Metrics {
     /// Lowest eigenfrequency (rad/s), 0 when rigid.
     pub omega0: f64,
     pub omega0_h_over_u0: f64,
-    /// All non-zero eigenfrequencies (rad/s).
+    /// The lowest non-zero eigenfrequencies (rad/s), ascending, up to
+    /// [`crate::chain::REPORTED_MODES`] (all of a short chain's).
     pub eigenfrequencies: Vec<f64>,
     /// Nose depth at the end (m).
     pub depth_end: f64,
@@ -129,7 +132,7 @@ pub static C_MAX_BODY: Metric = metric(
     "c_max_body",
     "C_max",
     "1",
-    "slamming peak of C_body: its first local maximum (or its value at S = L_p, see peak_kind_body)",
+    "slamming peak of C_body: its first local maximum rising more than 1e-3 above its value at impact (or its value at S = L_p, see peak_kind_body)",
     |m| m.c_max_body,
 );
 pub static T_MAX_BODY: Metric = metric(

@@ -88,11 +88,14 @@ const D7: f64 = 69997945.0 / 29380423.0;
 pub struct DenseStep {
     pub t0: f64,
     pub h: f64,
-    r: Vec<f64>,
+    /// `y(t0 + th h) = r1 + th (r2 + (1 - th) (r3 + th (r4 + (1 - th) r5)))`, component-wise,
+    /// the five blocks of N one after the other (Hairer's form; a Rosenbrock step's cubic
+    /// fits it with `r5 = 0`, [`crate::stiff`]).
+    pub(crate) r: Vec<f64>,
 }
 
 impl DenseStep {
-    fn with_dim(n: usize) -> Self {
+    pub(crate) fn with_dim(n: usize) -> Self {
         DenseStep {
             t0: 0.0,
             h: 0.0,
@@ -142,6 +145,9 @@ pub struct Stats {
     pub accepted: usize,
     pub rejected: usize,
     pub rhs_evals: usize,
+    /// Jacobians evaluated (the implicit solver's, one per attempted step; 0 for the explicit).
+    #[serde(default)]
+    pub jacobians: usize,
 }
 
 /// The integrator's whole state: cloning it snapshots the solve.

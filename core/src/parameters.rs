@@ -1,7 +1,7 @@
 //! Every input of the model, declared once: the nose, its fits, the water, the projectile, the
 //! entry and the run. A scenario file sets each by its `key`; an FMU names it by its `name`.
 
-use crate::quantity::{Bound, Quantity, Range};
+use crate::quantity::{Bound, Choice, Quantity, Range};
 
 /// Cone half-angle `beta` (SPEC 1: degrees at every interface).
 pub static BETA: Quantity = Quantity {
@@ -201,6 +201,20 @@ pub static MAX_STEP: Quantity = Quantity {
     default: Some(1e-2),
 };
 
+/// The integrator of a drop (SPEC 10): `explicit` (Dormand-Prince 5(4)), `implicit` (RODAS4,
+/// L-stable, for stiff chains) or `auto` (the implicit one when the chain's stiffness ratio is
+/// above [`crate::solver::STIFFNESS_RATIO_THRESHOLD`]; the paper's prototypes stay explicit).
+pub static SOLVER: Choice = Choice {
+    key: "run.solver",
+    name: "solver",
+    description: "integrator: explicit (Dormand-Prince 5(4)), implicit (RODAS4, L-stable) or auto (implicit for a stiff chain)",
+    values: &["auto", "explicit", "implicit"],
+    default: "auto",
+};
+
+/// Every option that takes a word.
+pub static CHOICES: [&Choice; 1] = [&SOLVER];
+
 /// Interval of a sampled time series (CSV, plots).
 pub static OUTPUT_INTERVAL: Quantity = Quantity {
     key: "run.output_interval",
@@ -279,5 +293,9 @@ mod tests {
     fn defaults_are_allowed_and_names_unique() {
         let p = crate::quantity::declaration_problems(ALL);
         assert!(p.is_empty(), "{p:?}");
+        for c in CHOICES {
+            assert!(c.values.contains(&c.default), "{}", c.key);
+            assert!(ALL.iter().all(|q| q.key != c.key && q.name != c.name));
+        }
     }
 }

@@ -28,7 +28,8 @@ pub mod work {
 pub struct Projectile {
     chain: Chain,
     law: WaterEntryLaw,
-    /// The chain's natural frequencies, computed once (a dense eigen-decomposition, O(N^3)).
+    /// The chain's lowest natural frequencies (up to [`crate::chain::REPORTED_MODES`]),
+    /// computed once by bisection on its tridiagonal form, O(N).
     eigenfrequencies: Vec<f64>,
 }
 
@@ -74,7 +75,7 @@ impl Projectile {
     /// Validates the chain (`projectile.*` fields) and joins it to the law.
     pub fn new(chain: Chain, law: WaterEntryLaw) -> Result<Self> {
         chain.validate()?;
-        let eigenfrequencies = chain.eigenfrequencies();
+        let eigenfrequencies = chain.lowest_eigenfrequencies(crate::chain::REPORTED_MODES);
         Ok(Projectile {
             chain,
             law,
@@ -88,7 +89,8 @@ impl Projectile {
     pub fn law(&self) -> &WaterEntryLaw {
         &self.law
     }
-    /// The non-zero natural frequencies of the chain (rad/s), ascending.
+    /// The lowest non-zero natural frequencies of the chain (rad/s), ascending, up to
+    /// [`crate::chain::REPORTED_MODES`] of them; [`Chain::eigenfrequencies`] gives them all.
     pub fn eigenfrequencies(&self) -> &[f64] {
         &self.eigenfrequencies
     }

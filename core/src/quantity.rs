@@ -219,6 +219,42 @@ impl Quantity {
     }
 }
 
+/// A named option of the model that takes one of a few words (`run.solver`), declared like a
+/// [`Quantity`]: where it is set, its name, meaning, the words allowed and the default.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Choice {
+    /// Where a scenario file sets it (`run.solver`).
+    pub key: &'static str,
+    pub name: &'static str,
+    pub description: &'static str,
+    /// The words allowed, lower case.
+    pub values: &'static [&'static str],
+    /// The default, one of `values`.
+    pub default: &'static str,
+}
+
+impl Choice {
+    /// The allowed words in words, for error messages: `one of auto, explicit, implicit`.
+    pub fn allowed(&self) -> String {
+        format!("one of {}", self.values.join(", "))
+    }
+
+    /// The index in `values` of `s` (case and surrounding blanks ignored), else the error naming
+    /// this option, the value and the words allowed.
+    pub fn parse(&'static self, s: &str) -> Result<usize> {
+        let w = s.trim().to_ascii_lowercase();
+        self.values.iter().position(|v| *v == w).ok_or_else(|| {
+            Error::Invalid(InvalidParameter {
+                field: self.key.to_string(),
+                value: format!("{s:?}"),
+                allowed: self.allowed(),
+                quantity: None,
+                index: None,
+            })
+        })
+    }
+}
+
 /// What is wrong with a list of declarations, if anything: a default outside its range, or a
 /// name or key given twice. The declaring crates' tests assert that this is empty.
 pub fn declaration_problems<'a>(quantities: impl IntoIterator<Item = &'a Quantity>) -> Vec<String> {

@@ -136,6 +136,9 @@ pub struct RunSpec {
     /// Interval of the CSV time series (s).
     #[serde(default = "default_output_interval")]
     pub output_interval: f64,
+    /// The integrator: `auto`, `explicit` or `implicit` (`run.solver`).
+    #[serde(default = "default_solver")]
+    pub solver: String,
 }
 
 impl Default for RunSpec {
@@ -146,6 +149,7 @@ impl Default for RunSpec {
             atol: default_atol(),
             max_step: default_max_step(),
             output_interval: default_output_interval(),
+            solver: default_solver(),
         }
     }
 }
@@ -160,6 +164,9 @@ fn default_atol() -> f64 {
 }
 fn default_max_step() -> f64 {
     MAX_STEP.default_value()
+}
+fn default_solver() -> String {
+    crate::parameters::SOLVER.default.to_string()
 }
 fn default_output_interval() -> f64 {
     OUTPUT_INTERVAL.default_value()
@@ -274,6 +281,7 @@ impl ScenarioSpec {
                 atol: r.atol,
                 max_step: r.max_step,
             },
+            solver: crate::solver::SolverChoice::parse(&r.solver)?,
         };
         run.validate()?;
         OUTPUT_INTERVAL.check(r.output_interval)?;

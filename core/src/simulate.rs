@@ -6,9 +6,10 @@ use serde::Serialize;
 use crate::error::{Error, Result};
 use crate::law::EventKind;
 use crate::metrics::{Metrics, PeakKind};
-use crate::ode::{Dopri5, OdeSystem, Stats, Tolerances, brent_max, brent_root};
+use crate::ode::{OdeSystem, Stats, Tolerances, brent_max, brent_root};
 use crate::parameters::{ATOL, DURATION, HEIGHT, MAX_STEP, OUTPUT_INTERVAL, RTOL, SPEED};
 use crate::projectile::{Energy, Projectile};
+use crate::solver::{Integrator, SolverChoice};
 
 /// How the projectile meets the water.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, serde::Deserialize)]
@@ -43,6 +44,8 @@ pub struct RunOptions {
     /// Simulated time after impact (s), > 0.
     pub duration: f64,
     pub tolerances: Tolerances,
+    /// The integrator (`run.solver`).
+    pub solver: SolverChoice,
 }
 
 impl Default for RunOptions {
@@ -50,6 +53,7 @@ impl Default for RunOptions {
         RunOptions {
             duration: DURATION.default_value(),
             tolerances: Tolerances::default(),
+            solver: SolverChoice::Auto,
         }
     }
 }
@@ -115,13 +119,34 @@ impl Observable {
     }
 }
 
-/// Follows one observable along the step ends and finds its first and largest local maxima.
+/// How far a first peak must stand out, as a fraction of the run's force scale: the first peak
+/// is the first local maximum that rises above the value at impact by more than this.
+///
+/// Why: before the compression wave crosses a long neck the rear body is in free fall, and its
+/// `C_body` is zero up to rounding, so ripples of ~1e-14 are local maxima too (SPEC 10: at
+/// N = 200 the "first peak" was 0.0 at t* = 0.0026, with `jerk_body` 0, the slam's 1.78 coming at
+/// t* = 1.85). A slam's peak is of the order of the force scale `q = 0.5 rho A U0^2` (the paper's
+/// first peaks run from 0.14 to 15 q), a ripple of the order of rounding or of the solver's
+/// tolerance (rtol 1e-7 on the state): 1e-3 lies orders of magnitude from both, so neither the
+/// paper's N = 2 peaks (Table 3 and the claims print the same numbers) nor a long neck's slam
+/// depend on its exact value. (A further condition, that the value fall back by as much after
+/// the peak, was tried and left out: the step ends that see the fall are too coarse to decide it
+/// the same way at every tolerance.)
+pub const PEAK_PROMINENCE: f64 = 1e-3;
+
+/// Follows one observable along the step ends and finds its first peak (see
+/// [`PEAK_PROMINENCE`]) and its largest local maximum.
 #[derive(Debug, Clone, Copy, Default, Serialize, serde::Deserialize)]
 struct PeakTracker {
     /// The last two samples (t, value), oldest first.
     last: [(f64, f64); 2],
     count: usize,
+    /// The first local maximum above `floor`.
     first: Option<Peak>,
+    /// The value at impact plus the prominence: a first peak is above it.
+    floor: f64,
+    /// The prominence in this observable's unit.
+    drop: f64,
     largest: Option<Peak>,
     /// The value where the nose first reached `S = L_p`, the paper's fallback for runs without
     /// a local maximum (sharp cones behind a spring).
@@ -147,7 +172,16 @@ impl PeakTracker {
         out
     }
 
+    /// Whether a local maximum of sampled value `v` is worth locating: it may be the first peak
+    /// or rival the largest (refinement moves a sampled maximum by far less than 1 %).
+    fn wants(&self, v: f64) -> bool {
+        (self.first.is_none() && v > self.floor) || self.largest.is_some_and(|l| v > 0.99 * l.value)
+    }
+
     fn record(&mut self, p: Peak) {
+        if p.value <= self.floor {
+            return;
+        }
         if self.first.is_none() {
             self.first = Some(p);
         }
@@ -187,7 +221,7 @@ pub struct Sample<'a> {
 #[derive(Debug, Clone, Serialize, serde::Deserialize)]
 pub struct Simulation {
     p: Projectile,
-    solver: Dopri5,
+    solver: Integrator,
     u0: f64,
     t_impact: Option<f64>,
     v1_impact: f64,
@@ -203,9 +237,20 @@ pub struct Simulation {
 }
 
 impl Simulation {
-    /// Set up a drop. With [`Entry::Height`] the run starts at release, at `t = -sqrt(2H/g)`, so
-    /// that impact is at t = 0 as for [`Entry::Speed`].
+    /// Set up a drop with the solver `auto` picks ([`SolverChoice::Auto`]). With
+    /// [`Entry::Height`] the run starts at release, at `t = -sqrt(2H/g)`, so that impact is at
+    /// t = 0 as for [`Entry::Speed`].
     pub fn new(p: Projectile, entry: Entry, tol: Tolerances) -> Result<Self> {
+        Self::with_solver(p, entry, tol, SolverChoice::Auto)
+    }
+
+    /// [`Self::new`] with the integrator `solver`.
+    pub fn with_solver(
+        p: Projectile,
+        entry: Entry,
+        tol: Tolerances,
+        solver: SolverChoice,
+    ) -> Result<Self> {
         entry.validate()?;
         let g = p.law().water().g;
         let u0 = entry.impact_speed(g);
@@ -238,7 +283,8 @@ impl Simulation {
                 side: -1.0,
             });
         }
-        let solver = Dopri5::new(&p, tol, t0, &y0)?;
+        let implicit = solver.implicit_for(&p, u0);
+        let solver = Integrator::new(&p, implicit, tol, t0, &y0)?;
         let n = p.state_len();
         let mut sim = Simulation {
             p,
@@ -289,6 +335,10 @@ impl Simulation {
     }
     pub fn tolerances(&self) -> Tolerances {
         self.solver.tolerances()
+    }
+    /// Whether the implicit (RODAS4) solver runs this drop.
+    pub fn is_implicit(&self) -> bool {
+        self.solver.is_implicit()
     }
     /// Largest ledger residual seen at the step ends, over `E0`.
     pub fn ledger_max_residual(&self) -> f64 {
@@ -398,6 +448,15 @@ impl Simulation {
             self.p.specific_force(dy, 0),
             self.p.specific_force(dy, n - 1),
         ];
+        let q = self.p.force_scale(self.u0);
+        for (tr, obs) in self.trackers.iter_mut().zip(Observable::ALL) {
+            let scale = match obs {
+                Observable::NoseSpecific => q / self.p.chain().masses[n - 1],
+                Observable::Body | Observable::Nose => q,
+            };
+            tr.drop = PEAK_PROMINENCE * scale;
+            tr.floor = obs.value(&self.p, y, dy) + tr.drop;
+        }
     }
 
     /// Feed the current point to the trackers and the ledger check.
@@ -431,10 +490,7 @@ impl Simulation {
                 self.trackers[i].at_peak_depth = Some(Peak { t, value: v });
             }
             if let Some((ta, tb, tc, vb)) = self.trackers[i].push(t, v) {
-                // After the first peak only a rival of the largest is worth locating: refinement
-                // moves a sampled maximum by far less than 1 %.
-                let tr = &self.trackers[i];
-                if tr.first.is_none() || tr.largest.is_none_or(|l| vb > 0.99 * l.value) {
+                if self.trackers[i].wants(vb) {
                     let peak = self.refine(*obs, ta, tb, tc, vb);
                     self.trackers[i].record(peak);
                 }
@@ -580,7 +636,7 @@ impl Simulation {
 /// Run a drop for `opts.duration` after impact and return its metrics.
 pub fn simulate(p: &Projectile, entry: Entry, opts: &RunOptions) -> Result<Metrics> {
     opts.validate()?;
-    let mut sim = Simulation::new(p.clone(), entry, opts.tolerances)?;
+    let mut sim = Simulation::with_solver(p.clone(), entry, opts.tolerances, opts.solver)?;
     sim.advance_to(opts.duration, None)?;
     Ok(sim.metrics())
 }
@@ -595,7 +651,7 @@ pub fn simulate_sampled(
 ) -> Result<Simulation> {
     opts.validate()?;
     OUTPUT_INTERVAL.check(every)?;
-    let mut sim = Simulation::new(p.clone(), entry, opts.tolerances)?;
+    let mut sim = Simulation::with_solver(p.clone(), entry, opts.tolerances, opts.solver)?;
     let t0 = sim.time();
     {
         let y = sim.state().to_vec();

@@ -15,6 +15,17 @@ fn document() -> String {
     );
     d += "## Inputs\n\nSet in a scenario file by `key`; FMU parameters and inputs are named by `name`.\n\n";
     d += &markdown_table(parameters::ALL);
+    d += "\nOptions that take a word:\n\n| key | name | allowed | default | meaning |\n|---|---|---|---|---|\n";
+    for c in parameters::CHOICES {
+        d += &format!(
+            "| `{}` | `{}` | {} | {} | {} |\n",
+            c.key,
+            c.name,
+            c.values.join(", "),
+            c.default,
+            c.description
+        );
+    }
     d += "\n## The law at one depth and velocity\n\n";
     let law: Vec<&Quantity> = law::ALL.iter().map(|o| &o.quantity).collect();
     d += &markdown_table(

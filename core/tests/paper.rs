@@ -83,6 +83,7 @@ fn c_max_is_converged_to_a_hundredth_of_a_percent_at_default_tolerances() {
                         &RunOptions {
                             duration: 0.1,
                             tolerances,
+                            ..Default::default()
                         },
                     )
                     .unwrap()
@@ -123,6 +124,7 @@ fn energy_ledger_closes() {
             &RunOptions {
                 duration: 0.1,
                 tolerances: tol,
+                ..Default::default()
             },
         )
         .unwrap();
@@ -155,6 +157,7 @@ fn energy_ledger_closes() {
         &RunOptions {
             duration: 0.1,
             tolerances: tol,
+            ..Default::default()
         },
     )
     .unwrap();

@@ -1,0 +1,618 @@
+//! An L-stable Rosenbrock integrator, RODAS4 (Hairer & Wanner, Solving ODEs II, section IV.7,
+//! code RODAS), with error control, dense output and the same step / redo-to-an-event interface
+//! as the explicit [`crate::ode::Dopri5`], for chains too stiff for an explicit method.
+//!
+//! Why a Rosenbrock method: a long neck's links are stiff (a shared spring makes each of the
+//! N - 1 links N - 1 times stiffer, SPEC 10) and, with the damper shared too, most of its modes
+//! are overdamped with real eigenvalues down to `-max (c_(i-1) + c_i) / m_i ~ -1e9 /s`. An explicit
+//! method's stable step falls as 1/N there; an L-stable one damps those modes out at any step,
+//! so its step is set by the accuracy the slam needs, independent of N. A Rosenbrock method is
+//! linearly implicit: one exact Jacobian ([`crate::jacobian`]) and one O(N) factorization of
+//! `I - h gamma J` per step, then six linear solves, no Newton iteration (so no convergence
+//! test, no iteration count to tune, and a cost per step that is exactly known). An ESDIRK or
+//! Radau IIA method would need Newton iterations per stage; Radau IIA also couples its stages
+//! into a 3N-wide complex system, which breaks the tridiagonal solve. RODAS4 is order 4 with an
+//! embedded order-3 solution (the error estimate), both L-stable and stiffly accurate (the last
+//! stage is the solution, so a stiff component is where the equation puts it), and has a
+//! cubic dense output of its own (order 3), enough to locate events and peaks on.
+//!
+//! Why written here: no well-kept Rust crate gives events, dense output, a cloneable and
+//! serializable state and a structured (tridiagonal) linear solve together; `ode_solvers` has no
+//! implicit method, `differential-equations` and `russell_ode` drive the whole solve through
+//! callbacks and factor general dense or sparse matrices. The system here is autonomous
+//! (`f` does not depend on t), so the method's `df/dt` terms are left out.
+//!
+//! The coefficients are those of Hairer's RODAS (method 1, Hairer & Wanner's RODAS4), in the
+//! transformed variables `u_i` of the book (IV.7.25): `W = I / (h gamma) - J`,
+//! `W u_i = f(y0 + sum_j a_ij u_j) + sum_j (c_ij / h) u_j`, `y1 = y0 + u1 + .. + u6` arranged so
+//! that the last two stages add `u5` and `u6`; `u6` is the error estimate.
+
+use serde::{Deserialize, Serialize};
+
+use crate::error::{Error, Result};
+use crate::jacobian::{ChainJacobian, Singular};
+use crate::ode::{DenseStep, OdeSystem, Stats, Tolerances};
+use crate::projectile::Projectile;
+
+/// A Jacobian that can factor and solve its shifted system `(I - a J) z = r`.
+pub trait ShiftedSolve: Clone + Default {
+    /// Factor `I - a J`.
+    fn factor(&mut self, a: f64) -> std::result::Result<(), Singular>;
+    /// Solve `(I - a J) z = r` with the last factorization.
+    fn solve(&self, r: &[f64], z: &mut [f64]);
+}
+
+/// An autonomous system with its exact Jacobian.
+pub trait StiffSystem: OdeSystem {
+    type Jacobian: ShiftedSolve;
+    /// A Jacobian of the system's size.
+    fn new_jacobian(&self) -> Self::Jacobian;
+    /// `j = df/dy` at `y`.
+    fn jacobian(&self, y: &[f64], j: &mut Self::Jacobian);
+    /// Whether `j` was made for this system (a deserialized solver comes without one).
+    fn fits(&self, j: &Self::Jacobian) -> bool;
+}
+
+impl ShiftedSolve for ChainJacobian {
+    fn factor(&mut self, a: f64) -> std::result::Result<(), Singular> {
+        ChainJacobian::factor(self, a)
+    }
+    fn solve(&self, r: &[f64], z: &mut [f64]) {
+        ChainJacobian::solve(self, r, z)
+    }
+}
+
+impl StiffSystem for Projectile {
+    type Jacobian = ChainJacobian;
+    fn new_jacobian(&self) -> ChainJacobian {
+        ChainJacobian::new(self.segments())
+    }
+    fn jacobian(&self, y: &[f64], j: &mut ChainJacobian) {
+        Projectile::jacobian(self, y, j)
+    }
+    fn fits(&self, j: &ChainJacobian) -> bool {
+        j.segments() == self.segments()
+    }
+}
+
+// RODAS4 (Hairer & Wanner), transformed variables.
+const GAMMA: f64 = 0.25;
+const A21: f64 = 1.544;
+const A31: f64 = 0.946_678_528_081_582_6;
+const A32: f64 = 0.255_701_169_898_328_4;
+const A41: f64 = 3.314_825_187_068_521;
+const A42: f64 = 2.896_124_015_972_201;
+const A43: f64 = 0.998_641_913_997_781_7;
+const A51: f64 = 1.221_224_509_226_641;
+const A52: f64 = 6.019_134_481_288_629;
+const A53: f64 = 12.537_083_329_320_87;
+const A54: f64 = -0.687_886_036_105_895;
+const C21: f64 = -5.6688;
+const C31: f64 = -2.430_093_356_833_875;
+const C32: f64 = -0.206_359_915_709_191_5;
+const C41: f64 = -0.107_352_905_815_137_5;
+const C42: f64 = -9.594_562_251_023_355;
+const C43: f64 = -20.470_286_148_096_16;
+const C51: f64 = 7.496_443_313_967_647;
+const C52: f64 = -10.246_804_314_643_52;
+const C53: f64 = -33.999_903_528_199_05;
+const C54: f64 = 11.708_908_932_061_6;
+const C61: f64 = 8.083_246_795_921_522;
+const C62: f64 = -7.981_132_988_064_893;
+const C63: f64 = -31.521_594_328_743_71;
+const C64: f64 = 16.319_305_431_231_36;
+const C65: f64 = -6.058_818_238_834_054;
+// Dense output: y(t0 + th h) = (1 - th) y0 + th (y1 + (1 - th) (d1 + th d2)), d = H u.
+const H21: f64 = 10.126_235_083_445_86;
+const H22: f64 = -7.487_995_877_610_167;
+const H23: f64 = -34.800_918_615_557_47;
+const H24: f64 = -7.992_771_707_568_823;
+const H25: f64 = 1.025_137_723_295_662;
+const H31: f64 = -0.676_280_339_280_125_3;
+const H32: f64 = 6.087_714_651_680_015;
+const H33: f64 = 16.430_843_208_924_78;
+const H34: f64 = 24.767_225_114_183_86;
+const H35: f64 = -6.594_389_125_716_872;
+
+/// Step-size factors: at most 6 times longer, at least 5 times shorter, safety 0.9 (RODAS's).
+const GROW: f64 = 6.0;
+const SHRINK: f64 = 0.2;
+const SAFETY: f64 = 0.9;
+
+/// The integrator's whole state: cloning (or serializing) it snapshots the solve. The Jacobian
+/// is a workspace, rebuilt at every step, and is not serialized.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(bound = "")]
+pub struct Rodas4<J: ShiftedSolve> {
+    tol: Tolerances,
+    t: f64,
+    y: Vec<f64>,
+    /// `f(t, y)`.
+    dy: Vec<f64>,
+    h: f64,
+    /// The last accepted step and its error, for Gustafsson's predictive controller (0: none).
+    h_acc: f64,
+    err_acc: f64,
+    u: [Vec<f64>; 6],
+    ytmp: Vec<f64>,
+    rtmp: Vec<f64>,
+    ynew: Vec<f64>,
+    dynew: Vec<f64>,
+    start_y: Vec<f64>,
+    start_dy: Vec<f64>,
+    cur: DenseStep,
+    prev: DenseStep,
+    has_step: bool,
+    has_prev: bool,
+    stats: Stats,
+    #[serde(skip)]
+    jac: J,
+}
+
+impl<J: ShiftedSolve> Rodas4<J> {
+    /// Start at `(t0, y0)`; `y0.len()` must equal `sys.dim()`.
+    pub fn new<S: StiffSystem<Jacobian = J> + ?Sized>(
+        sys: &S,
+        tol: Tolerances,
+        t0: f64,
+        y0: &[f64],
+    ) -> Result<Self> {
+        let n = sys.dim();
+        if y0.len() != n {
+            return Err(Error::Solver(format!(
+                "state has {} values, the system {n}",
+                y0.len()
+            )));
+        }
+        if !(tol.rtol.is_finite() && tol.rtol > 0.0 && tol.atol.is_finite() && tol.atol > 0.0) {
+            return Err(Error::Solver(format!(
+                "tolerances rtol = {}, atol = {} must be finite and > 0",
+                tol.rtol, tol.atol
+            )));
+        }
+        let z = vec![0.0; n];
+        let mut s = Rodas4 {
+            tol,
+            t: t0,
+            y: y0.to_vec(),
+            dy: z.clone(),
+            h: 0.0,
+            h_acc: 0.0,
+            err_acc: 0.0,
+            u: std::array::from_fn(|_| z.clone()),
+            ytmp: z.clone(),
+            rtmp: z.clone(),
+            ynew: z.clone(),
+            dynew: z.clone(),
+            start_y: z.clone(),
+            start_dy: z,
+            cur: DenseStep::with_dim(n),
+            prev: DenseStep::with_dim(n),
+            has_step: false,
+            has_prev: false,
+            stats: Stats::default(),
+            jac: sys.new_jacobian(),
+        };
+        s.restart(sys, t0, y0);
+        Ok(s)
+    }
+
+    /// Continue from a new point (after a state was changed from outside).
+    pub fn restart<S: StiffSystem<Jacobian = J> + ?Sized>(&mut self, sys: &S, t: f64, y: &[f64]) {
+        self.t = t;
+        self.y.copy_from_slice(y);
+        sys.rhs(t, &self.y, &mut self.dy);
+        self.stats.rhs_evals += 1;
+        self.h = self.initial_step();
+        self.h_acc = 0.0;
+        self.err_acc = 0.0;
+        self.has_step = false;
+        self.has_prev = false;
+    }
+
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+    pub fn y(&self) -> &[f64] {
+        &self.y
+    }
+    /// `f(t, y)` at the current point.
+    pub fn dy(&self) -> &[f64] {
+        &self.dy
+    }
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+    pub fn tolerances(&self) -> Tolerances {
+        self.tol
+    }
+    /// The dense output of the last accepted step, if any.
+    pub fn last_step(&self) -> Option<&DenseStep> {
+        self.has_step.then_some(&self.cur)
+    }
+    /// The dense output of the step before the last one, if any.
+    pub fn previous_step(&self) -> Option<&DenseStep> {
+        self.has_prev.then_some(&self.prev)
+    }
+
+    /// A first step from the size of the solution over its rate, `0.01 |y| / |f|` in the error
+    /// norm (Hairer's first guess; the controller corrects it within a few steps, up to 6x a
+    /// step). A stiff rate would make a second-derivative estimate meaningless, so none is made.
+    fn initial_step(&self) -> f64 {
+        let (mut dnf, mut dny) = (0.0, 0.0);
+        for (&y, &f) in self.y.iter().zip(&self.dy) {
+            let sk = self.tol.atol + self.tol.rtol * y.abs();
+            dnf += (f / sk).powi(2);
+            dny += (y / sk).powi(2);
+        }
+        let h = if dnf <= 1e-10 || dny <= 1e-10 {
+            1e-6
+        } else {
+            (dny / dnf).sqrt() * 0.01
+        };
+        h.min(self.tol.max_step)
+    }
+
+    /// One trial step of size `h` from `(t, y, dy)`: fills `ynew`, `dynew`, the stages; returns
+    /// the scaled error norm, or `None` if `I - h gamma J` is singular.
+    fn attempt<S: StiffSystem<Jacobian = J> + ?Sized>(&mut self, sys: &S, h: f64) -> Option<f64> {
+        let n = self.y.len();
+        if !sys.fits(&self.jac) {
+            self.jac = sys.new_jacobian();
+        }
+        sys.jacobian(&self.y, &mut self.jac);
+        self.stats.jacobians += 1;
+        let hg = h * GAMMA;
+        self.jac.factor(hg).ok()?;
+        let t = self.t;
+        let Rodas4 {
+            y,
+            dy,
+            u,
+            ytmp,
+            rtmp,
+            ynew,
+            dynew,
+            jac,
+            ..
+        } = self;
+        let (y, f0) = (&y[..n], &dy[..n]);
+        let (ytmp, rtmp) = (&mut ytmp[..n], &mut rtmp[..n]);
+        let [u1, u2, u3, u4, u5, u6] = u;
+        // Stage 1: (I - hg J) u1 = hg f(y0).
+        for i in 0..n {
+            rtmp[i] = hg * f0[i];
+        }
+        jac.solve(rtmp, u1);
+        // Stage 2.
+        for i in 0..n {
+            ytmp[i] = y[i] + A21 * u1[i];
+        }
+        sys.rhs(t, ytmp, rtmp);
+        for i in 0..n {
+            rtmp[i] = hg * rtmp[i] + GAMMA * (C21 * u1[i]);
+        }
+        jac.solve(rtmp, u2);
+        // Stage 3.
+        for i in 0..n {
+            ytmp[i] = y[i] + A31 * u1[i] + A32 * u2[i];
+        }
+        sys.rhs(t, ytmp, rtmp);
+        for i in 0..n {
+            rtmp[i] = hg * rtmp[i] + GAMMA * (C31 * u1[i] + C32 * u2[i]);
+        }
+        jac.solve(rtmp, u3);
+        // Stage 4.
+        for i in 0..n {
+            ytmp[i] = y[i] + A41 * u1[i] + A42 * u2[i] + A43 * u3[i];
+        }
+        sys.rhs(t, ytmp, rtmp);
+        for i in 0..n {
+            rtmp[i] = hg * rtmp[i] + GAMMA * (C41 * u1[i] + C42 * u2[i] + C43 * u3[i]);
+        }
+        jac.solve(rtmp, u4);
+        // Stage 5.
+        for i in 0..n {
+            ytmp[i] = y[i] + A51 * u1[i] + A52 * u2[i] + A53 * u3[i] + A54 * u4[i];
+        }
+        sys.rhs(t, ytmp, rtmp);
+        for i in 0..n {
+            rtmp[i] =
+                hg * rtmp[i] + GAMMA * (C51 * u1[i] + C52 * u2[i] + C53 * u3[i] + C54 * u4[i]);
+        }
+        jac.solve(rtmp, u5);
+        // Stage 6, from the embedded (order 3) solution y0 + ... + u5.
+        for i in 0..n {
+            ytmp[i] += u5[i];
+        }
+        sys.rhs(t, ytmp, rtmp);
+        for i in 0..n {
+            rtmp[i] = hg * rtmp[i]
+                + GAMMA * (C61 * u1[i] + C62 * u2[i] + C63 * u3[i] + C64 * u4[i] + C65 * u5[i]);
+        }
+        jac.solve(rtmp, u6);
+        for i in 0..n {
+            ynew[i] = ytmp[i] + u6[i];
+        }
+        sys.rhs(t + h, ynew, dynew);
+        self.stats.rhs_evals += 6;
+        let nc = sys.controlled_dim().min(n);
+        let (rtol, atol) = (self.tol.rtol, self.tol.atol);
+        let mut err = 0.0;
+        for i in 0..nc {
+            let sk = atol + rtol * y[i].abs().max(ynew[i].abs());
+            let e = u6[i] / sk;
+            err += e * e;
+        }
+        Some((err / nc as f64).sqrt())
+    }
+
+    /// Accept the trial step of size `h`: move to its end and build its dense output.
+    fn accept(&mut self, h: f64) {
+        let n = self.y.len();
+        std::mem::swap(&mut self.cur, &mut self.prev);
+        self.has_prev = self.has_step;
+        self.has_step = true;
+        self.start_y.copy_from_slice(&self.y);
+        self.start_dy.copy_from_slice(&self.dy);
+        let [u1, u2, u3, u4, u5, _] = &self.u;
+        let (y, ynew) = (&self.y[..n], &self.ynew[..n]);
+        let r = &mut self.cur.r[..5 * n];
+        // (1 - th) y0 + th (y1 + (1 - th) (d1 + th d2))
+        //   = y0 + th ((y1 - y0) + (1 - th) (d1 + th (d2 + (1 - th) 0))).
+        for i in 0..n {
+            r[i] = y[i];
+            r[n + i] = ynew[i] - y[i];
+            r[2 * n + i] = H21 * u1[i] + H22 * u2[i] + H23 * u3[i] + H24 * u4[i] + H25 * u5[i];
+            r[3 * n + i] = H31 * u1[i] + H32 * u2[i] + H33 * u3[i] + H34 * u4[i] + H35 * u5[i];
+            r[4 * n + i] = 0.0;
+        }
+        self.cur.t0 = self.t;
+        self.cur.h = h;
+        self.t += h;
+        std::mem::swap(&mut self.y, &mut self.ynew);
+        std::mem::swap(&mut self.dy, &mut self.dynew);
+        self.stats.accepted += 1;
+    }
+
+    /// Take one accepted step that ends at or before `t_limit` (> t).
+    pub fn step<S: StiffSystem<Jacobian = J> + ?Sized>(
+        &mut self,
+        sys: &S,
+        t_limit: f64,
+    ) -> Result<()> {
+        let span = t_limit - self.t;
+        if span.is_nan() || span <= 0.0 {
+            return Err(Error::Solver(format!(
+                "cannot step from t = {} to {t_limit}",
+                self.t
+            )));
+        }
+        let mut reject = false;
+        loop {
+            let mut h = self.h.min(self.tol.max_step);
+            // Land on t_limit rather than leave a sliver.
+            if h >= span * (1.0 - 1e-12) || self.t + 1.01 * h >= t_limit {
+                h = span;
+            }
+            if h <= 1e-14 * self.t.abs().max(1e-3) {
+                return Err(Error::Solver(format!(
+                    "step size {h:e} s underflowed at t = {} s (the solution is not smooth or not finite there)",
+                    self.t
+                )));
+            }
+            let Some(err) = self.attempt(sys, h).filter(|e| e.is_finite()) else {
+                // Singular shifted matrix or an overflow: much shorter.
+                self.stats.rejected += 1;
+                reject = true;
+                self.h = 0.25 * h;
+                continue;
+            };
+            // Order 3 error estimate: h_new = h (0.9 / err)^(1/4), within [0.2, 6] h.
+            let fac = (err.powf(0.25) / SAFETY).clamp(1.0 / GROW, 1.0 / SHRINK);
+            if err <= 1.0 {
+                let mut fac = fac;
+                // Gustafsson's predictive controller (RODAS's default): fewer rejections where
+                // the error grows step after step, as it does into the slam.
+                if self.h_acc > 0.0 {
+                    let gus = (self.h_acc / h) * (err * err / self.err_acc).powf(0.25) / SAFETY;
+                    fac = fac.max(gus.clamp(1.0 / GROW, 1.0 / SHRINK));
+                }
+                self.h_acc = h;
+                self.err_acc = err.max(1e-2);
+                let mut hnew = h / fac;
+                if reject {
+                    hnew = hnew.min(h);
+                }
+                self.accept(h);
+                self.h = hnew;
+                return Ok(());
+            }
+            self.stats.rejected += 1;
+            self.h = h / fac;
+            reject = true;
+        }
+    }
+
+    /// Redo the last accepted step so that it ends at `t_end` (inside it): used to stop exactly
+    /// on an event. The shortened step is accepted as it is (its error is smaller; a singular
+    /// matrix, which a shorter step makes less likely, leaves the step as it was).
+    pub fn truncate_last_step<S: StiffSystem<Jacobian = J> + ?Sized>(
+        &mut self,
+        sys: &S,
+        t_end: f64,
+    ) {
+        debug_assert!(self.has_step);
+        let t0 = self.cur.t0;
+        let h = t_end - t0;
+        if h <= 0.0 {
+            return;
+        }
+        let saved = (
+            self.t,
+            self.y.clone(),
+            self.dy.clone(),
+            self.cur.clone(),
+            self.prev.clone(),
+            self.has_step,
+            self.has_prev,
+        );
+        self.t = t0;
+        self.y.copy_from_slice(&self.start_y);
+        self.dy.copy_from_slice(&self.start_dy);
+        std::mem::swap(&mut self.cur, &mut self.prev);
+        self.has_step = self.has_prev;
+        self.stats.accepted -= 1;
+        let keep_prev = self.has_prev;
+        if self.attempt(sys, h).is_none_or(|e| !e.is_finite()) {
+            let (t, y, dy, cur, prev, hs, hp) = saved;
+            (self.t, self.y, self.dy, self.cur, self.prev) = (t, y, dy, cur, prev);
+            (self.has_step, self.has_prev) = (hs, hp);
+            self.stats.accepted += 1;
+            return;
+        }
+        self.accept(h);
+        self.has_prev = keep_prev;
+        // The solution is not smooth across the event: start again with a cautious step and
+        // no history for the predictive controller.
+        self.h = h.min(self.h).max(1e-3 * h);
+        self.h_acc = 0.0;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A 2-by-2 system with its dense Jacobian.
+    #[derive(Debug, Clone, Default)]
+    struct Dense2 {
+        j: [[f64; 2]; 2],
+        lu: [[f64; 2]; 2],
+    }
+    impl ShiftedSolve for Dense2 {
+        fn factor(&mut self, a: f64) -> std::result::Result<(), Singular> {
+            let j = self.j;
+            self.lu = [
+                [1.0 - a * j[0][0], -a * j[0][1]],
+                [-a * j[1][0], 1.0 - a * j[1][1]],
+            ];
+            let det = self.lu[0][0] * self.lu[1][1] - self.lu[0][1] * self.lu[1][0];
+            if det == 0.0 { Err(Singular) } else { Ok(()) }
+        }
+        fn solve(&self, r: &[f64], z: &mut [f64]) {
+            let m = self.lu;
+            let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+            z[0] = (m[1][1] * r[0] - m[0][1] * r[1]) / det;
+            z[1] = (m[0][0] * r[1] - m[1][0] * r[0]) / det;
+        }
+    }
+
+    /// `y'' = -w^2 y - c y'` as a first-order system, linear.
+    struct Damped {
+        w2: f64,
+        c: f64,
+    }
+    impl OdeSystem for Damped {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = -self.w2 * y[0] - self.c * y[1];
+        }
+    }
+    impl StiffSystem for Damped {
+        type Jacobian = Dense2;
+        fn new_jacobian(&self) -> Dense2 {
+            Dense2::default()
+        }
+        fn jacobian(&self, _y: &[f64], j: &mut Dense2) {
+            j.j = [[0.0, 1.0], [-self.w2, -self.c]];
+        }
+        fn fits(&self, _j: &Dense2) -> bool {
+            true
+        }
+    }
+
+    #[test]
+    fn an_oscillator_to_tolerance_with_its_dense_output() {
+        let sys = Damped { w2: 1.0, c: 0.0 };
+        let tol = Tolerances {
+            rtol: 1e-9,
+            atol: 1e-9,
+            max_step: 1.0,
+        };
+        let mut s = Rodas4::new(&sys, tol, 0.0, &[1.0, 0.0]).unwrap();
+        let mut mid = [0.0; 2];
+        let mut worst: f64 = 0.0;
+        while s.t() < 10.0 {
+            s.step(&sys, 10.0).unwrap();
+            let st = s.last_step().unwrap();
+            for th in [0.2, 0.5, 0.9] {
+                let tm = st.t0 + th * st.h;
+                st.eval(tm, &mut mid);
+                worst = worst.max((mid[0] - tm.cos()).abs());
+            }
+        }
+        assert!((s.t() - 10.0).abs() < 1e-15);
+        // Global error of a 4th-order method at rtol 1e-9 over 1.6 periods: ~1e-8.
+        assert!((s.y()[0] - 10f64.cos()).abs() < 3e-8, "{}", s.y()[0]);
+        // The dense output is of order 3: its error is a step's (h ~ 0.05), ~1e-7 at most.
+        assert!(worst < 3e-7, "dense output error {worst}");
+        // ~400 steps of 0.025 (a 4th-order method at 1e-9): no wasted work.
+        assert!(s.stats().accepted < 600, "{:?}", s.stats());
+    }
+
+    #[test]
+    fn a_very_stiff_mode_costs_no_steps() {
+        // Overdamped: eigenvalues ~ -1e-3 and -1e9. An explicit method would need ~1e9 steps
+        // per unit time; an L-stable one follows the slow mode.
+        let sys = Damped { w2: 1e6, c: 1e9 };
+        let tol = Tolerances {
+            rtol: 1e-8,
+            atol: 1e-12,
+            max_step: 10.0,
+        };
+        let mut s = Rodas4::new(&sys, tol, 0.0, &[1.0, 0.0]).unwrap();
+        while s.t() < 100.0 {
+            s.step(&sys, 100.0).unwrap();
+        }
+        // The slow mode: y ~ exp(-w2 / c t) after the fast transient.
+        // (the slow root of l^2 + c l + w2 = 0, written without cancellation)
+        let lam = -2.0 * sys.w2 / (sys.c + (sys.c * sys.c - 4.0 * sys.w2).sqrt());
+        let exact = (lam * 100.0).exp();
+        assert!(
+            (s.y()[0] - exact).abs() < 1e-7 * exact,
+            "{} vs {exact}",
+            s.y()[0]
+        );
+        assert!(s.stats().accepted < 200, "{:?}", s.stats());
+    }
+
+    #[test]
+    fn truncation_ends_on_the_requested_time_and_the_state_serializes() {
+        let sys = Damped { w2: 1.0, c: 0.0 };
+        let tol = Tolerances {
+            rtol: 1e-10,
+            atol: 1e-10,
+            max_step: 0.5,
+        };
+        let mut s = Rodas4::new(&sys, tol, 0.0, &[1.0, 0.0]).unwrap();
+        s.step(&sys, 1.0).unwrap();
+        s.step(&sys, 1.0).unwrap();
+        let st = s.last_step().unwrap().clone();
+        let te = st.t0 + 0.5 * st.h;
+        s.truncate_last_step(&sys, te);
+        assert_eq!(s.t(), te);
+        assert!((s.y()[0] - te.cos()).abs() < 1e-9);
+        assert!(s.previous_step().is_some());
+        // A snapshot through serde goes on exactly as the original.
+        let json = serde_json::to_string(&s).unwrap();
+        let mut back: Rodas4<Dense2> = serde_json::from_str(&json).unwrap();
+        s.step(&sys, 2.0).unwrap();
+        back.step(&sys, 2.0).unwrap();
+        assert_eq!(s.t(), back.t());
+        assert_eq!(s.y(), back.y());
+    }
+}
