@@ -64,6 +64,8 @@ pub struct ChainJacobian {
     /// super-diagonal and the pivots of `I - a da_dv - a^2 da_dx`.
     shift: f64,
     upper_factored: Vec<f64>,
+    /// The shifted matrix's sub-diagonal, kept for the solves.
+    lower_shifted: Vec<f64>,
     pivots: Vec<f64>,
 }
 
@@ -82,6 +84,7 @@ impl ChainJacobian {
             ddampers_dv: vec![0.0; segments],
             shift: f64::NAN,
             upper_factored: vec![0.0; segments],
+            lower_shifted: vec![0.0; segments],
             pivots: vec![0.0; segments],
         }
     }
@@ -120,6 +123,7 @@ impl ChainJacobian {
             da_dx: x,
             da_dv: v,
             upper_factored,
+            lower_shifted,
             pivots,
             ..
         } = self;
@@ -134,7 +138,8 @@ impl ChainJacobian {
                 self.shift = f64::NAN;
                 return Err(Singular);
             }
-            pivots[i] = pivot;
+            pivots[i] = 1.0 / pivot;
+            lower_shifted[i] = lower;
             prev_upper = upper / pivot;
             upper_factored[i] = prev_upper;
         }
@@ -149,13 +154,21 @@ impl ChainJacobian {
         let a = self.shift;
         let (rx, rest) = r.split_at(n);
         let rv = &rest[..n];
-        // Right-hand side of the velocities' system, forward-eliminated into z_v.
+        // Right-hand side of the velocities' system, forward-eliminated into z_v (pivots are
+        // stored inverted; the ends of the tridiagonal product are taken apart so that the
+        // inner loop has no branch).
+        let x = &self.da_dx;
+        let (lower, inv_pivot) = (&self.lower_shifted[..n], &self.pivots[..n]);
+        let zv = &mut z[n..2 * n];
         let mut prev = 0.0;
         for i in 0..n {
-            let b = rv[i] + a * self.da_dx.row_times(i, rx);
-            let lower = -a * self.da_dv.lower[i] - a * a * self.da_dx.lower[i];
-            prev = (b - lower * prev) / self.pivots[i];
-            z[n + i] = prev;
+            let xr = if i == 0 || i + 1 == n {
+                x.row_times(i, rx)
+            } else {
+                x.lower[i] * rx[i - 1] + x.diag[i] * rx[i] + x.upper[i] * rx[i + 1]
+            };
+            prev = (rv[i] + a * xr - lower[i] * prev) * inv_pivot[i];
+            zv[i] = prev;
         }
         for i in (0..n.saturating_sub(1)).rev() {
             z[n + i] -= self.upper_factored[i] * z[n + i + 1];
