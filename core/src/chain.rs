@@ -88,7 +88,8 @@ impl Chain {
     /// Every non-zero natural frequency (rad/s), ascending: square roots of the eigenvalues of
     /// `M^-1 K` (SPEC 4), from the symmetric tridiagonal `M^-1/2 K M^-1/2` by the QL method,
     /// O(N^2) time and O(N) memory. The rigid-body mode and the modes of unsprung links (the
-    /// [`Self::rigid_modes`] lowest eigenvalues, zero up to rounding) are left out. Most callers
+    /// lowest eigenvalues, one per piece the unsprung links cut the chain into, zero up to
+    /// rounding) are left out. Most callers
     /// want [`Self::lowest_eigenfrequencies`].
     pub fn eigenfrequencies(&self) -> Vec<f64> {
         if self.len() < 2 {

@@ -85,11 +85,13 @@ pub fn stiffness_bound(p: &Projectile) -> f64 {
 ///
 /// The ratio is `stiffness_bound * tau`, `tau` the shortest time the solution must follow: the
 /// fundamental's `1 / omega0` and the slam's `h / U0`. The explicit step is bounded by
-/// `3.3 / stiffness_bound` (Dormand-Prince's stability interval on the real and the imaginary
-/// axis), the accuracy step at the default tolerances is a few hundredths of `tau`, and a
-/// Rosenbrock step costs about twice an explicit one: the explicit solver is stability-bound,
-/// and the implicit one cheaper, from ratios of a few hundred (measured on the 60 deg neck: at
-/// N = 10, ratio ~ 200, both cost alike). The paper's prototypes have ratios of 1 to 5.
+/// `~3.3 / stiffness_bound` (Dormand-Prince's stability interval on the real and the imaginary
+/// axis) wherever the accuracy would allow more, and a Rosenbrock step costs about twice an
+/// explicit one. Measured (README's benchmarks): over the default 0.1 s, the shared neck of
+/// N = 10 (ratio ~230) runs 5 times faster implicit (2094 explicit steps against 176); over a
+/// 10 ms drop, where the implicit's steps crowd into the slam, a 5 %-damped neck of N = 100
+/// (ratio ~270) is still 1.7 times faster explicit. 200 is the crossover for the default
+/// duration; the paper's prototypes have ratios of 1 to 5 (tested), far below it.
 pub const STIFFNESS_RATIO_THRESHOLD: f64 = 200.0;
 
 /// `stiffness_bound * min(1 / omega0, h / U0)`: how many times faster the chain's stiffest mode
