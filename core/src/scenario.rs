@@ -139,6 +139,9 @@ pub struct RunSpec {
     /// Interval of the CSV time series (s).
     #[serde(default = "default_output_interval")]
     pub output_interval: f64,
+    /// The integrator: `auto`, `explicit` or `implicit` (`run.solver`).
+    #[serde(default = "default_solver")]
+    pub solver: String,
 }
 
 impl Default for RunSpec {
@@ -149,6 +152,7 @@ impl Default for RunSpec {
             atol: default_atol(),
             max_step: default_max_step(),
             output_interval: default_output_interval(),
+            solver: default_solver(),
         }
     }
 }
@@ -163,6 +167,9 @@ fn default_atol() -> f64 {
 }
 fn default_max_step() -> f64 {
     MAX_STEP.default_value()
+}
+fn default_solver() -> String {
+    crate::parameters::SOLVER.default.to_string()
 }
 fn default_output_interval() -> f64 {
     OUTPUT_INTERVAL.default_value()
@@ -277,6 +284,7 @@ impl ScenarioSpec {
                 atol: r.atol,
                 max_step: r.max_step,
             },
+            solver: crate::solver::SolverChoice::parse(&r.solver)?,
         };
         run.validate()?;
         OUTPUT_INTERVAL.check(r.output_interval)?;

@@ -84,6 +84,7 @@ fn c_max_is_converged_to_a_hundredth_of_a_percent_at_default_tolerances() {
                         &RunOptions {
                             duration: 0.1,
                             tolerances,
+                            ..Default::default()
                         },
                     )
                     .unwrap()
@@ -124,6 +125,7 @@ fn energy_ledger_closes() {
             &RunOptions {
                 duration: 0.1,
                 tolerances: tol,
+                ..Default::default()
             },
         )
         .unwrap();
@@ -156,6 +158,7 @@ fn energy_ledger_closes() {
         &RunOptions {
             duration: 0.1,
             tolerances: tol,
+            ..Default::default()
         },
     )
     .unwrap();
