@@ -72,6 +72,8 @@ pub struct Metrics {
     pub energy_end_over_e0: f64,
     /// Largest `|ledger residual| / E0` over the step ends.
     pub ledger_max_residual: f64,
+    /// The largest shortening `-e_j` of any link over the run (m), 0 if none shortens.
+    pub max_compression: f64,
     pub steps: usize,
     pub rhs_evals: usize,
 }
@@ -254,6 +256,13 @@ pub static LEDGER_MAX: Metric = metric(
     "largest energy-ledger residual over E0 at the solver's steps",
     |m| Some(m.ledger_max_residual),
 );
+pub static MAX_COMPRESSION: Metric = metric(
+    "max_compression",
+    "max(-e_j)",
+    "m",
+    "the largest shortening of any link over the run, 0 if no link shortens",
+    |m| Some(m.max_compression),
+);
 pub static STEPS: Metric = metric("steps", "steps", "1", "accepted solver steps", |m| {
     Some(m.steps as f64)
 });
@@ -266,7 +275,7 @@ pub static RHS_EVALS: Metric = metric(
 );
 
 /// Every numeric metric, in the order of a sweep's CSV.
-pub static ALL: [&Metric; 25] = [
+pub static ALL: [&Metric; 26] = [
     &BETA,
     &SEGMENTS,
     &U0,
@@ -290,6 +299,7 @@ pub static ALL: [&Metric; 25] = [
     &DEPTH_END,
     &ENERGY_END,
     &LEDGER_MAX,
+    &MAX_COMPRESSION,
     &STEPS,
     &RHS_EVALS,
 ];

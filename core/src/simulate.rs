@@ -234,6 +234,9 @@ pub struct Simulation {
     trackers: [PeakTracker; 3],
     events: Vec<EventRecord>,
     ledger_max: f64,
+    /// The largest shortening of any link so far (m), and the last two step ends' `(t, value)`.
+    max_compression: f64,
+    compression_last: [(f64, f64); 2],
     impulse: Option<f64>,
     reached_peak_depth: bool,
     buf_y: Vec<f64>,
@@ -301,6 +304,8 @@ impl Simulation {
             trackers: [PeakTracker::default(); 3],
             events: vec![],
             ledger_max: 0.0,
+            max_compression: 0.0,
+            compression_last: [(f64::NEG_INFINITY, 0.0); 2],
             impulse: None,
             reached_peak_depth: false,
             buf_y: vec![0.0; n],
@@ -483,6 +488,7 @@ impl Simulation {
                 .is_some_and(|e| e.kind == EventKind::PeakDepth && e.t + t_imp == t);
         self.reached_peak_depth |= at_lp;
         // A rigid projectile's nose is its body: track one quantity, copy it at the end.
+        self.observe_compression(t);
         let tracked = if self.p.segments() == 1 {
             1
         } else {
@@ -516,6 +522,37 @@ impl Simulation {
                 self.trackers[i].kink = Some(Peak { t, value: v });
             }
         }
+    }
+
+    /// Follow the largest shortening of any link, `max_j (-e_j)` (SPEC 10): at the step ends,
+    /// and where it rose then fell, located on the dense output like a force peak.
+    fn observe_compression(&mut self, t: f64) {
+        let n = self.p.segments();
+        if n < 2 {
+            return;
+        }
+        let shortening = |y: &[f64]| (0..n - 1).map(|j| y[j] - y[j + 1]).fold(0.0, f64::max);
+        let v = shortening(self.solver.y());
+        self.max_compression = self.max_compression.max(v);
+        let [a, b] = self.compression_last;
+        if t <= b.0 {
+            return;
+        }
+        if b.1 > a.1 && b.1 >= v && a.0.is_finite() {
+            let (solver, buf) = (&self.solver, &mut self.buf_y);
+            let f = |s: f64| {
+                if solver.dense(s, buf) {
+                    shortening(buf)
+                } else {
+                    f64::NEG_INFINITY
+                }
+            };
+            let (_, top) = brent_max(f, a.0, t, 1e-9 * (t - a.0));
+            if top.is_finite() {
+                self.max_compression = self.max_compression.max(top);
+            }
+        }
+        self.compression_last = [b, (t, v)];
     }
 
     /// An observable on the dense output of the last two steps.
@@ -657,6 +694,7 @@ impl Simulation {
             depth_end: p.depth(self.solver.y()),
             energy_end_over_e0: energy.mechanical() / e0,
             ledger_max_residual: self.ledger_max,
+            max_compression: self.max_compression,
             steps: self.solver.stats().accepted,
             rhs_evals: self.solver.stats().rhs_evals,
         }

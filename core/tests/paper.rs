@@ -290,3 +290,29 @@ fn a_sharp_cones_first_peak_is_on_the_kink() {
         }
     }
 }
+
+/// `max_compression` is the largest shortening of any link, located on the solution: a dense
+/// sampling of it (every 1 us) never exceeds it and comes within 1e-6 of it.
+#[test]
+fn max_compression_is_the_largest_shortening() {
+    use gannet_core::simulate::{Sample, simulate_sampled};
+    for (beta, spring, u0) in [(80.0, Spring::Soft, 5.4), (60.0, Spring::Firm, 3.1)] {
+        let p = paper::prototype(beta, spring).unwrap();
+        let mut sampled: f64 = 0.0;
+        let sim = simulate_sampled(
+            &p,
+            Entry::Speed(u0),
+            &RunOptions::default(),
+            1e-6,
+            &mut |s: &Sample| sampled = sampled.max(s.y[0] - s.y[1]),
+        )
+        .unwrap();
+        let m = sim.metrics().max_compression;
+        assert!(m > 1e-4, "{beta} {spring:?}: {m}");
+        assert!(sampled <= m * (1.0 + 1e-9), "{sampled} > {m}");
+        assert!(sampled >= m * (1.0 - 1e-6), "{sampled} vs {m}");
+    }
+    // A rigid projectile has no link to shorten.
+    let m = paper::run_prototype(60.0, Spring::Rigid, 3.1).unwrap();
+    assert_eq!(m.max_compression, 0.0);
+}
