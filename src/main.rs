@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 mod args;
 mod commands;
 mod fmu_package;
+mod portable;
 mod series;
 mod study;
 

@@ -15,15 +15,29 @@ pub struct FmuArgs {
     /// Segments of SegmentedProjectile (1 = rigid; 2 = the paper's nose and body).
     #[arg(long, value_name = "N", default_value_t = 2)]
     pub segments: usize,
-    /// The shared library to ship [default: libgannet_fmu.so built beside gannet].
+    /// The shared library to ship [default: the portable build in
+    /// target/x86_64-unknown-linux-gnu/release/ if there is one, else libgannet_fmu.so built
+    /// beside gannet]. A library that needs a shared library beyond glibc's is refused; one that
+    /// needs glibc newer than 2.17 is shipped with a warning.
     #[arg(long, value_name = "PATH")]
     pub library: Option<PathBuf>,
+    /// Refuse, instead of warning about, a library that is not portable (it needs a glibc symbol
+    /// version newer than 2.17 or asks for an executable stack).
+    #[arg(long)]
+    pub require_portable: bool,
+    /// Instead, check the binaries/linux64 libraries of these FMUs (or these shared libraries):
+    /// print the symbol versions and libraries each needs; fail if one is not portable.
+    #[arg(long, value_name = "FMU", num_args = 1.., conflicts_with_all = ["descriptions", "library", "require_portable"])]
+    pub check: Vec<PathBuf>,
     /// Instead, write the N = 2 modelDescription.xml files into DIR/MODEL/ (the checked-in copies).
     #[arg(long, value_name = "DIR")]
     pub descriptions: Option<PathBuf>,
 }
 
 pub fn run(a: &FmuArgs) -> Result<()> {
+    if !a.check.is_empty() {
+        return fmu_package::check_fmus(&a.check);
+    }
     if let Some(d) = &a.descriptions {
         for f in fmu_package::write_descriptions(d)? {
             println!("wrote {}", f.display());
@@ -34,7 +48,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         Some(l) => l.clone(),
         None => fmu_package::default_library()?,
     };
-    for f in fmu_package::package(&a.out, a.segments, &lib)? {
+    for f in fmu_package::package_with(&a.out, a.segments, &lib, a.require_portable)? {
         println!("wrote {}", f.display());
     }
     Ok(())

@@ -17,3 +17,5 @@ pub fn is_png(p: &Path) -> bool {
         .map(|b| b.len() > 1000 && b.starts_with(b"\x89PNG"))
         .unwrap_or(false)
 }
+
+pub mod elf;
