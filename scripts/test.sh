@@ -81,9 +81,21 @@ python3 -m venv .venv
 target_dir=$(cargo metadata --format-version 1 --no-deps --locked |
   python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
 gannet="$target_dir/release/gannet"
+
+# Portable FMUs (issue 11): the shipped library is linked against glibc 2.17's symbols by
+# cargo-zigbuild (which the script installs with zig from PyPI); the FMUs fmpy runs are packaged
+# with it, refusing anything not portable, and their binaries are checked (symbol versions
+# <= GLIBC_2.17, only glibc's libraries and libgcc_s).
+portable_start=$SECONDS
+bash scripts/portable-fmu.sh
+portable="$target_dir/x86_64-unknown-linux-gnu/release/libgannet_fmu.so"
 for n in 1 2 5; do
-  "$gannet" fmu --segments "$n" --out "$target_dir/fmu-test/n$n" >/dev/null
-  "$gannet" fmu --fmi-version 3 --segments "$n" --out "$target_dir/fmu-test/fmi3/n$n" >/dev/null
+  "$gannet" fmu --segments "$n" --out "$target_dir/fmu-test/n$n" \
+    --library "$portable" --require-portable >/dev/null
+  "$gannet" fmu --fmi-version 3 --segments "$n" --out "$target_dir/fmu-test/fmi3/n$n" \
+    --library "$portable" --require-portable >/dev/null
 done
+"$gannet" fmu --check "$target_dir"/fmu-test/n{1,2,5}/*.fmu
+echo "portable FMU library: built, packaged and checked in $((SECONDS - portable_start)) s"
 GANNET_BIN="$gannet" GANNET_FMU_DIR="$target_dir/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider

@@ -14,9 +14,15 @@ fn description(m: &Package) -> String {
 }
 
 /// Write `DIR/<id>.fmu` (FMI 3.0) for every packaged model; returns the paths.
-pub fn package(out: &Path, segments: usize, library: &Path) -> Result<Vec<PathBuf>> {
-    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
+pub fn package(
+    out: &Path,
+    segments: usize,
+    library: &Path,
+    require_portable: bool,
+) -> Result<Vec<PathBuf>> {
     let so = std::fs::read(library).with_context(|| format!("reading {}", library.display()))?;
+    crate::fmu_package::check_library(library, &so, require_portable)?;
+    std::fs::create_dir_all(out).with_context(|| format!("creating {}", out.display()))?;
     let mut written = vec![];
     for m in packages(segments).map_err(|e| anyhow::anyhow!("--{e}"))? {
         let id = m.identifier();

@@ -9,6 +9,7 @@ mod commands;
 mod fmu_package;
 mod fmu_package3;
 mod optimizer;
+mod portable;
 mod series;
 mod study;
 
