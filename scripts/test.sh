@@ -95,7 +95,7 @@ for n in 1 2 5; do
   "$gannet" fmu --fmi-version 3 --segments "$n" --out "$target_dir/fmu-test/fmi3/n$n" \
     --library "$portable" --require-portable >/dev/null
 done
-"$gannet" fmu --check "$target_dir"/fmu-test/n{1,2,5}/*.fmu
+"$gannet" fmu --check "$target_dir"/fmu-test/n{1,2,5}/*.fmu "$target_dir"/fmu-test/fmi3/n{1,2,5}/*.fmu
 echo "portable FMU library: built, packaged and checked in $((SECONDS - portable_start)) s"
 GANNET_BIN="$gannet" GANNET_FMU_DIR="$target_dir/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider

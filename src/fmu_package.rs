@@ -158,7 +158,10 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
                 .collect()
         };
         if binaries.is_empty() {
-            println!("{}: NOT PORTABLE: no binaries/linux64/*.so", path.display());
+            println!(
+                "{}: NOT PORTABLE: no binaries/linux64/*.so or binaries/x86_64-linux/*.so",
+                path.display()
+            );
             total += 1;
             bad += 1;
         }
@@ -192,14 +195,16 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
     Ok(())
 }
 
-/// The `binaries/linux64/*.so` entries of an FMU: (entry name, bytes).
+/// The Linux x86_64 binaries of an FMU, `binaries/linux64/*.so` (FMI 2.0) or
+/// `binaries/x86_64-linux/*.so` (FMI 3.0): (entry name, bytes).
 fn linux64_binaries(fmu: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
     let mut z = zip::ZipArchive::new(std::io::Cursor::new(fmu)).context("not a zip file")?;
     let mut out = vec![];
     for i in 0..z.len() {
         let mut f = z.by_index(i)?;
         let name = f.name().to_string();
-        if name.starts_with("binaries/linux64/") && name.ends_with(".so") {
+        let linux = ["binaries/linux64/", "binaries/x86_64-linux/"];
+        if linux.iter().any(|d| name.starts_with(d)) && name.ends_with(".so") {
             let mut so = vec![];
             std::io::Read::read_to_end(&mut f, &mut so)?;
             out.push((name, so));
