@@ -251,72 +251,38 @@ export! {
     /// # Safety
     /// `state` points to an fmi2FMUstate (NULL, or one from this FMU).
     unsafe fn fmi2GetFMUstate(state: *mut fmi2FMUstate) in mask::ANY => |inst| {
-        non_null(state, "FMUstate")?;
-        unsafe { store(state, inst.snapshot()) };
-        Ok(fmi2OK)
+        unsafe { get_state(inst, state, "FMUstate") }
     }
 
     fn fmi2SetFMUstate(state: fmi2FMUstate) in mask::ANY => |inst| {
-        if !state_live(state) {
-            return fail("not an FMU state of this FMU (NULL or freed)");
-        }
-        // SAFETY: live state of ours.
-        let b = unsafe { &*(state as *const StateBox) };
-        if b.snapshot.values.len() != inst.values.len() {
-            return fail("the state belongs to another model");
-        }
-        inst.restore(&b.snapshot);
-        Ok(fmi2OK)
+        set_state(inst, state)
     }
 
     /// # Safety
     /// `state` points to an fmi2FMUstate.
     unsafe fn fmi2FreeFMUstate(state: *mut fmi2FMUstate) in mask::ANY => |_| {
-        non_null(state, "FMUstate")?;
-        let s = unsafe { *state };
-        if s.is_null() {
-            return Ok(fmi2OK);
-        }
-        if !registry(&STATES, |set| set.remove(&(s as usize))) {
-            return fail("not an FMU state of this FMU (already freed?)");
-        }
-        drop(unsafe { Box::from_raw(s as *mut StateBox) });
-        unsafe { *state = std::ptr::null_mut() };
-        Ok(fmi2OK)
+        unsafe { free_state(state, "FMUstate") }
     }
 
     /// # Safety
     /// `size` points to a size_t.
     unsafe fn fmi2SerializedFMUstateSize(state: fmi2FMUstate, size: *mut usize)
     in mask::ANY => |inst| {
-        non_null(size, "size")?;
-        let b = serialized(inst, state)?;
-        unsafe { *size = b.bytes.as_ref().map_or(0, |v| v.len()) };
-        Ok(fmi2OK)
+        unsafe { serialized_size(inst, state, size) }
     }
 
     /// # Safety
     /// `bytes` points to `size` bytes.
     unsafe fn fmi2SerializeFMUstate(state: fmi2FMUstate, bytes: *mut fmi2Byte, size: usize)
     in mask::ANY => |inst| {
-        let data = serialized(inst, state)?.bytes.as_deref().unwrap_or_default();
-        if size < data.len() {
-            return fail(format!("size {size} is smaller than the state's {} bytes", data.len()));
-        }
-        let out = unsafe { slice_mut(bytes as *mut u8, data.len(), "serializedState")? };
-        out.copy_from_slice(data);
-        Ok(fmi2OK)
+        unsafe { serialize_state(inst, state, bytes as *mut u8, size) }
     }
 
     /// # Safety
     /// `bytes` points to `size` bytes, `state` to an fmi2FMUstate.
     unsafe fn fmi2DeSerializeFMUstate(bytes: *const fmi2Byte, size: usize, state: *mut fmi2FMUstate)
     in mask::ANY => |inst| {
-        non_null(state, "FMUstate")?;
-        let data = unsafe { slice(bytes as *const u8, size, "serializedState")? };
-        let snapshot = inst.deserialize(data).map_err(Fail::Why)?;
-        unsafe { store(state, snapshot) };
-        Ok(fmi2OK)
+        unsafe { deserialize_state(inst, bytes as *const u8, size, state, "FMUstate") }
     }
 
     /// # Safety

@@ -263,3 +263,94 @@ pub(super) unsafe fn status<T>(
     unsafe { *value = answer };
     Ok(fmi2OK)
 }
+
+// The FMU-state calls, the same in FMI 2.0 and 3.0 (the handle names differ: `what`).
+
+/// Get: snapshot the instance into the host's handle (reused if it is one of ours).
+pub(super) unsafe fn get_state(
+    inst: &Instance,
+    state: *mut fmi2FMUstate,
+    what: &str,
+) -> Checked<fmi2Status> {
+    non_null(state, what)?;
+    unsafe { store(state, inst.snapshot()) };
+    Ok(fmi2OK)
+}
+
+/// Set: restore a live state of this model.
+pub(super) fn set_state(inst: &mut Instance, state: fmi2FMUstate) -> Checked<fmi2Status> {
+    if !state_live(state) {
+        return fail("not an FMU state of this FMU (NULL or freed)");
+    }
+    // SAFETY: live state of ours.
+    let b = unsafe { &*(state as *const StateBox) };
+    if b.snapshot.values.len() != inst.values.len() {
+        return fail("the state belongs to another model");
+    }
+    inst.restore(&b.snapshot);
+    Ok(fmi2OK)
+}
+
+/// Free: a NULL handle is nothing to do; an unknown one is an error.
+pub(super) unsafe fn free_state(state: *mut fmi2FMUstate, what: &str) -> Checked<fmi2Status> {
+    non_null(state, what)?;
+    let s = unsafe { *state };
+    if s.is_null() {
+        return Ok(fmi2OK);
+    }
+    if !registry(&STATES, |set| set.remove(&(s as usize))) {
+        return fail("not an FMU state of this FMU (already freed?)");
+    }
+    drop(unsafe { Box::from_raw(s as *mut StateBox) });
+    unsafe { *state = std::ptr::null_mut() };
+    Ok(fmi2OK)
+}
+
+/// The serialized size of a state.
+pub(super) unsafe fn serialized_size(
+    inst: &Instance,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> Checked<fmi2Status> {
+    non_null(size, "size")?;
+    let b = serialized(inst, state)?;
+    unsafe { *size = b.bytes.as_ref().map_or(0, |v| v.len()) };
+    Ok(fmi2OK)
+}
+
+/// Serialize a state into the host's `size` bytes.
+pub(super) unsafe fn serialize_state(
+    inst: &Instance,
+    state: fmi2FMUstate,
+    bytes: *mut u8,
+    size: usize,
+) -> Checked<fmi2Status> {
+    let data = serialized(inst, state)?
+        .bytes
+        .as_deref()
+        .unwrap_or_default();
+    if size < data.len() {
+        return fail(format!(
+            "size {size} is smaller than the state's {} bytes",
+            data.len()
+        ));
+    }
+    let out = unsafe { slice_mut(bytes, data.len(), "serializedState")? };
+    out.copy_from_slice(data);
+    Ok(fmi2OK)
+}
+
+/// Deserialize the host's bytes into a state handle.
+pub(super) unsafe fn deserialize_state(
+    inst: &Instance,
+    bytes: *const u8,
+    size: usize,
+    state: *mut fmi2FMUstate,
+    what: &str,
+) -> Checked<fmi2Status> {
+    non_null(state, what)?;
+    let data = unsafe { slice(bytes, size, "serializedState")? };
+    let snapshot = inst.deserialize(data).map_err(Fail::Why)?;
+    unsafe { store(state, snapshot) };
+    Ok(fmi2OK)
+}
