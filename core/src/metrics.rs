@@ -42,6 +42,9 @@ pub struct Metrics {
     pub t_max_body: Option<f64>,
     /// Its `t* = t U0 / h`.
     pub t_star_max_body: Option<f64>,
+    /// The nose depth `S` there (m): `L_p` when the peak sits on the kink of the added mass (every
+    /// rigid prototype), deeper for a body behind a spring.
+    pub depth_max_body: Option<f64>,
     /// First peak of `C_nose = (m_N f_N - L_{N-1}) / q`.
     pub c_max_nose: Option<f64>,
     pub t_star_max_nose: Option<f64>,
@@ -55,11 +58,14 @@ pub struct Metrics {
     /// `J* = J m_1 / (0.5 rho g A U0^2)`, as the paper writes it (units s/m, Errata E4).
     pub jerk_star_body: Option<f64>,
     pub jerk_star_nose: Option<f64>,
-    /// `int_0^0.1s m_1 f_1 dt` (N s).
+    /// `int m_1 f_1 dt` over `impulse_window` after impact (N s).
     pub impulse_body: Option<f64>,
     /// The impulse per unit mass of the body it acts on, `I / m_1` (m/s): the body's change
     /// of velocity less gravity's, comparable between rigid and sprung designs.
     pub impulse_per_mass: Option<f64>,
+    /// The time after impact the impulse is integrated over (s): the paper's 0.1 s, or the
+    /// run's duration when it is shorter.
+    pub impulse_window: Option<f64>,
     /// Lowest eigenfrequency (rad/s), 0 when rigid.
     pub omega0: f64,
     pub omega0_h_over_u0: f64,
@@ -79,12 +85,30 @@ pub struct Metrics {
 }
 
 impl PeakKind {
-    /// The name the JSON and the CSV use.
+    /// Every kind, in the order the documentation lists them.
+    pub const ALL: [PeakKind; 3] = [
+        PeakKind::LocalMaximum,
+        PeakKind::AtPeakDepth,
+        PeakKind::NotReached,
+    ];
+
+    /// The name the JSON, the CSV and the text output use.
     pub fn name(self) -> &'static str {
         match self {
             PeakKind::LocalMaximum => "local_maximum",
             PeakKind::AtPeakDepth => "at_peak_depth",
             PeakKind::NotReached => "not_reached",
+        }
+    }
+
+    /// What the peak is, in words.
+    pub fn meaning(self) -> &'static str {
+        match self {
+            PeakKind::LocalMaximum => "the first local maximum of C after impact",
+            PeakKind::AtPeakDepth => {
+                "C has no local maximum in the run: its value where the nose reached S = L_p"
+            }
+            PeakKind::NotReached => "the run ended before a local maximum and before S = L_p",
         }
     }
 }
@@ -151,6 +175,13 @@ pub static T_STAR_MAX_BODY: Metric = metric(
     "t U0 / h of c_max_body",
     |m| m.t_star_max_body,
 );
+pub static DEPTH_MAX_BODY: Metric = metric(
+    "depth_max_body",
+    "S_max",
+    "m",
+    "nose depth S at c_max_body (peak_depth when the peak sits on the added mass's kink at S = L_p)",
+    |m| m.depth_max_body,
+);
 pub static C_MAX_NOSE: Metric = metric(
     "c_max_nose",
     "C_max,nose",
@@ -211,7 +242,7 @@ pub static IMPULSE_BODY: Metric = metric(
     "impulse_body",
     "I",
     "N.s",
-    "impulse int m_1 f_1 dt over the 0.1 s after impact",
+    "impulse int m_1 f_1 dt over the impulse_window after impact",
     |m| m.impulse_body,
 );
 pub static IMPULSE_PER_MASS: Metric = metric(
@@ -220,6 +251,13 @@ pub static IMPULSE_PER_MASS: Metric = metric(
     "m/s",
     "impulse per unit mass of the body it acts on",
     |m| m.impulse_per_mass,
+);
+pub static IMPULSE_WINDOW: Metric = metric(
+    "impulse_window",
+    "t_s",
+    "s",
+    "time after impact the impulse is integrated over: 0.1 s, or the run's duration if shorter",
+    |m| m.impulse_window,
 );
 pub static OMEGA0: Metric = metric(
     "omega0",
@@ -275,7 +313,7 @@ pub static RHS_EVALS: Metric = metric(
 );
 
 /// Every numeric metric, in the order of a sweep's CSV.
-pub static ALL: [&Metric; 26] = [
+pub static ALL: [&Metric; 28] = [
     &BETA,
     &SEGMENTS,
     &U0,
@@ -284,6 +322,7 @@ pub static ALL: [&Metric; 26] = [
     &C_MAX_BODY,
     &T_MAX_BODY,
     &T_STAR_MAX_BODY,
+    &DEPTH_MAX_BODY,
     &C_MAX_NOSE,
     &T_STAR_MAX_NOSE,
     &C_GLOBAL_MAX_BODY,
@@ -294,6 +333,7 @@ pub static ALL: [&Metric; 26] = [
     &JERK_STAR_NOSE,
     &IMPULSE_BODY,
     &IMPULSE_PER_MASS,
+    &IMPULSE_WINDOW,
     &OMEGA0,
     &OMEGA0_H_OVER_U0,
     &DEPTH_END,

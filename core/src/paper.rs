@@ -4,11 +4,32 @@ use serde::Serialize;
 
 use crate::error::Result;
 use crate::law::{Water, WaterEntryLaw};
-use crate::metrics::Metrics;
+use crate::metrics::{Metrics, PeakKind};
 use crate::nose::Nose;
 use crate::presets::{self, PAPER_DAMPING, Spring};
 use crate::projectile::Projectile;
 use crate::simulate::{Entry, RunOptions, simulate};
+
+/// What the paper's model column of Table 3 holds for a cone.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PaperValue {
+    /// The value at the transition `S = L_p` of the added mass, not a slamming peak: the sharp
+    /// cones, 10 to 30 deg (SPEC 6; the experiments show no slam below 30 deg).
+    Transition,
+    /// The slamming peak, measured too.
+    Peak,
+}
+
+impl PaperValue {
+    /// The name the JSON and the text output use.
+    pub fn name(self) -> &'static str {
+        match self {
+            PaperValue::Transition => "transition",
+            PaperValue::Peak => "peak",
+        }
+    }
+}
 
 /// One row of the paper's Table 3: `(beta_deg, experiment C_max +- sd, model C_max,
 /// experiment t*_max +- sd, model t*_max)`; `None` where the paper gives no experiment.
@@ -97,6 +118,19 @@ const fn row(
 /// paper's model column gives the value at the transition `S = L_p`, not a peak.
 pub const TABLE3_CHECKED: [f64; 5] = [45.0, 50.0, 60.0, 70.0, 80.0];
 
+/// The cone angles whose Table 3 model value is the transition value at `S = L_p` (SPEC 6);
+/// the paper's value for the others is a slamming peak.
+pub const TABLE3_TRANSITION: [f64; 4] = [10.0, 12.0, 25.0, 30.0];
+
+/// What the paper's model column holds for `beta_deg`.
+pub fn paper_value(beta_deg: f64) -> PaperValue {
+    if TABLE3_TRANSITION.contains(&beta_deg) {
+        PaperValue::Transition
+    } else {
+        PaperValue::Peak
+    }
+}
+
 /// The impact speed of Table 3 (m/s).
 pub const TABLE3_SPEED: f64 = 2.2;
 
@@ -128,7 +162,21 @@ pub struct Table3Result {
     /// `(ours - paper model) / paper model`.
     pub c_max_deviation: f64,
     pub t_star_max_deviation: f64,
-    /// Whether the project checks this row (within 2 %) or it is informational.
+    /// What our `c_max` is: the run's `peak_kind_body`, named as in `simulate --json` and the
+    /// study's CSV.
+    pub peak_kind: PeakKind,
+    /// The nose depth at our `c_max` over `L_p`: 1 where it sits on the added mass's kink (the
+    /// paper's transition), which every rigid prototype's does.
+    pub depth_over_peak_depth: f64,
+    /// The run's largest `C_body` (0.1 s) and its `t*`: above `c_max` where the buoyancy of the
+    /// entering body later exceeds the slam.
+    pub c_global_max: f64,
+    pub t_star_global_max: f64,
+    /// Whether `c_global_max` exceeds `c_max`.
+    pub exceeded_later: bool,
+    /// What the paper's model column holds for this cone.
+    pub paper_value: PaperValue,
+    /// Whether the project checks this row within 2 % (45 to 80 deg) or it is informational.
     pub checked: bool,
 }
 
@@ -140,6 +188,7 @@ pub fn table3() -> Result<Vec<Table3Result>> {
             let m = run_prototype(r.beta_deg, Spring::Rigid, TABLE3_SPEED)?;
             let c = m.c_max_body.unwrap_or(f64::NAN);
             let t = m.t_star_max_body.unwrap_or(f64::NAN);
+            let global = m.c_global_max_body.unwrap_or(f64::NAN);
             Ok(Table3Result {
                 beta_deg: r.beta_deg,
                 c_max: c,
@@ -150,6 +199,12 @@ pub fn table3() -> Result<Vec<Table3Result>> {
                 t_star_max_paper_experiment: r.t_star_experiment.map(|e| e.0),
                 c_max_deviation: (c - r.c_max_model) / r.c_max_model,
                 t_star_max_deviation: (t - r.t_star_model) / r.t_star_model,
+                peak_kind: m.peak_kind_body,
+                depth_over_peak_depth: m.depth_max_body.unwrap_or(f64::NAN) / m.peak_depth,
+                c_global_max: global,
+                t_star_global_max: m.t_star_global_max_body.unwrap_or(f64::NAN),
+                exceeded_later: global > c,
+                paper_value: paper_value(r.beta_deg),
                 checked: TABLE3_CHECKED.contains(&r.beta_deg),
             })
         })

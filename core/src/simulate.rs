@@ -147,6 +147,8 @@ struct PeakTracker {
     floor: f64,
     /// The prominence in this observable's unit.
     drop: f64,
+    /// The nose depth `S` (m) at `first`.
+    first_depth: Option<f64>,
     largest: Option<Peak>,
     /// The value where the nose first reached `S = L_p`, the paper's fallback for runs without
     /// a local maximum (sharp cones behind a spring).
@@ -155,6 +157,8 @@ struct PeakTracker {
     /// just past it, which the next step's end need not show (the value may fall and recover
     /// within that step).
     kink: Option<Peak>,
+    /// The nose depth there (`L_p` to the solver's tolerance).
+    at_peak_depth_depth: Option<f64>,
 }
 
 impl PeakTracker {
@@ -182,12 +186,13 @@ impl PeakTracker {
         (self.first.is_none() && v > self.floor) || self.largest.is_some_and(|l| v > 0.99 * l.value)
     }
 
-    fn record(&mut self, p: Peak) {
+    fn record(&mut self, p: Peak, depth: f64) {
         if p.value <= self.floor {
             return;
         }
         if self.first.is_none() {
             self.first = Some(p);
+            self.first_depth = Some(depth);
         }
         if self.largest.is_none_or(|l| p.value > l.value) {
             self.largest = Some(p);
@@ -499,13 +504,14 @@ impl Simulation {
             let v = obs.value(&self.p, self.solver.y(), self.solver.dy());
             if at_lp {
                 self.trackers[i].at_peak_depth = Some(Peak { t, value: v });
+                self.trackers[i].at_peak_depth_depth = Some(self.p.depth(self.solver.y()));
             }
             let rising = self.trackers[i].count > 0 && v > self.trackers[i].last[1].1;
             let kink = self.trackers[i].kink.take();
             if let Some((ta, tb, tc, vb)) = self.trackers[i].push(t, v) {
                 if self.trackers[i].wants(vb) {
-                    let peak = self.refine(*obs, ta, tb, tc, vb);
-                    self.trackers[i].record(peak);
+                    let (peak, depth) = self.refine(*obs, ta, tb, tc, vb);
+                    self.trackers[i].record(peak, depth);
                 }
             } else if let Some(k) = kink {
                 // The samples rose into the kink and on past it: the value can fall just past
@@ -513,9 +519,9 @@ impl Simulation {
                 // (the step onto the event can end a sliver before the solution's own kink): a
                 // maximum if the value falls after it.
                 let w = 1e-3 * (t - k.t);
-                let peak = self.refine(*obs, k.t, k.t, k.t + w, k.value);
+                let (peak, depth) = self.refine(*obs, k.t, k.t, k.t + w, k.value);
                 if self.value_at(*obs, peak.t + w) < peak.value {
-                    self.trackers[i].record(peak);
+                    self.trackers[i].record(peak, depth);
                 }
             }
             if at_event && rising {
@@ -565,11 +571,22 @@ impl Simulation {
         }
     }
 
-    /// Locate the maximum in `[t_a, t_c]` on the dense output of the last two steps.
+    /// Locate the maximum in `[t_a, t_c]` on the dense output of the last two steps; the peak and
+    /// the nose depth there.
     ///
     /// A peak on an event (the kink of `dm/dS` at `S = L_p`) is the sample itself; elsewhere
     /// Brent's method locates it to 1e-9 of the bracket, which puts the value within ~1e-15.
-    fn refine(&mut self, obs: Observable, ta: f64, tb: f64, tc: f64, vb: f64) -> Peak {
+    fn refine(&mut self, obs: Observable, ta: f64, tb: f64, tc: f64, vb: f64) -> (Peak, f64) {
+        let peak = self.locate(obs, ta, tb, tc, vb);
+        let depth = if self.solver.dense(peak.t, &mut self.buf_y) {
+            self.p.depth(&self.buf_y)
+        } else {
+            f64::NAN
+        };
+        (peak, depth)
+    }
+
+    fn locate(&mut self, obs: Observable, ta: f64, tb: f64, tc: f64, vb: f64) -> Peak {
         let (solver, p) = (&self.solver, &self.p);
         let (by, bdy) = (&mut self.buf_y, &mut self.buf_dy);
         let mut f = |t: f64| {
@@ -638,6 +655,10 @@ impl Simulation {
             rel(tr.first.or(tr.at_peak_depth))
         };
         let body = first(0);
+        let body_depth = {
+            let tr = &self.trackers[0];
+            tr.first_depth.or(tr.at_peak_depth_depth)
+        };
         let nose = first(1);
         let nose_f = first(2);
         let kind = |k: usize| match (
@@ -667,6 +688,12 @@ impl Simulation {
         let impulse = self
             .impulse
             .or_else(|| self.t_impact.map(|_| self.impulse_now()));
+        // The impulse is read at the end of the window, or at the end of a shorter run.
+        let impulse_window = match (self.impulse, self.t_impact) {
+            (Some(_), _) => Some(IMPULSE_WINDOW),
+            (None, Some(t)) => Some(self.solver.t() - t),
+            (None, None) => None,
+        };
         Metrics {
             segments: n,
             beta_deg: law.nose().beta_deg,
@@ -678,6 +705,7 @@ impl Simulation {
             c_max_body: body.map(|b| b.value / q),
             t_max_body: body.map(|b| b.t),
             t_star_max_body: body.map(|b| tstar(b.t)),
+            depth_max_body: body.and(body_depth),
             c_max_nose: nose.map(|b| b.value / q),
             t_star_max_nose: nose.map(|b| tstar(b.t)),
             c_global_max_body: global.map(|b| b.value / q),
@@ -688,6 +716,7 @@ impl Simulation {
             jerk_star_nose: jerk_nose.map(|j| j * mn / jerk_scale),
             impulse_body: impulse,
             impulse_per_mass: impulse.map(|i| i / m1),
+            impulse_window,
             omega0,
             omega0_h_over_u0: omega0 * h / u0,
             eigenfrequencies: p.eigenfrequencies().to_vec(),
