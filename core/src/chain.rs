@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::eigen::SymTridiagonal;
 use crate::error::Result;
-use crate::parameters::{DAMPING, MASS, STIFFNESS};
+use crate::parameters::{DAMPING, MASS, MAX_SEGMENTS, SEGMENTS, STIFFNESS};
 
 /// Segments 1..N from the rear (index 0 is the rear body, the last is the nose) joined by links.
 ///
@@ -27,11 +27,19 @@ impl Chain {
         }
     }
 
-    /// Validate: N >= 1 segments, N - 1 links, every value in its declared range.
+    /// Validate: 1 <= N <= [`MAX_SEGMENTS`] segments, N - 1 links, every value in its declared
+    /// range.
     pub fn validate(&self) -> Result<()> {
         let n = self.masses.len();
         if n == 0 {
             return Err(MASS.invalid(None, "[] (N = 0 segments)", "at least one segment (N >= 1)"));
+        }
+        if n > MAX_SEGMENTS {
+            return Err(SEGMENTS.invalid(
+                None,
+                format!("{n} (projectile.masses has {n} values)"),
+                SEGMENTS.allowed(),
+            ));
         }
         for (i, &m) in self.masses.iter().enumerate() {
             MASS.check_at(Some(i), m)?;
@@ -273,6 +281,36 @@ mod tests {
                 i + 1
             );
         }
+    }
+
+    #[test]
+    fn too_many_segments_are_refused_before_the_run() {
+        let n = MAX_SEGMENTS + 1;
+        let c = Chain {
+            masses: vec![0.01; n],
+            stiffness: vec![1e4; n - 1],
+            damping: vec![0.0; n - 1],
+        };
+        let e = c.validate().unwrap_err().to_string();
+        assert!(
+            e.contains("projectile.segments")
+                && e.contains("1000001")
+                && e.contains("[1, 1e6]"),
+            "{e}"
+        );
+        // Projectile::new validates before it builds anything.
+        let law = crate::law::WaterEntryLaw::paper(
+            crate::nose::Nose::paper(60.0),
+            crate::law::Water::default(),
+        )
+        .unwrap();
+        assert!(crate::projectile::Projectile::new(c, law).is_err());
+        let at_limit = Chain {
+            masses: vec![0.01; MAX_SEGMENTS],
+            stiffness: vec![1e4; MAX_SEGMENTS - 1],
+            damping: vec![0.0; MAX_SEGMENTS - 1],
+        };
+        assert!(at_limit.validate().is_ok());
     }
 
     #[test]

@@ -1,7 +1,7 @@
 //! Every input of the model, declared once: the nose, its fits, the water, the projectile, the
 //! entry and the run. A scenario file sets each by its `key`; an FMU names it by its `name`.
 
-use crate::quantity::{Bound, Choice, Quantity, Range};
+use crate::quantity::{Bound, Choice, Quantity, Range, Switch};
 
 /// Cone half-angle `beta` (degrees at every interface).
 pub static BETA: Quantity = Quantity {
@@ -110,6 +110,22 @@ pub static MASS: Quantity = Quantity {
     unit: "kg",
     description: "mass of a segment",
     range: Range::POSITIVE,
+    default: None,
+};
+
+/// The most segments a projectile may have. A run's memory grows linearly with N (the state,
+/// the solver's stages and the chain's tridiagonal Jacobian: a few hundred bytes a segment), so
+/// the bound only keeps a typo (an extra zero or three) from taking the machine's memory.
+pub const MAX_SEGMENTS: usize = 1_000_000;
+
+/// The number of segments `N` of a projectile: the length of `projectile.masses`.
+pub static SEGMENTS: Quantity = Quantity {
+    key: "projectile.segments",
+    name: "segments",
+    symbol: "N",
+    unit: "1",
+    description: "number of segments (1 = rigid), at most 10^6 (memory grows linearly with N)",
+    range: Range::between(Bound::Closed(1.0), Bound::Closed(MAX_SEGMENTS as f64)),
     default: None,
 };
 
@@ -233,7 +249,7 @@ pub static NECK_SEGMENTS: Quantity = Quantity {
     symbol: "N",
     unit: "1",
     description: "segments of a neck design: the rear body, N - 2 neck segments, the head (nose)",
-    range: Range::between(Bound::Closed(2.0), Bound::Closed(1e6)),
+    range: Range::between(Bound::Closed(2.0), Bound::Closed(MAX_SEGMENTS as f64)),
     default: None,
 };
 
@@ -303,6 +319,18 @@ pub static PROFILE_RATIO: Quantity = Quantity {
     default: None,
 };
 
+/// The most samples a time series may hold: a CSV (one row per sample, some 30 columns of 20
+/// bytes for N = 2: 6 GB at the limit) or a plot. A request for more is refused before the run.
+pub static MAX_SAMPLES: Quantity = Quantity {
+    key: "run.max_samples",
+    name: "max_samples",
+    symbol: "n_max",
+    unit: "1",
+    description: "most samples of a time series (CSV rows), (start to end) / output_interval; more is refused before the run",
+    range: Range::above(Bound::Closed(1.0)),
+    default: Some(1e7),
+};
+
 /// Depth `S` of the nose tip below the undisturbed surface, an input of the law (down positive).
 pub static DEPTH: Quantity = Quantity {
     key: "depth",
@@ -336,8 +364,27 @@ pub static ACCELERATION: Quantity = Quantity {
     default: Some(0.0),
 };
 
+/// Whether the law takes the paper's fits at `beta_deg` or the four fit values given
+/// ([`DRAG_COEFFICIENT`], [`PEAK_DEPTH_RATIO`], [`ADDED_MASS_COEFFICIENT`], [`DECAY`]).
+pub static USE_PAPER_FIT: Switch = Switch {
+    name: "use_paper_fit",
+    description: "true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given",
+    default: true,
+};
+
+/// Whether a projectile's masses are the paper's prototype's for `beta_deg` and its springs
+/// ([`crate::presets::prototype_masses`]) or the masses given ([`MASS`]).
+pub static USE_PROTOTYPE_MASSES: Switch = Switch {
+    name: "use_prototype_masses",
+    description: "true: the masses of the paper's prototype for beta_deg (10 to 80 deg) and the spring its stiffness k names (8160 N/m firm, 1740 N/m soft, any other a custom 4 g spring; N = 1 rigid; N > 2 a neck of 10 g segments between the prototype's body and nose, k being the links' in series); false: the masses m as given",
+    default: true,
+};
+
+/// Every switch, in the order the documentation lists them.
+pub static SWITCHES: [&Switch; 2] = [&USE_PAPER_FIT, &USE_PROTOTYPE_MASSES];
+
 /// Every input, in the order the documentation lists them.
-pub static ALL: [&Quantity; 29] = [
+pub static ALL: [&Quantity; 31] = [
     &BETA,
     &DIAMETER,
     &BODY_LENGTH,
@@ -348,6 +395,7 @@ pub static ALL: [&Quantity; 29] = [
     &DENSITY,
     &GRAVITY,
     &MASS,
+    &SEGMENTS,
     &STIFFNESS,
     &DAMPING,
     &NECK_SEGMENTS,
@@ -364,6 +412,7 @@ pub static ALL: [&Quantity; 29] = [
     &ATOL,
     &MAX_STEP,
     &OUTPUT_INTERVAL,
+    &MAX_SAMPLES,
     &DEPTH,
     &VELOCITY,
     &ACCELERATION,

@@ -20,6 +20,9 @@ pub const BEARING_MASS: f64 = 0.03428;
 pub const RIGID_PIECE_MASS: f64 = 0.0025;
 /// The paper's damper (N s/m), damping ratio about 0.2.
 pub const PAPER_DAMPING: f64 = 10.0;
+/// The mass of each segment of a neck between the paper's body and nose (kg), where a neck is
+/// made up from a prototype ([`prototype_masses`]).
+pub const NECK_SEGMENT_MASS: f64 = 0.010;
 /// The paper's impact speeds (m/s).
 pub const IMPACT_SPEEDS: [f64; 3] = [2.2, 3.1, 5.4];
 
@@ -62,6 +65,28 @@ impl Spring {
                 )),
             },
         }
+    }
+
+    /// In words, with its stiffness: `rigid`, `firm spring (8160 N/m)`, `5000 N/m spring`.
+    pub fn describe(&self) -> String {
+        let unit = STIFFNESS.unit;
+        match (self, self.stiffness_and_mass()) {
+            (Spring::Custom(k), _) => format!("{} {unit} spring", crate::quantity::number(*k)),
+            (_, Some((k, _))) => format!("{} spring ({k} {unit})", self.label()),
+            (_, None) => self.label(),
+        }
+    }
+
+    /// The paper's spring of stiffness `k` (N/m), else a custom one: how an FMU, given only
+    /// the stiffness, finds the spring's mass.
+    pub fn from_stiffness(k: f64) -> Spring {
+        [Spring::Firm, Spring::Soft]
+            .into_iter()
+            .find(|s| {
+                s.stiffness_and_mass()
+                    .is_some_and(|(ks, _)| (k - ks).abs() <= 1e-12 * ks)
+            })
+            .unwrap_or(Spring::Custom(k))
     }
 
     pub fn label(&self) -> String {
@@ -149,6 +174,22 @@ pub fn neck(
     })
 }
 
+/// The masses of the paper's prototype for cone `beta_deg` as a chain of `stiffness.len() + 1`
+/// segments joined by links of `stiffness` (N/m): one segment is the rigid prototype; two are
+/// the prototype with the spring of that stiffness ([`Spring::from_stiffness`]: the firm or soft
+/// spring, else a custom spring weighing as the firm one); more are a [`neck`] of
+/// [`NECK_SEGMENT_MASS`] segments whose links in series have that stiffness.
+pub fn prototype_masses(beta_deg: f64, stiffness: &[f64]) -> Result<Vec<f64>> {
+    let n = stiffness.len() + 1;
+    if n == 1 {
+        return Ok(prototype(beta_deg, Spring::Rigid, PAPER_DAMPING)?.masses);
+    }
+    let series = 1.0 / stiffness.iter().map(|k| 1.0 / k).sum::<f64>();
+    let spring = Spring::from_stiffness(series);
+    let neck_mass = NECK_SEGMENT_MASS * (n - 2) as f64;
+    Ok(neck(beta_deg, spring, PAPER_DAMPING, n, neck_mass)?.masses)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -183,6 +224,42 @@ mod tests {
         assert!((series - 8160.0).abs() < 1e-9);
         assert_eq!(neck(60.0, Spring::Firm, 10.0, 2, 0.0).unwrap(), p);
         assert!(neck(60.0, Spring::Rigid, 10.0, 3, 0.01).is_err());
+    }
+
+    #[test]
+    fn prototype_masses_follow_the_cone_and_the_spring() {
+        let m = |beta: f64, k: &[f64]| prototype_masses(beta, k).unwrap();
+        assert_eq!(
+            m(80.0, &[]),
+            prototype(80.0, Spring::Rigid, 10.0).unwrap().masses
+        );
+        assert_eq!(
+            m(80.0, &[8160.0]),
+            prototype(80.0, Spring::Firm, 10.0).unwrap().masses
+        );
+        assert_eq!(
+            m(25.0, &[1740.0]),
+            prototype(25.0, Spring::Soft, 10.0).unwrap().masses
+        );
+        // A custom stiffness weighs as the firm spring; a neck keeps its ends.
+        assert_eq!(
+            m(60.0, &[5000.0]),
+            prototype(60.0, Spring::Firm, 10.0).unwrap().masses
+        );
+        let soft = prototype(45.0, Spring::Soft, 10.0).unwrap().masses;
+        let neck = m(45.0, &[3.0 * 1740.0; 3]);
+        assert_eq!(neck, vec![soft[0], 0.01, 0.01, soft[1]]);
+        assert!(prototype_masses(85.0, &[8160.0]).is_err());
+    }
+
+    #[test]
+    fn springs_say_their_stiffness() {
+        assert_eq!(Spring::Firm.describe(), "firm spring (8160 N/m)");
+        assert_eq!(Spring::Custom(5000.0).describe(), "5000 N/m spring");
+        assert_eq!(Spring::Rigid.describe(), "rigid");
+        assert_eq!(Spring::from_stiffness(1740.0), Spring::Soft);
+        assert_eq!(Spring::from_stiffness(8160.0 * 3.0 / 3.0), Spring::Firm);
+        assert_eq!(Spring::from_stiffness(5000.0), Spring::Custom(5000.0));
     }
 
     #[test]

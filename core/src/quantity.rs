@@ -255,6 +255,15 @@ impl Choice {
     }
 }
 
+/// An on/off option of an interface (an FMU's Boolean parameter), declared once like a
+/// quantity: its name, what each setting means and its default.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Switch {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub default: bool,
+}
+
 /// What is wrong with a list of declarations, if anything: a default outside its range, or a
 /// name or key given twice. The declaring crates' tests assert that this is empty.
 pub fn declaration_problems<'a>(quantities: impl IntoIterator<Item = &'a Quantity>) -> Vec<String> {

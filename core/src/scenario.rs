@@ -15,10 +15,12 @@ use crate::neck::NeckSpec;
 use crate::nose::Nose;
 use crate::ode::Tolerances;
 use crate::parameters::{
-    ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, DURATION, GRAVITY, MAX_STEP, OUTPUT_INTERVAL, RTOL,
+    ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, DURATION, GRAVITY, MAX_SAMPLES, MAX_STEP,
+    OUTPUT_INTERVAL, RTOL,
 };
 use crate::presets::{self, PAPER_DAMPING, Spring};
 use crate::projectile::Projectile;
+use crate::quantity::number;
 use crate::simulate::{Entry, RunOptions};
 
 /// One number for every link, or one per link.
@@ -142,6 +144,9 @@ pub struct RunSpec {
     /// The integrator: `auto`, `explicit` or `implicit` (`run.solver`).
     #[serde(default = "default_solver")]
     pub solver: String,
+    /// Most samples a time series may hold ([`MAX_SAMPLES`]).
+    #[serde(default = "default_max_samples")]
+    pub max_samples: f64,
 }
 
 impl Default for RunSpec {
@@ -153,6 +158,7 @@ impl Default for RunSpec {
             max_step: default_max_step(),
             output_interval: default_output_interval(),
             solver: default_solver(),
+            max_samples: default_max_samples(),
         }
     }
 }
@@ -173,6 +179,9 @@ fn default_solver() -> String {
 }
 fn default_output_interval() -> f64 {
     OUTPUT_INTERVAL.default_value()
+}
+fn default_max_samples() -> f64 {
+    MAX_SAMPLES.default_value()
 }
 
 /// A whole scenario file. Every section may be left out and filled in later (by the CLI's
@@ -202,19 +211,81 @@ pub struct Scenario {
     pub entry: Entry,
     pub run: RunOptions,
     pub output_interval: f64,
+    /// Most samples a time series may hold ([`MAX_SAMPLES`]).
+    pub max_samples: f64,
     /// The spring preset, when the projectile is a paper prototype.
     pub spring: Option<Spring>,
+}
+
+impl Scenario {
+    /// The time a run covers (s): the fall from the release height, if any, and the
+    /// `run.duration` after impact.
+    pub fn span(&self) -> f64 {
+        let g = self.projectile.law().water().g;
+        let fall = match self.entry {
+            Entry::Speed(_) => 0.0,
+            Entry::Height(h) => (2.0 * h / g).sqrt(),
+        };
+        fall + self.run.duration
+    }
+
+    /// The number of samples of a time series every `every` seconds over [`Self::span`], if it
+    /// is within `run.max_samples`; else the error that says the limit and how to change it.
+    /// Checked before a run, so that nothing is computed or written for a refused request.
+    pub fn sample_count(&self, every: f64) -> Result<usize> {
+        OUTPUT_INTERVAL.check(every)?;
+        let span = self.span();
+        if !span.is_finite() {
+            // A drop from a height without gravity: the run itself refuses it, naming water.g.
+            return Ok(0);
+        }
+        let n = (span / every).floor() + 1.0;
+        if n > self.max_samples {
+            return Err(OUTPUT_INTERVAL.invalid(
+                None,
+                format!("{} s", number(every)),
+                format!(
+                    "at least {} s here: {} s of run / {} s is {} samples, above {} = {}; \
+                     raise {} in the scenario's [run], or the interval, or shorten {}",
+                    number(round3(span / (self.max_samples - 1.0).max(1.0))),
+                    number(span),
+                    number(every),
+                    n as u64,
+                    MAX_SAMPLES.key,
+                    number(self.max_samples),
+                    MAX_SAMPLES.key,
+                    DURATION.key
+                ),
+            ));
+        }
+        Ok(n as usize)
+    }
+}
+
+/// A TOML error in one line: where it is in `text` and what is wrong.
+fn toml_error(text: &str, e: toml::de::Error) -> Error {
+    let message = e.message().trim().replace('\n', "; ");
+    match e.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            Error::Parse(format!("line {line}, column {column}: {message}"))
+        }
+        None => Error::Parse(message),
+    }
 }
 
 impl ScenarioSpec {
     /// Parse TOML text.
     pub fn from_toml(text: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))
+        toml::from_str(text).map_err(|e| toml_error(text, e))
     }
 
     /// Parse a TOML table (after a sweep set some of its fields).
     pub fn from_table(t: toml::Table) -> Result<Self> {
-        Self::deserialize(toml::Value::Table(t)).map_err(|e| Error::Parse(e.to_string()))
+        Self::deserialize(toml::Value::Table(t))
+            .map_err(|e| Error::Parse(e.message().trim().replace('\n', "; ")))
     }
 
     /// The paper's prototype of cone `beta_deg` with `spring`, hitting the water at `speed`.
@@ -288,11 +359,13 @@ impl ScenarioSpec {
         };
         run.validate()?;
         OUTPUT_INTERVAL.check(r.output_interval)?;
+        MAX_SAMPLES.check(r.max_samples)?;
         Ok(Scenario {
             projectile,
             entry,
             run,
             output_interval: r.output_interval,
+            max_samples: r.max_samples,
             spring,
         })
     }
@@ -374,6 +447,11 @@ impl ScenarioSpec {
     }
 }
 
+/// `v` to three significant digits, for a message.
+fn round3(v: f64) -> f64 {
+    format!("{v:.2e}").parse().unwrap_or(v)
+}
+
 /// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
 pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<()> {
     let mut parts: Vec<&str> = path.split('.').collect();
@@ -433,14 +511,32 @@ pub struct SweepRun {
     pub scenario: Scenario,
 }
 
+/// The most runs a sweep may expand to: every run holds its scenario and metrics (a few kB)
+/// until the sweep's CSV is written.
+pub const MAX_SWEEP_RUNS: usize = 100_000;
+
 impl SweepSpec {
     pub fn from_toml(text: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| Error::Parse(e.to_string()))
+        toml::from_str(text).map_err(|e| toml_error(text, e))
+    }
+
+    /// How many runs [`Self::expand`] makes: the product of the grid's lengths, times the cases.
+    pub fn run_count(&self) -> f64 {
+        let grid: f64 = self.grid.values().map(|v| v.len() as f64).product();
+        grid * self.cases.len().max(1) as f64
     }
 
     /// Every run: the grid's combinations (the base alone if there is no grid) followed by
     /// each case applied over them. Fails on the first invalid run, naming it.
     pub fn expand(&self) -> Result<Vec<SweepRun>> {
+        let n = self.run_count();
+        if n > MAX_SWEEP_RUNS as f64 {
+            return Err(invalid(
+                "sweep",
+                format!("{n} runs"),
+                format!("at most {MAX_SWEEP_RUNS} runs; split the grid into several sweeps"),
+            ));
+        }
         let mut combos: Vec<Vec<(String, toml::Value)>> = vec![vec![]];
         for (key, values) in &self.grid {
             if values.is_empty() {
@@ -483,7 +579,13 @@ impl SweepSpec {
                     .join(", ");
                 let scenario = ScenarioSpec::from_table(t)
                     .and_then(|s| s.build())
-                    .map_err(|e| Error::Parse(format!("run [{label}]: {e}")))?;
+                    .map_err(|e| {
+                        let why = match e {
+                            Error::Parse(m) => m,
+                            other => other.to_string(),
+                        };
+                        Error::Parse(format!("run [{label}]: {why}"))
+                    })?;
                 Ok(SweepRun { settings, scenario })
             })
             .collect()
@@ -636,6 +738,50 @@ mod tests {
     }
 
     #[test]
+    fn a_toml_error_is_one_line_with_its_place() {
+        let e = err("[nose]\nbeta_deg = 60\nangle = 3\n[entry]\nspeed = 3\n");
+        assert!(!e.contains('\n'), "{e}");
+        assert!(e.contains("line 3, column 1") && e.contains("angle"), "{e}");
+        let e = err("[nose\n");
+        assert!(!e.contains('\n') && e.contains("line 1"), "{e}");
+    }
+
+    #[test]
+    fn a_time_series_beyond_the_sample_limit_is_refused_with_the_way_out() {
+        let s = ScenarioSpec::from_toml(&format!("{BASE}[run]\noutput_interval = 1e-9\n"))
+            .unwrap()
+            .build()
+            .expect("the interval alone is fine: nothing is sampled until asked");
+        let e = s.sample_count(s.output_interval).unwrap_err().to_string();
+        for needle in [
+            "run.output_interval",
+            "1e-9",
+            "run.max_samples = 1e7",
+            "raise run.max_samples",
+            "100000001 samples",
+        ] {
+            assert!(e.contains(needle), "{needle}: {e}");
+        }
+        assert_eq!(s.sample_count(1e-4).unwrap(), 1001);
+        // From a height, the fall is sampled too.
+        let s = ScenarioSpec::from_toml(
+            "[nose]\nbeta_deg = 60\n[entry]\nheight = 0.5\n[run]\nmax_samples = 2000\n",
+        )
+        .unwrap()
+        .build()
+        .unwrap();
+        let fall = (2.0 * 0.5 / 9.81f64).sqrt();
+        assert!((s.span() - (fall + 0.1)).abs() < 1e-15);
+        assert!(
+            s.sample_count(1e-4)
+                .unwrap_err()
+                .to_string()
+                .contains("= 2000")
+        );
+        assert!(err(&format!("{BASE}[run]\nmax_samples = 0\n")).contains("run.max_samples"));
+    }
+
+    #[test]
     fn a_sweep_expands_its_grid_and_cases() {
         let s = SweepSpec::from_toml(
             "[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 80]\n\"projectile.spring\" = [\"rigid\", \"firm\", \"soft\"]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n",
@@ -650,6 +796,16 @@ mod tests {
         let e = bad.expand().unwrap_err().to_string();
         assert!(
             e.contains("nose.beta_deg=120") && e.contains("(0, 90)"),
+            "{e}"
+        );
+        let mut huge = SweepSpec::default();
+        for k in ["nose.beta_deg", "entry.speed", "nose.h_body"] {
+            huge.grid
+                .insert(k.into(), vec![toml::Value::from(1.0); 100]);
+        }
+        let e = huge.expand().unwrap_err().to_string();
+        assert!(
+            e.contains("1000000 runs") && e.contains("at most 100000"),
             "{e}"
         );
     }

@@ -26,6 +26,10 @@ fn document() -> String {
             c.description
         );
     }
+    d += "\n## Switches\n\nOn/off options of the FMUs (Boolean parameters).\n\n| name | default | meaning |\n|---|---|---|\n";
+    for s in parameters::SWITCHES {
+        d += &format!("| `{}` | {} | {} |\n", s.name, s.default, s.description);
+    }
     d += "\n## The law at one depth and velocity\n\n";
     let law: Vec<&Quantity> = law::ALL.iter().map(|o| &o.quantity).collect();
     d += &markdown_table(
@@ -46,6 +50,10 @@ fn document() -> String {
     d += &markdown_table(seen);
     d += "\n## Metrics of a run (`simulate --json`, sweep CSV)\n\n";
     d += &markdown_table(metrics::ALL.iter().map(|m| &m.quantity));
+    d += "\n`peak_kind_body` and `peak_kind_nose` say how `c_max_body` and `c_max_nose` were found:\n\n";
+    for k in metrics::PeakKind::ALL {
+        d += &format!("- `{}`: {}\n", k.name(), k.meaning());
+    }
     d
 }
 
