@@ -32,8 +32,18 @@ struct Args {
     json: bool,
 }
 
-fn main() -> anyhow::Result<()> {
-    let a = Args::parse();
+/// An error as one line, exit code 2, as the `gannet` CLI does.
+fn main() -> std::process::ExitCode {
+    match run(Args::parse()) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+fn run(a: Args) -> anyhow::Result<()> {
     let spring = Spring::parse("--spring", &a.spring)?;
     let chain = presets::prototype(a.cone, spring, presets::PAPER_DAMPING)?;
     let r = vertical_drop(

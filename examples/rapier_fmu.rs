@@ -67,15 +67,25 @@ impl ForceLaw for FmuLaw {
     }
 }
 
-fn main() -> anyhow::Result<()> {
-    let a = Args::parse();
-    if !a.fmu.exists() {
+/// An error as one line, exit code 2, as the `gannet` CLI does.
+fn main() -> std::process::ExitCode {
+    match run(Args::parse()) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+fn run(a: Args) -> anyhow::Result<()> {
+    if !a.fmu.is_file() {
+        // The hint names a folder of the project's, never one derived from a path that may be
+        // the filesystem's root.
         anyhow::bail!(
-            "{} not found: package it with `cargo run --release -- fmu --out {}`",
-            a.fmu.display(),
-            a.fmu
-                .parent()
-                .map_or(".".into(), |p| p.display().to_string())
+            "{} not found: package the FMUs with `cargo run --release -- fmu --out out/fmu`, \
+             then pass --fmu out/fmu/WaterEntryForce.fmu",
+            a.fmu.display()
         );
     }
     let import: Fmi2Import = fmi::import::from_path(&a.fmu)?;

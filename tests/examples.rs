@@ -52,6 +52,24 @@ fn rapier_drop_agrees_with_gannet_simulate() {
         .output()
         .unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--spring"));
+    // A bad speed, step or duration: one line naming it, exit code 2, nothing run.
+    for (args, field) in [
+        (["--speed=-1"], "entry.speed"),
+        (["--dt=0"], "world.dt"),
+        (["--duration=-1"], "run.duration"),
+    ] {
+        let o = Command::new(example("rapier_drop"))
+            .args(args)
+            .output()
+            .unwrap();
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {e}");
+        assert!(o.stdout.is_empty(), "{args:?}");
+        assert!(
+            e.lines().count() == 1 && e.starts_with("error: ") && e.contains(field),
+            "{args:?}: {e}"
+        );
+    }
 }
 
 #[test]
@@ -110,9 +128,17 @@ fn rapier_fmu_agrees_with_the_native_hook() {
         v["c_max_body"].as_f64().unwrap() > 10.0,
         "80 deg rigid slams: {v}"
     );
-    let o = Command::new(example("rapier_fmu"))
-        .args(["--fmu", "/nonexistent/WaterEntryForce.fmu"])
-        .output()
-        .unwrap();
-    assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("not found"));
+    // The hint names the project's folder, never one made from the path given (here the root).
+    for path in ["/nonexistent/WaterEntryForce.fmu", "/WaterEntryForce.fmu"] {
+        let o = Command::new(example("rapier_fmu"))
+            .args(["--fmu", path])
+            .output()
+            .unwrap();
+        let e = String::from_utf8_lossy(&o.stderr);
+        assert!(!o.status.success() && e.contains("not found"), "{e}");
+        assert!(
+            e.contains("fmu --out out/fmu") && !e.contains("--out /"),
+            "{e}"
+        );
+    }
 }

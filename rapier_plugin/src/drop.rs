@@ -10,7 +10,10 @@ use crate::projectile::SegmentedProjectileBuilder;
 use crate::water::Water;
 use crate::wetted::ForceLaw;
 use gannet_core::chain::Chain;
-use gannet_core::parameters::{BETA, GRAVITY, MASS};
+use gannet_core::parameters::{BETA, DURATION, GRAVITY, MASS, MAX_SAMPLES, SPEED};
+use gannet_core::quantity::number;
+
+use crate::quantities::TIME_STEP;
 use gannet_core::peaks::first_local_maximum;
 use gannet_core::projectile::Projectile;
 
@@ -42,7 +45,9 @@ pub struct DropResult {
 /// Drop `builder`'s projectile nose-first at `u0` from just above the water, in steps of `dt`,
 /// for `duration` after impact, in fresh water under the core's default gravity
 /// ([`GRAVITY`], 9.81 m/s^2). `beta_deg` is the builder's cone half-angle (checked) and
-/// `masses` are its bodies' masses (rear first, one per body), for `C`.
+/// `masses` are its bodies' masses (rear first, one per body), for `C`. `u0`, `dt` and
+/// `duration` are checked with their declarations ([`SPEED`], [`TIME_STEP`], [`DURATION`]); the
+/// drop keeps one sample per step, at most [`MAX_SAMPLES`]' default.
 pub fn vertical_drop(
     builder: SegmentedProjectileBuilder,
     beta_deg: f64,
@@ -72,6 +77,24 @@ pub fn vertical_drop_with_law(
     duration: f64,
     law: Option<Box<dyn ForceLaw>>,
 ) -> Result<DropResult> {
+    SPEED.check(u0)?;
+    TIME_STEP.check(dt)?;
+    DURATION.check(duration)?;
+    // One sample per step: at most the core's limit of a time series.
+    let limit = MAX_SAMPLES.default_value();
+    if duration / dt > limit {
+        return Err(TIME_STEP
+            .invalid(
+                None,
+                format!("{} s", number(dt)),
+                format!(
+                    "at least duration / {} = {} s: a drop keeps one sample per step",
+                    number(limit),
+                    number(duration / limit)
+                ),
+            )
+            .into());
+    }
     let mut world = PhysicsWorld::default();
     world.integration_parameters.dt = dt;
     let g = GRAVITY.default_value();

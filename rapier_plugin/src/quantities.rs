@@ -100,6 +100,17 @@ pub static CROSS_FLOW_FORCE: Quantity = Quantity::output(
     "magnitude of the cross-flow drag on the wetted nose, against the velocity normal to its axis (0 unless enabled)",
 );
 
+/// rapier's time step (`IntegrationParameters::dt`) of a drop ([`crate::drop::vertical_drop`]).
+pub static TIME_STEP: Quantity = Quantity {
+    key: "world.dt",
+    name: "dt",
+    symbol: "dt",
+    unit: "s",
+    description: "rapier's time step of a drop (a drop keeps one sample per step, at most run.max_samples)",
+    range: Range::POSITIVE,
+    default: Some(1e-5),
+};
+
 /// Every input the plugin adds.
 pub static INPUTS: [&Quantity; 6] = [
     &SEGMENT_LENGTH,
@@ -108,6 +119,7 @@ pub static INPUTS: [&Quantity; 6] = [
     &BENDING_DAMPING,
     &CROSS_FLOW_DRAG,
     &ADDED_MASS_TOLERANCE,
+    &TIME_STEP,
 ];
 
 /// Every output the plugin adds.

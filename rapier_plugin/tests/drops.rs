@@ -575,6 +575,24 @@ fn bad_configurations_are_errors() {
             .to_string()
             .contains("not dynamic")
     );
+    // A drop's speed, step and duration are checked before anything runs.
+    let masses = presets::prototype(60.0, Spring::Rigid, 10.0)
+        .unwrap()
+        .masses;
+    let drop = |u0: f64, dt: f64, duration: f64| {
+        let b = SegmentedProjectileBuilder::paper(60.0, Spring::Rigid).unwrap();
+        vertical_drop(b, 60.0, &masses, u0, dt, duration)
+            .unwrap_err()
+            .to_string()
+    };
+    let e = drop(-1.0, 1e-5, 0.01);
+    assert!(e.contains("entry.speed") && e.contains("-1"), "{e}");
+    let e = drop(3.1, 0.0, 0.01);
+    assert!(e.contains("world.dt") && e.contains("> 0"), "{e}");
+    let e = drop(3.1, 1e-12, 0.1);
+    assert!(e.contains("world.dt") && e.contains("1e-8 s"), "{e}");
+    let e = drop(3.1, 1e-5, f64::INFINITY);
+    assert!(e.contains("run.duration"), "{e}");
 }
 
 #[test]
