@@ -30,6 +30,7 @@ fn num(v: f64) -> String {
 fn causality(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
+        Causality::CalculatedParameter => "calculatedParameter",
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Local => "local",
@@ -188,20 +189,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     list("Outputs", &outputs, true, &mut x);
     let ders: Vec<usize> = info.derivatives.iter().map(|d| d + 1).collect();
     list("Derivatives", &ders, true, &mut x);
-    // SPEC 8: outputs, states and derivatives whose initial is calculated, ascending.
-    let mut initial: Vec<usize> = info
-        .variables
-        .iter()
-        .enumerate()
-        .filter(|(i, v)| {
-            v.initial == Some(Initial::Calculated)
-                && (v.causality == Causality::Output
-                    || info.states.contains(i)
-                    || info.derivatives.contains(i))
-        })
-        .map(|(i, _)| i + 1)
-        .collect();
-    initial.sort_unstable();
+    let initial: Vec<usize> = info.initial_unknowns().iter().map(|i| i + 1).collect();
     // Their dependencies are not declared: at initialization they depend on the parameters too.
     list("InitialUnknowns", &initial, false, &mut x);
     let _ = writeln!(x, "  </ModelStructure>");

@@ -61,6 +61,7 @@ fn causality(c: Causality) -> &'static str {
         Causality::Input => "input",
         Causality::Output => "output",
         Causality::Local => "local",
+        Causality::CalculatedParameter => "calculatedParameter",
     }
 }
 
@@ -189,6 +190,34 @@ pub fn model_description(info: &ModelInfo, segments: Option<usize>) -> String {
         r#"    <Float64 name="time" valueReference="{}" description="simulation time" causality="independent" variability="continuous" unit="s"/>"#,
         time_vr(info)
     );
+    for k in 0..info.event_indicators {
+        let _ = writeln!(
+            x,
+            r#"    <Float64 name="event_indicator[{}]" valueReference="{}" description="event indicator {} (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>"#,
+            k + 1,
+            indicator_vr(info, k),
+            k + 1
+        );
+    }
+    let _ = writeln!(x, "  </ModelVariables>");
+    let _ = writeln!(x, "  <ModelStructure>");
+    for (vr, v) in info.variables.iter().enumerate() {
+        if v.causality == Causality::Output {
+            let d = dependencies(v.dependencies.as_ref());
+            let _ = writeln!(x, r#"    <Output valueReference="{vr}"{d}/>"#);
+        }
+    }
+    for &vr in &info.derivatives {
+        let d = dependencies(info.variables[vr].dependencies.as_ref());
+        let _ = writeln!(
+            x,
+            r#"    <ContinuousStateDerivative valueReference="{vr}"{d}/>"#
+        );
+    }
+    // Their dependencies at initialization (on the parameters too) are not declared.
+    for vr in info.initial_unknowns() {
+        let _ = writeln!(x, r#"    <InitialUnknown valueReference="{vr}"/>"#);
+    }
     for k in 0..info.event_indicators {
         let _ = writeln!(
             x,

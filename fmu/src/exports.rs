@@ -9,7 +9,7 @@ mod shared;
 use std::ffi::{c_char, c_int};
 use std::panic::catch_unwind;
 
-use crate::fmi2::fmi2Status::{fmi2Discard, fmi2OK};
+use crate::fmi2::fmi2Status::{fmi2Discard, fmi2OK, fmi2Warning};
 use crate::fmi2::fmi2StatusKind::{fmi2DoStepStatus, fmi2LastSuccessfulTime, fmi2Terminated};
 use crate::fmi2::*;
 use crate::instance::{Instance, Interface, LOG_CATEGORIES, ModelState, mask};
@@ -177,17 +177,21 @@ export! {
 
     fn fmi2ExitInitializationMode() in mask::EXIT_INIT => |inst| {
         let (t0, tol) = (inst.start_time, inst.tolerance);
-        if let Err(e) = inst.model.initialize(&mut inst.values, t0, tol) {
-            return fail(e.to_string());
-        }
+        let warnings = match inst.model.initialize(&mut inst.values, t0, tol) {
+            Ok(w) => w,
+            Err(e) => return fail(e),
+        };
         inst.state = match inst.interface {
             Interface::ModelExchange => ModelState::EventMode,
             Interface::CoSimulation => ModelState::StepComplete,
         };
         inst.dirty = true;
-        inst.refresh();
+        inst.refresh().map_err(Fail::Why)?;
         inst.event(&format!("initialized at t = {t0}"));
-        Ok(fmi2OK)
+        for w in &warnings {
+            inst.log(fmi2Warning, "logStatusWarning", &format!("{FUNCTION}: {w}"));
+        }
+        Ok(if warnings.is_empty() { fmi2OK } else { fmi2Warning })
     }
 
     fn fmi2Terminate() in mask::TERMINATE => |inst| {
@@ -392,7 +396,7 @@ export! {
         only_for(inst, Interface::ModelExchange, FUNCTION)?;
         check_len("nx", nx, inst.model.info().derivatives.len())?;
         let dx = unsafe { slice_mut(dx, nx, "derivatives")? };
-        inst.refresh_derivatives();
+        inst.refresh_derivatives().map_err(Fail::Why)?;
         for (o, &vr) in dx.iter_mut().zip(&inst.model.info().derivatives) {
             *o = inst.values[vr];
         }
@@ -463,7 +467,7 @@ export! {
             let now = inst.time;
             return fail(format!("currentCommunicationPoint = {t} but the FMU is at t = {now}"));
         }
-        inst.refresh();
+        inst.refresh().map_err(Fail::Why)?;
         let Instance { model, values, .. } = inst;
         if let Err(e) = model.do_step(values, t, h) {
             inst.state = ModelState::StepFailed;
@@ -471,7 +475,10 @@ export! {
         }
         inst.time = t + h;
         inst.dirty = true;
-        inst.refresh();
+        if let Err(e) = inst.refresh() {
+            inst.state = ModelState::StepFailed;
+            return fail(e);
+        }
         Ok(fmi2OK)
     }
 

@@ -143,6 +143,10 @@ pub struct Instance {
     /// FMI 3.0 co-simulation: the host enters event mode (fmi3InstantiateCoSimulation's
     /// `eventModeUsed`).
     pub event_mode_used: bool,
+    /// Value references the model computes: outputs, calculated parameters, derivatives.
+    computed: Vec<usize>,
+    /// Why the last evaluation cannot be handed out (a non-finite value), until the next.
+    not_finite: Option<String>,
 }
 
 // The host owns the environment pointer; an instance is used by one thread at a time (FMI 2.0,
@@ -159,6 +163,19 @@ impl Instance {
         logging_on: bool,
     ) -> Self {
         let values = start_values(model.as_ref());
+        let info = model.info();
+        let computed = info
+            .variables
+            .iter()
+            .enumerate()
+            .filter(|(i, v)| {
+                matches!(
+                    v.causality,
+                    Causality::Output | Causality::CalculatedParameter
+                ) || info.derivatives.contains(i)
+            })
+            .map(|(i, _)| i)
+            .collect();
         Instance {
             name,
             interface,
@@ -178,6 +195,8 @@ impl Instance {
             scratch: vec![],
             logger3: None,
             event_mode_used: false,
+            computed,
+            not_finite: None,
         }
     }
 
@@ -188,8 +207,9 @@ impl Instance {
 
     /// Send a message to the host's logger through a "%s" format, so that '%' in it is safe.
     pub fn log(&self, status: fmi2Status, category: &str, message: &str) {
-        // Errors always go out: a host that turned logging off still wants to know why a call failed.
-        if status < fmi2Status::fmi2Error && !self.enabled(category) {
+        // Warnings and errors always go out: a host that turned logging off still wants to know
+        // why a call failed, or what it was asked that it did not do (a parameter not used).
+        if status < fmi2Status::fmi2Warning && !self.enabled(category) {
             return;
         }
         let clean = |s: &str| CString::new(s.replace('\0', " ")).unwrap_or_default();
@@ -235,22 +255,66 @@ impl Instance {
         Ok(())
     }
 
-    /// Re-evaluate outputs and derivatives if anything changed.
-    pub fn refresh(&mut self) {
+    /// Re-evaluate outputs and derivatives if anything changed; why they cannot be handed out,
+    /// if one is not finite.
+    pub fn refresh(&mut self) -> Result<(), String> {
         if (self.dirty || self.outputs_stale) && self.state != ModelState::Instantiated {
             self.model.evaluate(&mut self.values, self.time);
             self.dirty = false;
             self.outputs_stale = false;
+            self.not_finite = self.find_not_finite(false);
         }
+        self.not_finite.clone().map_or(Ok(()), Err)
     }
 
-    /// Re-evaluate the derivatives alone if anything changed (fmi2GetDerivatives).
-    pub fn refresh_derivatives(&mut self) {
+    /// Re-evaluate the derivatives alone if anything changed (fmi2GetDerivatives); why they
+    /// cannot be handed out, if one is not finite.
+    pub fn refresh_derivatives(&mut self) -> Result<(), String> {
         if self.dirty && self.state != ModelState::Instantiated {
             self.model.evaluate_derivatives(&mut self.values, self.time);
             self.dirty = false;
             self.outputs_stale = true;
+            self.not_finite = self.find_not_finite(true);
         }
+        self.not_finite.clone().map_or(Ok(()), Err)
+    }
+
+    /// The first computed value (or derivative, if `derivatives_only`) that is not finite, named
+    /// with the inputs it came from (the states, for a model without inputs).
+    fn find_not_finite(&self, derivatives_only: bool) -> Option<String> {
+        let info = self.model.info();
+        let refs = if derivatives_only {
+            &info.derivatives
+        } else {
+            &self.computed
+        };
+        let &bad = refs.iter().find(|&&vr| !self.values[vr].is_finite())?;
+        let show = |i: usize| {
+            format!(
+                "{} = {}",
+                info.variables[i].name,
+                gannet_core::quantity::number(self.values[i])
+            )
+        };
+        let inputs: Vec<usize> = (0..info.variables.len())
+            .filter(|&i| info.variables[i].causality == Causality::Input)
+            .collect();
+        let (what, from) = if inputs.is_empty() {
+            ("states", &info.states)
+        } else {
+            ("inputs", &inputs)
+        };
+        const SHOWN: usize = 8;
+        let mut listed: Vec<String> = from.iter().take(SHOWN).map(|&i| show(i)).collect();
+        if from.len() > SHOWN {
+            listed.push(format!("and {} more", from.len() - SHOWN));
+        }
+        Some(format!(
+            "{} is not finite at t = {}, from the {what} {}: too large for the model",
+            show(bad),
+            self.time,
+            listed.join(", ")
+        ))
     }
 
     /// Check and store one value set by the host.
@@ -328,6 +392,7 @@ impl Instance {
         self.stop_time = None;
         self.tolerance = None;
         self.dirty = true;
+        self.not_finite = None;
     }
 
     pub fn snapshot(&self) -> Snapshot {
@@ -348,6 +413,7 @@ impl Instance {
         self.model = s.model.box_clone();
         self.dirty = s.dirty;
         self.outputs_stale = false;
+        self.not_finite = None;
     }
 
     /// The snapshot as bytes (JSON; every f64 of the value vector as its bit pattern).

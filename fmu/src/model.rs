@@ -44,6 +44,22 @@ impl ModelInfo {
         unknowns.clone().next().is_some()
             && unknowns.into_iter().all(|(_, v)| v.dependencies.is_some())
     }
+
+    /// The initial unknowns, ascending (0-based): the outputs, calculated parameters, states and
+    /// derivatives whose initial is calculated (FMI 2.0 section 2.2.8, FMI 3.0 section 2.4.8).
+    pub fn initial_unknowns(&self) -> Vec<usize> {
+        use crate::variables::{Causality, Initial};
+        (0..self.variables.len())
+            .filter(|i| {
+                let v = &self.variables[*i];
+                v.initial == Some(Initial::Calculated)
+                    && (v.causality == Causality::Output
+                        || v.causality == Causality::CalculatedParameter
+                        || self.states.contains(i)
+                        || self.derivatives.contains(i))
+            })
+            .collect()
+    }
 }
 
 /// The core's error in the model's own names: a field the core names by its quantity (and
@@ -69,23 +85,52 @@ pub fn core_error(info: &ModelInfo, e: &gannet_core::Error) -> String {
     }
 }
 
+/// The warnings for the parameters `refs` that were set away from their start values although
+/// a switch makes the model ignore them (`why`: which switch, and what the model takes instead).
+/// A value equal to `used(vr)`, what the model takes instead, is no surprise and not warned of.
+pub fn ignored(
+    info: &ModelInfo,
+    values: &[f64],
+    refs: impl IntoIterator<Item = usize>,
+    used: impl Fn(usize) -> Option<f64>,
+    why: &str,
+) -> Vec<String> {
+    let same = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+    refs.into_iter()
+        .filter(|&vr| {
+            let v = values[vr];
+            info.variables[vr].start.is_some_and(|s| !same(v, s))
+                && used(vr).is_none_or(|u| !same(v, u))
+        })
+        .map(|vr| {
+            format!(
+                "{} = {} is not used: {why}",
+                info.variables[vr].name,
+                gannet_core::quantity::number(values[vr])
+            )
+        })
+        .collect()
+}
+
 /// A model's equations, on the value vector `values` (indexed by value reference).
 ///
 /// The layer calls [`Model::initialize`] at `fmi2ExitInitializationMode` (parameters are fixed
 /// from then on), [`Model::evaluate`] whenever an output or an event indicator is read after
 /// something changed, [`Model::evaluate_derivatives`] when only the derivatives are, and
-/// [`Model::do_step`] for co-simulation.
+/// [`Model::do_step`] for co-simulation. A value the equations leave non-finite is never handed
+/// out: the layer answers fmi2Error, naming it and the inputs (or states) it came from.
 pub trait Model: Send + Sync {
     fn info(&self) -> &ModelInfo;
 
     /// Check the parameters and build what the equations need; set the calculated states.
-    /// The error names the variable and its allowed range.
+    /// The error names the variable and its allowed range; the warnings (logged, and answered
+    /// with fmi2Warning) name parameters that were set but are not used.
     fn initialize(
         &mut self,
         values: &mut [f64],
         t0: f64,
         tolerance: Option<f64>,
-    ) -> Result<(), String>;
+    ) -> Result<Vec<String>, String>;
 
     /// Compute outputs and derivatives from parameters, inputs and states at time `t`.
     fn evaluate(&mut self, values: &mut [f64], t: f64);

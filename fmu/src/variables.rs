@@ -1,12 +1,14 @@
 //! A model's variables, declared once from the core's quantities: the FMI layer checks
 //! `fmi2Set*` against them and the modelDescription.xml is generated from them.
 
-use gannet_core::quantity::{Quantity, Range};
+use gannet_core::quantity::{Quantity, Range, Switch};
 
 /// FMI 2.0 causality.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Causality {
     Parameter,
+    /// A value computed from the parameters alone, fixed after initialisation.
+    CalculatedParameter,
     Input,
     Output,
     Local,
@@ -100,16 +102,27 @@ impl Variable {
         }
     }
 
-    /// A fixed Boolean parameter of the FMU's own.
-    pub fn boolean_parameter(name: impl Into<String>, start: bool) -> Self {
+    /// A fixed Boolean parameter: the core's switch, starting at its default.
+    pub fn switch(s: &'static Switch) -> Self {
         Variable {
-            start: Some(if start { 1.0 } else { 0.0 }),
+            start: Some(if s.default { 1.0 } else { 0.0 }),
+            description: s.description.to_string(),
             ..Self::new(
-                name,
+                s.name,
                 Kind::Boolean,
                 Causality::Parameter,
                 Variability::Fixed,
             )
+        }
+    }
+
+    /// A calculated parameter: the core's quantity, computed from the parameters and fixed
+    /// once initialised (FMI 2.0: causality calculatedParameter, variability fixed, initial
+    /// calculated).
+    pub fn calculated_parameter(q: &'static Quantity) -> Self {
+        Variable {
+            initial: Some(Initial::Calculated),
+            ..Self::of(q, Causality::CalculatedParameter, Variability::Fixed)
         }
     }
 

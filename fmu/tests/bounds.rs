@@ -85,6 +85,10 @@ fn a_closed_bound_initializes() {
                 continue;
             };
             let f = Fmu::new(&p, ME);
+            // A fit value is used with the paper's fit switched off.
+            if f.names.iter().any(|n| n == "use_paper_fit") {
+                assert_eq!(f.set_bool("use_paper_fit", false), fmi2OK);
+            }
             assert_eq!(f.set(&name, min), fmi2OK);
             assert_eq!(
                 f.init(0.0, None),

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-f4f450643dfc96c4aa03d41c963a6b62}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-2529be334323f97c98f2338752ed1237}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="SegmentedProjectile" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -24,7 +24,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="0.0001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed">
@@ -51,11 +51,11 @@
       <Real unit="m/s2" min="0.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="m[1]" valueReference="6" description="mass of segment 1, rear body (carries the accelerometer)" causality="parameter" variability="fixed">
+    <ScalarVariable name="m[1]" valueReference="6" description="mass of segment 1, the rear body, which carries the accelerometer; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed">
       <Real unit="kg" min="5e-324" start="0.5268"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="m[2]" valueReference="7" description="mass of segment 2, nose" causality="parameter" variability="fixed">
+    <ScalarVariable name="m[2]" valueReference="7" description="mass of segment 2, the nose; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed">
       <Real unit="kg" min="5e-324" start="0.06428"/>
     </ScalarVariable>
     <!-- index 9 -->
@@ -189,6 +189,10 @@
     <!-- index 41 -->
     <ScalarVariable name="f[2]" valueReference="40" description="specific force g - a of segment 2, what an accelerometer reads" causality="output" variability="continuous" initial="calculated">
       <Real unit="m/s2"/>
+    </ScalarVariable>
+    <!-- index 42 -->
+    <ScalarVariable name="use_prototype_masses" valueReference="41" description="true: the masses of the paper's prototype for beta_deg (10 to 80 deg) and the spring its stiffness k names (8160 N/m firm, 1740 N/m soft, any other a custom 4 g spring; N = 1 rigid; N &gt; 2 a neck of 10 g segments between the prototype's body and nose, k being the links' in series); false: the masses m as given" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

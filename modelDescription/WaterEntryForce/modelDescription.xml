@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-80c93ab38bc85f36c01f7c63975c8ee0}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-a5690e746671c4436ab5d4a6b0d18c48}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="WaterEntryForce" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WaterEntryForce" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -23,7 +23,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi2Fatal"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="0.0001"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed">
@@ -46,7 +46,7 @@
       <Real unit="m/s2" min="0.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="use_paper_fit" valueReference="5" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau below" causality="parameter" variability="fixed">
+    <ScalarVariable name="use_paper_fit" valueReference="5" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given" causality="parameter" variability="fixed">
       <Boolean start="true"/>
     </ScalarVariable>
     <!-- index 7 -->
@@ -122,7 +122,7 @@
       <Real unit="1"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="peak_depth" valueReference="24" description="depth L_p of the added-mass peak" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="peak_depth" valueReference="24" description="depth L_p of the added-mass peak" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
   </ModelVariables>
@@ -139,7 +139,6 @@
       <Unknown index="22" dependencies="11" dependenciesKind="dependent"/>
       <Unknown index="23" dependencies="11" dependenciesKind="dependent"/>
       <Unknown index="24" dependencies="11" dependenciesKind="dependent"/>
-      <Unknown index="25" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="14"/>

@@ -112,7 +112,7 @@ pub static TIME_STEP: Quantity = Quantity {
 };
 
 /// Every input the plugin adds.
-pub static INPUTS: [&Quantity; 6] = [
+pub static INPUTS: [&Quantity; 7] = [
     &SEGMENT_LENGTH,
     &NECK_SEGMENT_LENGTH,
     &BENDING_STIFFNESS,

@@ -20,9 +20,7 @@ ROOT = Path(__file__).resolve().parents[2]
 BIN = os.environ["GANNET_BIN"]
 FMUS = Path(os.environ["GANNET_FMU_DIR"])
 
-# SPEC 5 prototypes at 60 deg.
-CONE_60 = 0.0300 + 0.03428
-BODY = 0.5228
+# SPEC 5 springs.
 SPRINGS = {"firm": (8160.0, 0.0040), "soft": (1740.0, 0.0015)}
 
 
@@ -30,9 +28,9 @@ def fmu(name, segments=2):
     return str(FMUS / f"n{segments}" / f"{name}.fmu")
 
 
-def native(spring, speed):
+def native(spring, speed, cone=60):
     out = subprocess.run(
-        [BIN, "simulate", "--cone", "60", "--spring", spring, "--speed", str(speed), "--json"],
+        [BIN, "simulate", "--cone", str(cone), "--spring", spring, "--speed", str(speed), "--json"],
         check=True, capture_output=True, text=True,
     ).stdout
     return json.loads(out)
@@ -55,10 +53,11 @@ def test_validate_fmu_reports_no_problem(path):
 
 
 def start_values(spring, speed):
+    # The masses are the prototype's for beta_deg and the spring k names (use_prototype_masses).
     if spring == "rigid":
-        return {"U0": speed, "m[1]": BODY + 0.0025 + CONE_60}
-    k, ms = SPRINGS[spring]
-    return {"U0": speed, "m[1]": BODY + ms, "m[2]": CONE_60, "k[1]": k, "c[1]": 10.0}
+        return {"U0": speed}
+    k, _ = SPRINGS[spring]
+    return {"U0": speed, "k[1]": k, "c[1]": 10.0}
 
 
 @pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
@@ -82,6 +81,26 @@ def test_projectile_first_peak_matches_native(fmi_type, spring, speed):
     assert abs(c - ref["c_max_body"]) <= 0.005 * ref["c_max_body"], (c, ref["c_max_body"])
     t_star = t * speed / h
     assert abs(t_star - ref["t_star_max_body"]) <= 0.005 * ref["t_star_max_body"] + speed * dt / h
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_the_readme_call_gives_the_clis_80_deg_prototype(fmi_type):
+    """beta_deg and U0 alone: the 80 deg prototype's masses, the CLI's C_max within 0.1 %."""
+    ref = native("firm", 5.4, cone=80)
+    r = simulate_fmu(fmu("SegmentedProjectile"), fmi_type=fmi_type, stop_time=0.02,
+                     output_interval=1e-5, start_values={"beta_deg": 80, "U0": 5.4},
+                     output=["C_body", "C_nose"])
+    c, _ = first_peak(r["time"], r["C_body"])
+    assert abs(c - ref["c_max_body"]) <= 1e-3 * ref["c_max_body"], (c, ref["c_max_body"])
+
+
+@pytest.mark.parametrize("fmi_type", ["ModelExchange", "CoSimulation"])
+def test_the_default_output_interval_is_the_default_experiments_step(fmi_type):
+    path = fmu("SegmentedProjectile")
+    step = float(read_model_description(path).defaultExperiment.stepSize)
+    r = simulate_fmu(path, fmi_type=fmi_type, output=["C_body"])
+    dt = np.diff(r["time"])
+    assert np.median(dt[dt > 0]) == pytest.approx(step, rel=1e-9), (fmi_type, np.median(dt), step)
 
 
 def test_water_entry_force_matches_the_core_law():

@@ -16,7 +16,7 @@ use std::panic::catch_unwind;
 use super::shared::*;
 use crate::description3::{Extra, extra};
 use crate::fmi2::fmi2Status;
-use crate::fmi2::fmi2Status::fmi2OK;
+use crate::fmi2::fmi2Status::{fmi2OK, fmi2Warning};
 use crate::fmi3::*;
 use crate::instance::{Instance, Interface, LOG_CATEGORIES, ModelState, mask};
 use crate::variables::Kind;
@@ -290,18 +290,22 @@ export3! {
 
     fn fmi3ExitInitializationMode() in mask::EXIT_INIT => |inst| {
         let (t0, tol) = (inst.start_time, inst.tolerance);
-        if let Err(e) = inst.model.initialize(&mut inst.values, t0, tol) {
-            return fail(e.to_string());
-        }
+        let warnings = match inst.model.initialize(&mut inst.values, t0, tol) {
+            Ok(w) => w,
+            Err(e) => return fail(e.to_string()),
+        };
         inst.state = match inst.interface {
             Interface::ModelExchange => ModelState::EventMode,
             Interface::CoSimulation if inst.event_mode_used => ModelState::EventMode,
             Interface::CoSimulation => ModelState::StepComplete,
         };
         inst.dirty = true;
-        inst.refresh();
+        inst.refresh().map_err(Fail::Why)?;
         inst.event(&format!("initialized at t = {t0}"));
-        Ok(fmi2OK)
+        for w in &warnings {
+            inst.log(fmi2Warning, "logStatusWarning", &format!("{FUNCTION}: {w}"));
+        }
+        Ok(if warnings.is_empty() { fmi2OK } else { fmi2Warning })
     }
 
     fn fmi3EnterEventMode() in ENTER_EVENT => |inst| {
@@ -338,7 +342,7 @@ export3! {
         n_values: usize) in mask::GET => |inst| unsafe {
         check_len("nValues", n_values, nvr)?;
         let (vr, out) = (slice(vr, nvr, "valueReferences")?, slice_mut(values, nvr, "values")?);
-        inst.refresh();
+        inst.refresh().map_err(Fail::Why)?;
         for (o, &r) in out.iter_mut().zip(vr) {
             *o = get_float64(inst, r, FUNCTION)?;
         }
@@ -698,7 +702,7 @@ export3! {
         only_for(inst, Interface::ModelExchange, FUNCTION)?;
         check_len("nContinuousStates", nx, inst.model.info().derivatives.len())?;
         let dx = unsafe { slice_mut(dx, nx, "derivatives")? };
-        inst.refresh_derivatives();
+        inst.refresh_derivatives().map_err(Fail::Why)?;
         for (o, &vr) in dx.iter_mut().zip(&inst.model.info().derivatives) {
             *o = inst.values[vr];
         }
@@ -803,7 +807,7 @@ export3! {
             let now = inst.time;
             return fail(format!("currentCommunicationPoint = {t} but the FMU is at t = {now}"));
         }
-        inst.refresh();
+        inst.refresh().map_err(Fail::Why)?;
         let Instance { model, values, .. } = inst;
         let stepped = model.do_step(values, t, h);
         unsafe {
@@ -819,7 +823,10 @@ export3! {
         }
         inst.time = t + h;
         inst.dirty = true;
-        inst.refresh();
+        if let Err(e) = inst.refresh() {
+            inst.state = ModelState::StepFailed;
+            return fail(e);
+        }
         unsafe { *last_successful_time = inst.time };
         Ok(fmi2OK)
     }

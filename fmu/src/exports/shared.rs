@@ -210,7 +210,7 @@ pub(super) unsafe fn get_values<T>(
     conv: impl Fn(f64) -> T,
 ) -> Checked<fmi2Status> {
     let (vr, out) = unsafe { (slice(vr, n, "vr")?, slice_mut(out, n, "value")?) };
-    inst.refresh();
+    inst.refresh().map_err(Fail::Why)?;
     for (o, &r) in out.iter_mut().zip(vr) {
         *o = conv(inst.get(r, kind, function)?);
     }

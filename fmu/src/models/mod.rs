@@ -4,7 +4,18 @@ pub mod segmented_projectile;
 pub mod water_entry_force;
 
 use crate::description;
-use crate::model::Model;
+use crate::model::{DefaultExperiment, Model};
+
+/// The default experiment of both models: the paper's 0.1 s impulse window at the core's
+/// tolerance, output every 100 us. fmpy samples at most 1000 points by default (it doubles a
+/// co-simulation's stepSize until they fit, and gives model exchange 10^(round(log10 stop) - 3)
+/// s), so 1e-4 s is what both of its interfaces use.
+pub const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
+    start: 0.0,
+    stop: 0.1,
+    tolerance: 1e-7,
+    step: 1e-4,
+};
 
 /// The force law alone, for a host multibody code.
 pub fn water_entry_force() -> Box<dyn Model> {
@@ -16,8 +27,8 @@ pub fn segmented_projectile(segments: usize) -> Box<dyn Model> {
     Box::new(segmented_projectile::SegmentedProjectile::new(segments))
 }
 
-/// Largest segment count the packager accepts.
-pub const MAX_SEGMENTS: usize = 10_000;
+/// Largest segment count the packager accepts: the core's ([`gannet_core::parameters::SEGMENTS`]).
+pub const MAX_SEGMENTS: usize = gannet_core::parameters::MAX_SEGMENTS;
 
 /// The model a GUID names, if this binary generates the same GUID for it.
 pub fn from_guid(guid: &str) -> Option<Box<dyn Model>> {
@@ -58,7 +69,8 @@ impl Package {
 pub fn packages(segments: usize) -> Result<Vec<Package>, String> {
     if segments == 0 || segments > MAX_SEGMENTS {
         return Err(format!(
-            "segments = {segments} is out of range: allowed 1..={MAX_SEGMENTS}"
+            "segments = {segments} is out of range: allowed 1..={MAX_SEGMENTS} ({})",
+            gannet_core::parameters::SEGMENTS.description
         ));
     }
     Ok(vec![

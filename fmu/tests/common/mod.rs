@@ -102,6 +102,11 @@ impl Fmu {
         unsafe { fmi2SetReal(self.c, &self.vr(name), 1, &v) }
     }
 
+    pub fn set_bool(&self, name: &str, v: bool) -> fmi2Status {
+        let b: fmi2Boolean = v.into();
+        unsafe { fmi2SetBoolean(self.c, &self.vr(name), 1, &b) }
+    }
+
     pub fn get(&self, name: &str) -> f64 {
         let mut v = f64::NAN;
         let s = unsafe { fmi2GetReal(self.c, &self.vr(name), 1, &mut v) };

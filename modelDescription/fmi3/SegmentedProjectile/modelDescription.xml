@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SegmentedProjectile" instantiationToken="{gannet-SegmentedProjectile-N2-f4f450643dfc96c4aa03d41c963a6b62}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SegmentedProjectile" instantiationToken="{gannet-SegmentedProjectile-N2-2529be334323f97c98f2338752ed1237}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="SegmentedProjectile" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
@@ -25,7 +25,7 @@
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="0.0001"/>
   <ModelVariables>
     <Float64 name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed" unit="deg" min="5e-324" max="89.99999999999999" start="60.0"/>
     <Float64 name="U0" valueReference="1" description="impact speed; every segment at x = 0 moving down at U0 at the start time" causality="parameter" variability="fixed" unit="m/s" min="5e-324" start="3.1"/>
@@ -33,8 +33,8 @@
     <Float64 name="h_body" valueReference="3" description="length of the cylindrical body behind the cone" causality="parameter" variability="fixed" unit="m" min="0.0" start="0.25"/>
     <Float64 name="rho" valueReference="4" description="water density" causality="parameter" variability="fixed" unit="kg/m3" min="5e-324" start="1000.0"/>
     <Float64 name="g" valueReference="5" description="gravity" causality="parameter" variability="fixed" unit="m/s2" min="0.0" start="9.81"/>
-    <Float64 name="m[1]" valueReference="6" description="mass of segment 1, rear body (carries the accelerometer)" causality="parameter" variability="fixed" unit="kg" min="5e-324" start="0.5268"/>
-    <Float64 name="m[2]" valueReference="7" description="mass of segment 2, nose" causality="parameter" variability="fixed" unit="kg" min="5e-324" start="0.06428"/>
+    <Float64 name="m[1]" valueReference="6" description="mass of segment 1, the rear body, which carries the accelerometer; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed" unit="kg" min="5e-324" start="0.5268"/>
+    <Float64 name="m[2]" valueReference="7" description="mass of segment 2, the nose; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed" unit="kg" min="5e-324" start="0.06428"/>
     <Float64 name="k[1]" valueReference="8" description="stiffness of link 1 (segments 1 and 2)" causality="parameter" variability="fixed" unit="N/m" min="0.0" start="8160.0"/>
     <Float64 name="c[1]" valueReference="9" description="damping of link 1" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" start="10.0"/>
     <Float64 name="x[1]" valueReference="10" description="displacement of segment 1 since impact, down positive" causality="local" variability="continuous" initial="calculated" unit="m"/>
@@ -68,10 +68,11 @@
     <Float64 name="E_ledger_residual" valueReference="38" description="kinetic + spring + water + work and dissipation - E0 - W_gravity (0 for an exact solution)" causality="output" variability="continuous" initial="calculated" unit="J"/>
     <Float64 name="f[1]" valueReference="39" description="specific force g - a of segment 1, what an accelerometer reads" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="f[2]" valueReference="40" description="specific force g - a of segment 2, what an accelerometer reads" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
-    <Float64 name="time" valueReference="41" description="simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="event_indicator[1]" valueReference="42" description="event indicator 1 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[2]" valueReference="43" description="event indicator 2 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[3]" valueReference="44" description="event indicator 3 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Boolean name="use_prototype_masses" valueReference="41" description="true: the masses of the paper's prototype for beta_deg (10 to 80 deg) and the spring its stiffness k names (8160 N/m firm, 1740 N/m soft, any other a custom 4 g spring; N = 1 rigid; N &gt; 2 a neck of 10 g segments between the prototype's body and nose, k being the links' in series); false: the masses m as given" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="time" valueReference="42" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="event_indicator[1]" valueReference="43" description="event indicator 1 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[2]" valueReference="44" description="event indicator 2 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[3]" valueReference="45" description="event indicator 3 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="26" dependencies="11" dependenciesKind="dependent"/>
@@ -128,8 +129,67 @@
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
-    <EventIndicator valueReference="42"/>
+    <Float64 name="event_indicator[1]" valueReference="43" description="event indicator 1 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[2]" valueReference="44" description="event indicator 2 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[3]" valueReference="45" description="event indicator 3 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="26" dependencies="11" dependenciesKind="dependent"/>
+    <Output valueReference="27" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="28" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="29" dependencies="11 13" dependenciesKind="dependent dependent"/>
+    <Output valueReference="30" dependencies="11 13" dependenciesKind="dependent dependent"/>
+    <Output valueReference="31" dependencies="11 13" dependenciesKind="dependent dependent"/>
+    <Output valueReference="32" dependencies="11" dependenciesKind="dependent"/>
+    <Output valueReference="33" dependencies="11" dependenciesKind="dependent"/>
+    <Output valueReference="34" dependencies="12 13" dependenciesKind="dependent dependent"/>
+    <Output valueReference="35" dependencies="10 11" dependenciesKind="dependent dependent"/>
+    <Output valueReference="36" dependencies="11 13" dependenciesKind="dependent dependent"/>
+    <Output valueReference="37" dependencies="10 11" dependenciesKind="dependent dependent"/>
+    <Output valueReference="38" dependencies="10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+    <Output valueReference="39" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
+    <Output valueReference="40" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="18" dependencies="12" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="19" dependencies="13" dependenciesKind="dependent"/>
+    <ContinuousStateDerivative valueReference="20" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="21" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
+    <ContinuousStateDerivative valueReference="22" dependencies="11 13" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="23" dependencies="11 13" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="24" dependencies="12 13" dependenciesKind="dependent dependent"/>
+    <ContinuousStateDerivative valueReference="25" dependencies="11 13" dependenciesKind="dependent dependent"/>
+    <InitialUnknown valueReference="10"/>
+    <InitialUnknown valueReference="11"/>
+    <InitialUnknown valueReference="12"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
+    <InitialUnknown valueReference="24"/>
+    <InitialUnknown valueReference="25"/>
+    <InitialUnknown valueReference="26"/>
+    <InitialUnknown valueReference="27"/>
+    <InitialUnknown valueReference="28"/>
+    <InitialUnknown valueReference="29"/>
+    <InitialUnknown valueReference="30"/>
+    <InitialUnknown valueReference="31"/>
+    <InitialUnknown valueReference="32"/>
+    <InitialUnknown valueReference="33"/>
+    <InitialUnknown valueReference="34"/>
+    <InitialUnknown valueReference="35"/>
+    <InitialUnknown valueReference="36"/>
+    <InitialUnknown valueReference="37"/>
+    <InitialUnknown valueReference="38"/>
+    <InitialUnknown valueReference="39"/>
+    <InitialUnknown valueReference="40"/>
     <EventIndicator valueReference="43"/>
     <EventIndicator valueReference="44"/>
+    <EventIndicator valueReference="45"/>
   </ModelStructure>
 </fmiModelDescription>

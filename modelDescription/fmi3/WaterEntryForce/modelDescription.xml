@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="WaterEntryForce" instantiationToken="{gannet-WaterEntryForce-80c93ab38bc85f36c01f7c63975c8ee0}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="WaterEntryForce" instantiationToken="{gannet-WaterEntryForce-a5690e746671c4436ab5d4a6b0d18c48}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="WaterEntryForce" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="WaterEntryForce" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
@@ -24,14 +24,14 @@
     <Category name="logStatusFatal" description="Calls that return fmi3Fatal"/>
     <Category name="logAll" description="Everything"/>
   </LogCategories>
-  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="1e-5"/>
+  <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="0.0001"/>
   <ModelVariables>
     <Float64 name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed" unit="deg" min="5e-324" max="89.99999999999999" start="60.0"/>
     <Float64 name="d" valueReference="1" description="base diameter" causality="parameter" variability="fixed" unit="m" min="5e-324" start="0.052"/>
     <Float64 name="h_body" valueReference="2" description="length of the cylindrical body behind the cone" causality="parameter" variability="fixed" unit="m" min="0.0" start="0.25"/>
     <Float64 name="rho" valueReference="3" description="water density" causality="parameter" variability="fixed" unit="kg/m3" min="5e-324" start="1000.0"/>
     <Float64 name="g" valueReference="4" description="gravity" causality="parameter" variability="fixed" unit="m/s2" min="0.0" start="9.81"/>
-    <Boolean name="use_paper_fit" valueReference="5" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau below" causality="parameter" variability="fixed" start="true"/>
+    <Boolean name="use_paper_fit" valueReference="5" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given" causality="parameter" variability="fixed" start="true"/>
     <Float64 name="C_ds" valueReference="6" description="steady drag coefficient (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="0.0" start="0.5950747274892492"/>
     <Float64 name="Lp_over_h" valueReference="7" description="peak depth over cone height (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="5e-324" start="0.9176"/>
     <Float64 name="k_added_mass" valueReference="8" description="added-mass coefficient k, kappa = k tan^3(beta) (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="0.0" start="0.91792"/>
@@ -50,7 +50,7 @@
     <Float64 name="wetted_area" valueReference="21" description="projected wetted area A_b(S)" causality="output" variability="continuous" initial="calculated" unit="m2"/>
     <Float64 name="submerged_volume" valueReference="22" description="submerged volume V_s(S)" causality="output" variability="continuous" initial="calculated" unit="m3"/>
     <Float64 name="Cd" valueReference="23" description="total drag coefficient 2 dm/dS / (rho A_b) + C_ds, 0 out of the water" causality="output" variability="continuous" initial="calculated" unit="1"/>
-    <Float64 name="peak_depth" valueReference="24" description="depth L_p of the added-mass peak" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="peak_depth" valueReference="24" description="depth L_p of the added-mass peak" causality="calculatedParameter" variability="fixed" initial="calculated" unit="m"/>
     <Float64 name="time" valueReference="25" description="simulation time" causality="independent" variability="continuous" unit="s"/>
   </ModelVariables>
   <ModelStructure>
@@ -65,7 +65,6 @@
     <Output valueReference="21" dependencies="10" dependenciesKind="dependent"/>
     <Output valueReference="22" dependencies="10" dependenciesKind="dependent"/>
     <Output valueReference="23" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="24" dependencies="" dependenciesKind=""/>
     <InitialUnknown valueReference="13"/>
     <InitialUnknown valueReference="14"/>
     <InitialUnknown valueReference="15"/>
@@ -78,5 +77,29 @@
     <InitialUnknown valueReference="22"/>
     <InitialUnknown valueReference="23"/>
     <InitialUnknown valueReference="24"/>
+  </ModelVariables>
+  <ModelStructure>
+    <Output valueReference="13" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="14" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="15" dependencies="10 11" dependenciesKind="dependent dependent"/>
+    <Output valueReference="16" dependencies="10 11" dependenciesKind="dependent dependent"/>
+    <Output valueReference="17" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="18" dependencies="10 11" dependenciesKind="dependent dependent"/>
+    <Output valueReference="19" dependencies="10 12" dependenciesKind="dependent dependent"/>
+    <Output valueReference="20" dependencies="10 11 12" dependenciesKind="dependent dependent dependent"/>
+    <Output valueReference="21" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="22" dependencies="10" dependenciesKind="dependent"/>
+    <Output valueReference="23" dependencies="10" dependenciesKind="dependent"/>
+    <InitialUnknown valueReference="13"/>
+    <InitialUnknown valueReference="14"/>
+    <InitialUnknown valueReference="15"/>
+    <InitialUnknown valueReference="16"/>
+    <InitialUnknown valueReference="17"/>
+    <InitialUnknown valueReference="18"/>
+    <InitialUnknown valueReference="19"/>
+    <InitialUnknown valueReference="20"/>
+    <InitialUnknown valueReference="21"/>
+    <InitialUnknown valueReference="22"/>
+    <InitialUnknown valueReference="23"/>
   </ModelStructure>
 </fmiModelDescription>

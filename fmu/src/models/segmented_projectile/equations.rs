@@ -13,7 +13,7 @@ use gannet_core::projectile::Projectile;
 use gannet_core::simulate::{Entry, Simulation};
 
 use super::variables::{self, Vars};
-use crate::model::{Model, ModelInfo, core_error};
+use crate::model::{Model, ModelInfo, core_error, ignored};
 
 #[derive(Clone)]
 pub struct SegmentedProjectile {
@@ -43,6 +43,21 @@ impl SegmentedProjectile {
         }
     }
 
+    /// The masses the model uses: the prototype's for the cone and the springs, or the given.
+    fn masses(&self, values: &[f64]) -> Result<Vec<f64>, String> {
+        let x = &*self.vars;
+        if values[x.use_prototype_masses] == 0.0 {
+            return Ok(values[x.masses.clone()].to_vec());
+        }
+        gannet_core::presets::prototype_masses(values[x.beta], &values[x.stiffness.clone()])
+            .map_err(|e| {
+                format!(
+                    "{}; or set use_prototype_masses = false and give the masses m[i]",
+                    core_error(&self.info, &e)
+                )
+            })
+    }
+
     fn build(&self, values: &[f64]) -> Result<Projectile, String> {
         let x = &*self.vars;
         let error = |e: gannet_core::Error| core_error(&self.info, &e);
@@ -53,7 +68,7 @@ impl SegmentedProjectile {
         };
         let law = WaterEntryLaw::paper(nose, water).map_err(error)?;
         let chain = Chain {
-            masses: values[x.masses.clone()].to_vec(),
+            masses: self.masses(values)?,
             stiffness: values[x.stiffness.clone()].to_vec(),
             damping: values[x.damping.clone()].to_vec(),
         };
@@ -71,20 +86,41 @@ impl Model for SegmentedProjectile {
         values: &mut [f64],
         t0: f64,
         tolerance: Option<f64>,
-    ) -> Result<(), String> {
+    ) -> Result<Vec<String>, String> {
         let x = &*self.vars;
         let u0 = SPEED
             .check(values[x.speed])
             .map_err(|e| core_error(&self.info, &e))?;
         let p = self.build(values)?;
         values[x.states.clone()].copy_from_slice(&p.impact_state(u0));
+        let mut warnings = vec![];
+        if values[x.use_prototype_masses] != 0.0 {
+            let used = p.chain().masses.clone();
+            let why = format!(
+                "use_prototype_masses = true takes the {} deg prototype's masses ({}); set use_prototype_masses = false to use m[i]",
+                values[x.beta],
+                used.iter()
+                    .enumerate()
+                    .map(|(i, m)| format!("m[{}] = {}", i + 1, gannet_core::quantity::number(*m)))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            );
+            let start = x.masses.start;
+            warnings = ignored(
+                &self.info,
+                values,
+                x.masses.clone(),
+                |vr| used.get(vr - start).copied(),
+                &why,
+            );
+        }
         self.run = Run {
             projectile: Some(p),
             simulation: None,
             start_time: t0,
             tolerance,
         };
-        Ok(())
+        Ok(warnings)
     }
 
     fn evaluate(&mut self, values: &mut [f64], t: f64) {

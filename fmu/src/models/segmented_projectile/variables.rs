@@ -7,11 +7,12 @@ use gannet_core::chain::Chain;
 use gannet_core::observe::{Column, law, projectile};
 use gannet_core::parameters::{
     BETA, BODY_LENGTH, DAMPING, DENSITY, DIAMETER, GRAVITY, MASS, SPEED, STIFFNESS,
+    USE_PROTOTYPE_MASSES,
 };
-use gannet_core::presets::{self, PAPER_DAMPING, Spring};
+use gannet_core::presets::{self, NECK_SEGMENT_MASS, PAPER_DAMPING, Spring};
 use gannet_core::projectile::QUADRATURES;
 
-use crate::model::{DefaultExperiment, ModelInfo};
+use crate::model::ModelInfo;
 use crate::variables::{Declaration, Variable};
 
 /// The value references of the variables the equations read or write.
@@ -23,6 +24,7 @@ pub struct Vars {
     pub body_length: usize,
     pub density: usize,
     pub gravity: usize,
+    pub use_prototype_masses: usize,
     pub masses: Range<usize>,
     pub stiffness: Range<usize>,
     pub damping: Range<usize>,
@@ -42,18 +44,19 @@ fn start_chain(n: usize) -> Chain {
     let chain = if n == 1 {
         presets::prototype(beta, Spring::Rigid, PAPER_DAMPING)
     } else {
-        presets::neck(beta, Spring::Firm, PAPER_DAMPING, n, 0.010 * (n - 2) as f64)
+        let neck = NECK_SEGMENT_MASS * (n - 2) as f64;
+        presets::neck(beta, Spring::Firm, PAPER_DAMPING, n, neck)
     };
     chain.expect("the default cone has a prototype")
 }
 
 fn segment_role(i: usize, n: usize) -> &'static str {
     if i == 0 {
-        "rear body (carries the accelerometer)"
+        "the rear body, which carries the accelerometer"
     } else if i == n - 1 {
-        "nose"
+        "the nose"
     } else {
-        "neck segment"
+        "a neck segment"
     }
 }
 
@@ -70,7 +73,11 @@ pub fn declare(n: usize) -> (ModelInfo, Vars) {
         Variable::parameter(&MASS)
             .element(i)
             .start(chain.masses[i])
-            .describe(format!("mass of segment {}, {}", i + 1, segment_role(i, n)))
+            .describe(format!(
+                "mass of segment {}, {}; used when use_prototype_masses = false (starts as the 60 deg prototype's)",
+                i + 1,
+                segment_role(i, n)
+            ))
     });
     let link = |j: usize| format!("link {} (segments {} and {})", j + 1, j + 1, j + 2);
     let stiffness = d.add_each(n - 1, |j| {
@@ -138,6 +145,9 @@ pub fn declare(n: usize) -> (ModelInfo, Vars) {
     for i in 0..n {
         output(Column::Element(&projectile::SPECIFIC_FORCE, i));
     }
+    // Declared last, so that the value references of the variables before it stay those of
+    // the FMUs without it.
+    let use_prototype_masses = d.add(Variable::switch(&USE_PROTOTYPE_MASSES));
     let info = ModelInfo {
         identifier: "SegmentedProjectile",
         description: format!(
@@ -147,15 +157,17 @@ pub fn declare(n: usize) -> (ModelInfo, Vars) {
         derivatives: derivatives.clone().collect(),
         variables: d.variables,
         event_indicators: 3,
-        experiment: DefaultExperiment {
-            start: 0.0,
-            stop: 0.1,
-            tolerance: 1e-7,
-            step: 1e-5,
-        },
+        experiment: super::super::DEFAULT_EXPERIMENT,
         documentation: format!(
             "<p>Segments are numbered from the rear: m[1] is the rear body, m[{n}] the nose, the only wetted segment. \
-             Impact is at the start time with every segment at x = 0 moving down at U0 and the springs unloaded. \
+             Impact is at the start time with every segment at x = 0 moving down at U0 and the springs unloaded.</p>\
+             <p>The masses: with <code>use_prototype_masses = true</code> (the default) they are the paper's prototype's \
+             for <code>beta_deg</code> (10 to 80 deg, the cone mass interpolated between the paper's angles) and the spring that \
+             the stiffness names: k = 8160 N/m the firm spring (4.0 g, on the rear body), 1740 N/m the soft one (1.5 g), any other \
+             a custom spring of 4.0 g; N = 1 is the rigid prototype; for N &gt; 2 the links in series give that stiffness and \
+             N - 2 neck segments of 10 g sit between the prototype's body and nose. So setting beta_deg (and k) gives that cone's \
+             prototype, as <code>gannet simulate --cone</code> does. With <code>use_prototype_masses = false</code> the masses are \
+             m[1]..m[{n}] as given; m[i] set while the switch is true is not used (fmi2ExitInitializationMode warns).</p><p>\
              Event indicators: S - L_p, S - h, S - (h + h_body), where the law changes form. \
              Co-simulation steps with the core's error-controlled Dormand-Prince solver at the tolerance given to fmi2SetupExperiment, \
              stopping on those events inside a step.</p>"
@@ -169,6 +181,7 @@ pub fn declare(n: usize) -> (ModelInfo, Vars) {
         body_length,
         density,
         gravity,
+        use_prototype_masses,
         masses,
         stiffness,
         damping,

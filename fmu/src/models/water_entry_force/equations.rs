@@ -7,7 +7,7 @@ use gannet_core::law::{Water, WaterEntryLaw};
 use gannet_core::nose::Nose;
 
 use super::variables::{self, Vars};
-use crate::model::{Model, ModelInfo, core_error};
+use crate::model::{Model, ModelInfo, core_error, ignored};
 
 #[derive(Clone)]
 pub struct WaterEntryForce {
@@ -74,13 +74,45 @@ impl Model for WaterEntryForce {
         values: &mut [f64],
         _t0: f64,
         _tolerance: Option<f64>,
-    ) -> Result<(), String> {
-        self.law = Some(self.law(values)?);
-        Ok(())
+    ) -> Result<Vec<String>, String> {
+        let law = self.law(values)?;
+        self.law = Some(law);
+        let x = &*self.vars;
+        if values[x.use_paper_fit] == 0.0 {
+            return Ok(vec![]);
+        }
+        let fits = law.fits();
+        let paper = |vr: usize| {
+            Some(match vr {
+                v if v == x.drag_coefficient => fits.drag_coefficient,
+                v if v == x.peak_depth_ratio => fits.peak_depth_ratio,
+                v if v == x.added_mass_coefficient => fits.added_mass_coefficient,
+                _ => fits.decay,
+            })
+        };
+        let why = format!(
+            "use_paper_fit = true takes the paper's fits at beta_deg = {}; set use_paper_fit = false to use your own",
+            values[x.beta]
+        );
+        let fit = [
+            x.drag_coefficient,
+            x.peak_depth_ratio,
+            x.added_mass_coefficient,
+            x.decay,
+        ];
+        Ok(ignored(&self.info, values, fit, paper, &why))
     }
 
     fn evaluate(&mut self, values: &mut [f64], _t: f64) {
-        let Some(law) = &self.law else { return };
+        // In initialization mode the law follows the parameters set so far.
+        let law = match &self.law {
+            Some(l) => *l,
+            None => match self.law(values) {
+                Ok(l) => l,
+                Err(_) => return,
+            },
+        };
+        let law = &law;
         let x = &*self.vars;
         let f = law.evaluate(values[x.depth], values[x.velocity]);
         for &(vr, out) in &x.law {

@@ -5,10 +5,10 @@ use gannet_core::metrics::PEAK_DEPTH;
 use gannet_core::observe::{LawOutput, law};
 use gannet_core::parameters::{
     ACCELERATION, ADDED_MASS_COEFFICIENT, BETA, BODY_LENGTH, DECAY, DENSITY, DEPTH, DIAMETER,
-    DRAG_COEFFICIENT, GRAVITY, PEAK_DEPTH_RATIO, VELOCITY,
+    DRAG_COEFFICIENT, GRAVITY, PEAK_DEPTH_RATIO, USE_PAPER_FIT, VELOCITY,
 };
 
-use crate::model::{DefaultExperiment, ModelInfo};
+use crate::model::ModelInfo;
 use crate::variables::{Declaration, Variable};
 
 /// The value references of the variables the equations read or write.
@@ -49,9 +49,7 @@ pub fn declare() -> (ModelInfo, Vars) {
     let body_length = d.add(Variable::parameter(&BODY_LENGTH));
     let density = d.add(Variable::parameter(&DENSITY));
     let gravity = d.add(Variable::parameter(&GRAVITY));
-    let use_paper_fit = d.add(Variable::boolean_parameter("use_paper_fit", true).describe(
-        "true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau below",
-    ));
+    let use_paper_fit = d.add(Variable::switch(&USE_PAPER_FIT));
     let drag_coefficient = d.add(own_fit(&DRAG_COEFFICIENT, f.drag_coefficient));
     let peak_depth_ratio = d.add(own_fit(&PEAK_DEPTH_RATIO, f.peak_depth_ratio));
     let added_mass_coefficient = d.add(own_fit(&ADDED_MASS_COEFFICIENT, f.added_mass_coefficient));
@@ -76,7 +74,8 @@ pub fn declare() -> (ModelInfo, Vars) {
         output(&law::SUBMERGED_VOLUME),
         output(&law::DRAG_COEFFICIENT),
     ]);
-    let peak_depth = d.add(Variable::output(&PEAK_DEPTH.quantity));
+    // L_p depends on the parameters alone: fixed once initialised.
+    let peak_depth = d.add(Variable::calculated_parameter(&PEAK_DEPTH.quantity));
     let vars = Vars {
         beta,
         diameter,
@@ -103,11 +102,13 @@ pub fn declare() -> (ModelInfo, Vars) {
         states: vec![],
         derivatives: vec![],
         event_indicators: 0,
-        experiment: DefaultExperiment { start: 0.0, stop: 0.1, tolerance: 1e-7, step: 1e-5 },
+        experiment: super::super::DEFAULT_EXPERIMENT,
         documentation: "<p>Give the nose depth, velocity and acceleration as inputs (SI units, down positive); read the forces (up positive). \
             The recommended coupling is to add <code>added_mass</code> to the nose body's mass and apply <code>F_hydro</code>; \
             <code>F_total</code> includes the added-mass inertia as an explicit force, which diverges once the added mass exceeds the body's mass. \
-            Out of the water (depth &lt;= 0) every force is zero.</p>".into(),
+            Out of the water (depth &lt;= 0) every force is zero. \
+            <code>peak_depth</code> (L_p) depends on the parameters alone: a calculated parameter. \
+            Inputs whose forces are too large for a number (a velocity of 1e200 m/s, say) answer fmi2Error, naming the inputs.</p>".into(),
     };
     (info, vars)
 }
