@@ -14,31 +14,66 @@ pub struct DropArgs {
     pub scenario: Option<PathBuf>,
     /// Cone half-angle beta in degrees, in (0, 90) [default: 60]. Paper prototypes exist for
     /// 10..80 deg; between the paper's angles the cone mass is interpolated.
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true)]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = number)]
     pub cone: Option<f64>,
     /// rigid, firm (8.16 N/mm), soft (1.74 N/mm) or a stiffness in N/m [default: firm].
-    #[arg(long, value_name = "rigid|firm|soft|N/m")]
+    #[arg(
+        long,
+        value_name = "rigid|firm|soft|N/m",
+        allow_negative_numbers = true
+    )]
     pub spring: Option<String>,
     /// Damper between nose and body, N s/m [default: 10, the paper's].
-    #[arg(long, value_name = "N s/m", allow_negative_numbers = true)]
+    #[arg(long, value_name = "N s/m", allow_negative_numbers = true, value_parser = number)]
     pub damping: Option<f64>,
     /// Impact speed U0, m/s [default: 3.1].
     #[arg(
         long,
         value_name = "m/s",
         conflicts_with = "height",
-        allow_negative_numbers = true
+        allow_negative_numbers = true,
+        value_parser = number
     )]
     pub speed: Option<f64>,
     /// Drop height of the nose tip above the water, m (U0 = sqrt(2 g H)).
-    #[arg(long, value_name = "m", allow_negative_numbers = true)]
+    #[arg(long, value_name = "m", allow_negative_numbers = true, value_parser = number)]
     pub height: Option<f64>,
     /// Simulated time after impact, s [default: 0.1].
-    #[arg(long, value_name = "s", allow_negative_numbers = true)]
+    #[arg(long, value_name = "s", allow_negative_numbers = true, value_parser = number)]
     pub duration: Option<f64>,
 }
 
+/// A number on the command line: what clap says when it is not one.
+pub fn number(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse()
+        .map_err(|_| "not a number (allowed: a number such as 60, 2.5 or 1e-3)".to_string())
+}
+
+/// The scenario field each flag sets: an error about the field names the flag too.
+const FLAGS: [(&str, &str); 6] = [
+    ("--cone", "nose.beta_deg"),
+    ("--spring", "projectile.spring"),
+    ("--damping", "projectile.damping"),
+    ("--speed", "entry.speed"),
+    ("--height", "entry.height"),
+    ("--duration", "run.duration"),
+];
+
 impl DropArgs {
+    /// Whether the flag was given.
+    fn given(&self, flag: &str) -> bool {
+        match flag {
+            "--cone" => self.cone.is_some(),
+            "--spring" => self.spring.is_some(),
+            "--damping" => self.damping.is_some(),
+            "--speed" => self.speed.is_some(),
+            "--height" => self.height.is_some(),
+            "--duration" => self.duration.is_some(),
+            _ => false,
+        }
+    }
+
     /// The scenario: the file (or the paper's 60 deg firm prototype at 3.1 m/s), with the flags
     /// set on its fields; a flag fills a field the file leaves out.
     pub fn spec(&self) -> Result<ScenarioSpec> {
@@ -71,7 +106,18 @@ impl DropArgs {
         Ok(spec)
     }
 
+    /// The checked scenario; an error about a field a flag set starts with the flag.
     pub fn scenario(&self) -> Result<Scenario> {
-        Ok(self.spec()?.build()?)
+        let spec = self.spec()?;
+        spec.build().map_err(|e| {
+            let field = match &e {
+                gannet_core::Error::Invalid(p) => p.field.split('[').next().unwrap_or(""),
+                _ => "",
+            };
+            match FLAGS.iter().find(|(f, k)| *k == field && self.given(f)) {
+                Some((flag, _)) => anyhow::anyhow!("{flag}: {e}"),
+                None => e.into(),
+            }
+        })
     }
 }

@@ -1,5 +1,6 @@
 //! `gannet`: the water-entry force law of the paper, reproduced and swept.
 
+use std::io::Write;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -11,6 +12,7 @@ mod fmu_package3;
 mod optimizer;
 mod portable;
 mod series;
+mod stdout;
 mod study;
 
 /// Water-entry forces on conical noses and segmented projectiles (Boom et al.): reproduce the
@@ -40,8 +42,78 @@ enum Command {
     Optimize(commands::optimize::OptimizeArgs),
 }
 
+/// An error as one line on stderr (a closed stderr is ignored: nothing else could report it).
+fn report(message: &str) -> ExitCode {
+    let mut line = String::new();
+    for l in message.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        if !line.is_empty() {
+            line += if line.ends_with(':') { " " } else { "; " };
+        }
+        line += l;
+    }
+    let _ = writeln!(std::io::stderr(), "error: {line}");
+    ExitCode::from(2)
+}
+
+/// clap's usage errors in one line: its message, its tip, and where the help is.
+fn usage_error(e: clap::Error) -> ExitCode {
+    use clap::error::ErrorKind;
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            return report(
+                "a subcommand is needed: simulate, table, sweep, law, fmu or paper (see gannet --help)",
+            );
+        }
+        _ => {}
+    }
+    let text = e.render().to_string();
+    let mut parts = vec![];
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        if !line.starts_with("Usage: ") && !line.starts_with("For more information") {
+            let line = line.strip_prefix("error: ").unwrap_or(line);
+            parts.push(line.strip_prefix("tip: ").unwrap_or(line).to_string());
+        }
+    }
+    // The help to read: the subcommand's, when the command line names one.
+    use clap::CommandFactory;
+    let sub = std::env::args()
+        .nth(1)
+        .filter(|a| Cli::command().get_subcommands().any(|c| c.get_name() == a));
+    let help = match sub {
+        Some(s) => format!("gannet {s} --help"),
+        None => "gannet --help".into(),
+    };
+    report(&format!("{} (see {help})", parts.join("\n")))
+}
+
+/// The commands print through [`stdout::print`], which ends quietly on a closed pipe; anything
+/// printed with `println!` elsewhere would panic there instead: end quietly too.
+fn quiet_on_a_closed_pipe() {
+    let default = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let p = info.payload();
+        let msg = p
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| p.downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if msg.starts_with("failed printing to stdout") && msg.contains("Broken pipe") {
+            std::process::exit(0);
+        }
+        default(info)
+    }));
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    quiet_on_a_closed_pipe();
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => return usage_error(e),
+    };
     let r = match &cli.command {
         Command::Simulate(a) => commands::simulate::run(a),
         Command::Table(a) => commands::table::run(a),
@@ -53,9 +125,8 @@ fn main() -> ExitCode {
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            ExitCode::from(2)
-        }
+        // The reader went away (`gannet paper | head`): what it read was all it wanted.
+        Err(e) if e.downcast_ref::<stdout::ClosedPipe>().is_some() => ExitCode::SUCCESS,
+        Err(e) => report(&format!("{e:#}")),
     }
 }

@@ -1,11 +1,12 @@
 //! `gannet law`: the force law evaluated on a grid of depths and velocities.
 
-use anyhow::Result;
+use anyhow::{Result, anyhow, bail};
 use clap::Args;
 use gannet_core::law::{Water, WaterEntryLaw};
 use gannet_core::nose::Nose;
 use gannet_core::observe::law::ALL as OUTPUTS;
 use gannet_core::parameters::{BODY_LENGTH, DEPTH, DIAMETER, VELOCITY};
+use gannet_core::quantity::number;
 
 #[derive(Debug, Args)]
 pub struct LawArgs {
@@ -14,21 +15,21 @@ pub struct LawArgs {
         long,
         value_name = "DEG",
         default_value_t = 60.0,
-        allow_negative_numbers = true
+        allow_negative_numbers = true, value_parser = crate::args::number
     )]
     pub cone: f64,
     /// Base diameter, m.
-    #[arg(long, value_name = "m", default_value_t = DIAMETER.default_value(), allow_negative_numbers = true)]
+    #[arg(long, value_name = "m", default_value_t = DIAMETER.default_value(), allow_negative_numbers = true, value_parser = crate::args::number)]
     pub diameter: f64,
     /// Body length behind the cone, m.
-    #[arg(long, value_name = "m", default_value_t = BODY_LENGTH.default_value(), allow_negative_numbers = true)]
+    #[arg(long, value_name = "m", default_value_t = BODY_LENGTH.default_value(), allow_negative_numbers = true, value_parser = crate::args::number)]
     pub h_body: f64,
     /// Depths S, m, comma-separated.
     #[arg(
         long,
         value_name = "m,..",
         value_delimiter = ',',
-        allow_negative_numbers = true,
+        allow_negative_numbers = true, value_parser = crate::args::number,
         required = true
     )]
     pub depth: Vec<f64>,
@@ -37,7 +38,7 @@ pub struct LawArgs {
         long,
         value_name = "m/s,..",
         value_delimiter = ',',
-        allow_negative_numbers = true,
+        allow_negative_numbers = true, value_parser = crate::args::number,
         required = true
     )]
     pub velocity: Vec<f64>,
@@ -46,13 +47,43 @@ pub struct LawArgs {
     pub json: bool,
 }
 
+/// The most grid points one call evaluates (each is a line of output).
+const MAX_POINTS: usize = 1_000_000;
+
 pub fn run(a: &LawArgs) -> Result<()> {
     let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())?;
+    for (flag, q, values) in [
+        ("--depth", &DEPTH, &a.depth),
+        ("--velocity", &VELOCITY, &a.velocity),
+    ] {
+        for &v in values {
+            q.check(v).map_err(|e| anyhow!("{flag}: {e}"))?;
+        }
+    }
+    let n = a.depth.len() * a.velocity.len();
+    if n > MAX_POINTS {
+        bail!(
+            "invalid --depth x --velocity: {n} points (allowed: at most {MAX_POINTS}; split the grid over several calls)"
+        );
+    }
     let points: Vec<(f64, f64)> = a
         .depth
         .iter()
         .flat_map(|&s| a.velocity.iter().map(move |&v| (s, v)))
         .collect();
+    // A force too large for a number is refused, naming the input that gave it.
+    for &(s, v) in &points {
+        let f = law.evaluate(s, v);
+        if let Some(o) = OUTPUTS.iter().find(|o| !(o.value)(&f).is_finite()) {
+            bail!(
+                "{} = {} at depth = {} m, velocity = {} m/s: not a finite number (allowed: inputs whose forces are finite)",
+                o.quantity.name,
+                (o.value)(&f),
+                number(s),
+                number(v)
+            );
+        }
+    }
     if a.json {
         // One object per point, keyed by the declared names (as the FMU's variables).
         let rows: Vec<serde_json::Value> = points
@@ -68,11 +99,11 @@ pub fn run(a: &LawArgs) -> Result<()> {
                 row.into()
             })
             .collect();
-        println!("{}", serde_json::to_string(&rows)?);
+        crate::out!("{}", serde_json::to_string(&rows)?);
         return Ok(());
     }
-    println!(
-        "L_p = {:.6} m, h = {:.6} m",
+    let mut text = format!(
+        "L_p = {:.6} m, h = {:.6} m\n",
         law.peak_depth(),
         law.cone_height()
     );
@@ -85,14 +116,16 @@ pub fn run(a: &LawArgs) -> Result<()> {
     for o in OUTPUTS {
         line += &head(o.quantity.name, o.quantity.unit);
     }
-    println!("{line}");
+    text += &line;
+    text.push('\n');
     for &(s, v) in &points {
         let f = law.evaluate(s, v);
         let mut line = format!("{s:>16.5}{v:>16.3}");
         for o in OUTPUTS {
             line += &format!("{:>16.5e}", (o.value)(&f));
         }
-        println!("{line}");
+        text += &line;
+        text.push('\n');
     }
-    Ok(())
+    crate::stdout::print(&text)
 }

@@ -16,18 +16,35 @@ pub struct SweepArgs {
     )]
     pub file: Option<PathBuf>,
     /// Cone half-angles to sweep, degrees, comma-separated (sets nose.beta_deg).
-    #[arg(long, value_name = "DEG,..", value_delimiter = ',')]
+    #[arg(
+        long,
+        value_name = "DEG,..",
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        value_parser = crate::args::number
+    )]
     pub cone: Vec<f64>,
     /// Springs to sweep: rigid, firm, soft or N/m, comma-separated (sets projectile.spring).
-    #[arg(long, value_name = "S,..", value_delimiter = ',')]
+    #[arg(
+        long,
+        value_name = "S,..",
+        value_delimiter = ',',
+        allow_negative_numbers = true
+    )]
     pub spring: Vec<String>,
     /// Impact speeds to sweep, m/s, comma-separated (sets entry.speed).
-    #[arg(long, value_name = "m/s,..", value_delimiter = ',')]
+    #[arg(
+        long,
+        value_name = "m/s,..",
+        value_delimiter = ',',
+        allow_negative_numbers = true,
+        value_parser = crate::args::number
+    )]
     pub speed: Vec<f64>,
     /// Any scenario field: --set nose.h_body=0.1,0.25 (repeatable).
     #[arg(long, value_name = "KEY=V,..")]
     pub set: Vec<String>,
-    /// Output folder for results.csv and the figures.
+    /// Output folder for results.csv and the figures (created; its parent must exist).
     #[arg(long, value_name = "DIR", default_value = "sweep")]
     pub out: PathBuf,
     /// Skip the figures.
@@ -88,19 +105,20 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
 
 pub fn run(a: &SweepArgs) -> Result<()> {
     let runs = spec(a)?.expand()?;
+    gannet::paths::output_folder("--out", &a.out)?;
     let n = runs.len();
     let t = std::time::Instant::now();
     let results = study::run_all(runs)?;
     let csv = a.out.join("results.csv");
     study::write_csv(&results, &csv)?;
-    println!(
+    crate::out!(
         "{n} runs in {:.2} s -> {}",
         t.elapsed().as_secs_f64(),
         csv.display()
     );
     if !a.no_plots {
         for f in study::figures(&results, &a.out)? {
-            println!("figure {}", f.display());
+            crate::out!("figure {}", f.display());
         }
     }
     Ok(())

@@ -17,9 +17,9 @@ pub struct TableArgs {
 pub fn run(a: &TableArgs) -> Result<()> {
     let rows = paper::table3()?;
     if a.json {
-        println!("{}", serde_json::to_string_pretty(&rows)?);
+        crate::out!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
-        print!("{}", text(&rows));
+        crate::stdout::print(&text(&rows))?;
     }
     Ok(())
 }

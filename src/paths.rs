@@ -1,0 +1,121 @@
+//! The paths a user names for output, checked before anything runs: a file goes into a folder
+//! that exists (nothing is created for it), an output folder is created but not its parents.
+//! Every refusal is one line naming the flag, the path and what is allowed.
+
+use std::path::{Path, PathBuf};
+
+use anyhow::{Result, bail};
+
+/// The folder `path` would be written in (`.` for a bare file name).
+fn parent(path: &Path) -> PathBuf {
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// Check a file the user named with `flag` for writing: its folder must exist, it must not be a
+/// folder itself, and its name must end in `.{ext}` when `ext` is given.
+pub fn output_file(flag: &str, path: &Path, ext: Option<&str>) -> Result<()> {
+    let shown = path.display();
+    if let Some(ext) = ext {
+        let ok = path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case(ext));
+        if !ok {
+            bail!("invalid {flag}: {shown} (allowed: a file name ending in .{ext})");
+        }
+    }
+    if path.is_dir() {
+        bail!("invalid {flag}: {shown} (allowed: a file; this is a folder)");
+    }
+    let dir = parent(path);
+    if !dir.is_dir() {
+        bail!(
+            "invalid {flag}: {shown} (allowed: a file in an existing folder; {} {})",
+            dir.display(),
+            if dir.exists() {
+                "is not a folder"
+            } else {
+                "does not exist: create it first"
+            }
+        );
+    }
+    Ok(())
+}
+
+/// Make the output folder the user named with `flag`: created if missing, in a folder that
+/// exists (its parents are not created).
+pub fn output_folder(flag: &str, path: &Path) -> Result<()> {
+    let shown = path.display();
+    if path.is_dir() {
+        return Ok(());
+    }
+    if path.exists() {
+        bail!("invalid {flag}: {shown} (allowed: a folder; this is a file)");
+    }
+    let dir = parent(path);
+    if !dir.is_dir() {
+        bail!(
+            "invalid {flag}: {shown} (allowed: a new folder in an existing one; {} does not exist: create it first)",
+            dir.display()
+        );
+    }
+    std::fs::create_dir(path).map_err(|e| anyhow::anyhow!("creating {shown}: {e}"))
+}
+
+/// Create (or truncate) the file at `path` for writing, the error naming the path.
+pub fn create(path: &Path) -> Result<std::fs::File> {
+    std::fs::File::create(path).map_err(|e| anyhow::anyhow!("writing {}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn tmp(name: &str) -> PathBuf {
+        let d = std::env::temp_dir().join(format!("gannet-paths-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(&d).unwrap();
+        d
+    }
+
+    #[test]
+    fn a_file_goes_into_an_existing_folder_and_nothing_is_created() {
+        let d = tmp("file");
+        assert!(output_file("--csv", &d.join("a.csv"), None).is_ok());
+        let missing = d.join("no/such/a.png");
+        let e = output_file("--plot", &missing, Some("png")).unwrap_err();
+        let e = e.to_string();
+        assert!(
+            e.starts_with("invalid --plot: ") && e.contains(&missing.display().to_string()),
+            "{e}"
+        );
+        assert!(e.contains("does not exist"), "{e}");
+        assert!(!d.join("no").exists(), "no folder was created");
+        let e = output_file("--plot", &d.join("x"), Some("png")).unwrap_err();
+        assert!(e.to_string().contains("ending in .png"), "{e}");
+        let e = output_file("--csv", &d, None).unwrap_err();
+        assert!(e.to_string().contains("this is a folder"), "{e}");
+        assert!(output_file("--plot", Path::new("run.PNG"), Some("png")).is_ok());
+    }
+
+    #[test]
+    fn an_output_folder_is_made_but_not_its_parents() {
+        let d = tmp("folder");
+        let out = d.join("out");
+        output_folder("--out", &out).unwrap();
+        assert!(out.is_dir());
+        output_folder("--out", &out).unwrap();
+        let e = output_folder("--out", &d.join("a/b"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("a/b") && e.contains("create it first"), "{e}");
+        assert!(!d.join("a").exists());
+        std::fs::write(d.join("f"), "").unwrap();
+        let e = output_folder("--out", &d.join("f"))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("this is a file"), "{e}");
+    }
+}
