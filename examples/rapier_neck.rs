@@ -7,7 +7,7 @@
 use std::path::PathBuf;
 
 use clap::Parser;
-use gannet::plot::{self, Mark, Panel, Series};
+use gannet::plot::{self, Colour, Dash, Look, Panel, Rule, Series};
 use gannet_rapier::prelude::*;
 use rapier3d_f64::prelude::*;
 
@@ -86,26 +86,24 @@ fn main() -> anyhow::Result<()> {
         series: paths
             .into_iter()
             .enumerate()
-            .map(|(i, pts)| Series {
-                label: format!("segment {}", i + 1),
-                points: pts,
-                mark: Mark::Line,
-                colour: i,
+            .map(|(i, pts)| {
+                // One spring, one colour (the firm spring's): the segments by line style.
+                let look = Look::dashed(Colour::Palette(1), Dash::ALL[i % Dash::ALL.len()]);
+                Series::new(format!("segment {}", i + 1), pts, look)
             })
             .collect(),
-        hlines: vec![("free surface".into(), 0.0, 7)],
+        hlines: vec![Rule {
+            label: "free surface".into(),
+            at: 0.0,
+            look: Look::line(Colour::Grey),
+        }],
         ..Default::default()
     };
     let angle = Panel {
         title: "Neck bending: angle between rear body and nose".into(),
         x_label: "t (ms)".into(),
         y_label: "angle (deg)".into(),
-        series: vec![Series {
-            label: String::new(),
-            points: bend,
-            mark: Mark::Line,
-            colour: 0,
-        }],
+        series: vec![Series::new("", bend, Look::line(Colour::Palette(1)))],
         ..Default::default()
     };
     let png = a.out.join("rapier_neck.png");

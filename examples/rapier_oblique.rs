@@ -7,11 +7,13 @@
 use std::path::PathBuf;
 
 use clap::Parser;
-use gannet::plot::{self, Mark, Panel, Series};
+use gannet::plot::{self, Colour, Dash, Look, Panel, Rule, Series};
 use gannet_core::presets::Spring;
 use gannet_rapier::prelude::*;
 use rapier3d_f64::prelude::*;
 
+/// The paper's colour of the rigid projectile.
+const RIGID: Colour = Colour::Palette(0);
 #[derive(Parser)]
 struct Args {
     /// Output folder (CSV and PNG).
@@ -100,44 +102,24 @@ fn main() -> anyhow::Result<()> {
         title: format!("Nose tip trajectory, {} deg from vertical", a.tilt),
         x_label: "x (m)".into(),
         y_label: "y (m), surface at 0".into(),
-        series: vec![Series {
-            label: "tip".into(),
-            points: traj,
-            mark: Mark::Line,
-            colour: 0,
+        series: vec![Series::new("tip", traj, Look::line(RIGID))],
+        hlines: vec![Rule {
+            label: "free surface".into(),
+            at: 0.0,
+            look: Look::line(Colour::Grey),
         }],
-        hlines: vec![("free surface".into(), 0.0, 2)],
         ..Default::default()
     };
     let forces = Panel {
         title: "Water forces on the nose".into(),
         x_label: "t (ms)".into(),
         y_label: "force (N)".into(),
+        // One projectile (rigid, blue): the forces by line style.
         series: vec![
-            Series {
-                label: "F_u (unsteady)".into(),
-                points: fu,
-                mark: Mark::Line,
-                colour: 0,
-            },
-            Series {
-                label: "F_d (steady drag)".into(),
-                points: fd,
-                mark: Mark::Line,
-                colour: 1,
-            },
-            Series {
-                label: "F_b (buoyancy)".into(),
-                points: fb,
-                mark: Mark::Line,
-                colour: 2,
-            },
-            Series {
-                label: "cross-flow drag".into(),
-                points: fc,
-                mark: Mark::Line,
-                colour: 3,
-            },
+            Series::new("F_u (unsteady)", fu, Look::line(RIGID)),
+            Series::new("F_d (steady drag)", fd, Look::dashed(RIGID, Dash::Dashed)),
+            Series::new("F_b (buoyancy)", fb, Look::dashed(RIGID, Dash::Dotted)),
+            Series::new("cross-flow drag", fc, Look::dashed(RIGID, Dash::LongDash)),
         ],
         ..Default::default()
     };

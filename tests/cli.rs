@@ -155,10 +155,10 @@ fn sweep_over_flags_and_over_a_file() {
     let csv = std::fs::read_to_string(d.join("results.csv")).unwrap();
     assert_eq!(csv.lines().count(), 9);
     for f in [
-        "fig7a_cmax_vs_omega.png",
-        "fig10a_jerk_vs_speed.png",
+        "fig7_peaks_vs_omega.png",
+        "fig10_jerk_vs_speed.png",
         "fig9_impulse_vs_speed.png",
-        "fig8b_energy_vs_depth.png",
+        "fig8_energy_vs_depth.png",
     ] {
         assert!(is_png(&d.join(f)), "{f}");
     }
@@ -201,12 +201,67 @@ fn paper_writes_the_study() {
         91
     );
     for f in [
-        "force_time_body.png",
-        "force_time_nose.png",
-        "fig7a_cmax_vs_omega.png",
-        "fig8b_energy_vs_depth.png",
+        "fig5_cmax_vs_beta.png",
+        "fig7_peaks_vs_omega.png",
+        "fig8_energy_vs_depth.png",
+        "fig9_impulse_vs_speed.png",
+        "fig10_jerk_vs_speed.png",
+        "force_time_body_10-40deg.png",
+        "force_time_nose_10-40deg.png",
+        "force_time_body_45-80deg.png",
+        "force_time_nose_45-80deg.png",
+        "rapier_drop.png",
     ] {
         assert!(is_png(&d.join(f)), "{f}");
+    }
+    // Table 3 says what each row is with the names of the study's CSV: the same peak kind for
+    // the same run (rigid, 2.2 m/s), in the text, the JSON and the CSV.
+    let rows: Vec<serde_json::Value> =
+        serde_json::from_str(&std::fs::read_to_string(d.join("table3.json")).unwrap()).unwrap();
+    let csv = std::fs::read_to_string(d.join("study.csv")).unwrap();
+    let head: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let col = |name: &str| head.iter().position(|h| *h == name).unwrap();
+    let (beta, spring, speed, kind) = (
+        col("nose.beta_deg"),
+        col("projectile.spring"),
+        col("entry.speed"),
+        col("peak_kind_body"),
+    );
+    let text = std::fs::read_to_string(d.join("table3.txt")).unwrap();
+    for r in &rows {
+        let b = r["beta_deg"].as_f64().unwrap();
+        let in_csv = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect::<Vec<_>>())
+            .find(|c| {
+                c[beta].parse::<f64>().unwrap() == b
+                    && c[spring] == "rigid"
+                    && c[speed].parse::<f64>().unwrap() == 2.2
+            })
+            .unwrap();
+        let k = r["peak_kind"].as_str().unwrap();
+        assert_eq!(k, in_csv[kind], "beta {b}");
+        let line = text
+            .lines()
+            .find(|l| l.split('|').next().unwrap().trim() == b.to_string())
+            .unwrap();
+        assert!(line.contains(k), "{line}");
+        // Every rigid prototype's value sits on the kink at S = L_p.
+        assert!((r["depth_over_peak_depth"].as_f64().unwrap() - 1.0).abs() < 1e-6);
+        let paper = r["paper_value"].as_str().unwrap();
+        assert_eq!(paper, if b <= 30.0 { "transition" } else { "peak" }, "{b}");
+        assert!(line.contains(&format!("| {paper:<10} |")), "{line}");
+    }
+    let kind_of = |b: f64| {
+        rows.iter().find(|r| r["beta_deg"] == b).unwrap()["peak_kind"]
+            .as_str()
+            .unwrap()
+            .to_string()
+    };
+    assert_eq!(kind_of(10.0), "at_peak_depth");
+    for b in [25.0, 30.0, 40.0, 80.0] {
+        assert_eq!(kind_of(b), "local_maximum", "{b}");
     }
 }
 
@@ -235,6 +290,257 @@ fn bad_input_is_a_clear_error() {
     assert!(e.contains("nose.beta_deg") && e.contains("100"), "{e}");
     let e = fails(&["simulate", "--scenario", "/nonexistent/x.toml"]);
     assert!(e.contains("/nonexistent/x.toml"), "{e}");
+}
+
+#[test]
+fn the_text_output_says_what_the_json_says() {
+    let out = ok(&["simulate", "--duration", "0.05"]);
+    assert!(out.contains("over 0.05 s after impact"), "{out}");
+    assert!(
+        out.contains("(local_maximum)") && !out.contains("LocalMaximum"),
+        "{out}"
+    );
+    assert!(out.contains("firm spring (8160 N/m)"), "{out}");
+    let out = ok(&["simulate", "--spring", "5000"]);
+    assert!(out.contains("5000 N/m spring"), "{out}");
+    assert!(out.contains("over 0.1 s after impact"), "{out}");
+    let d = scratch("text");
+    let f = d.join("one.toml");
+    std::fs::write(
+        &f,
+        "[projectile]\nmasses = [0.6]\n[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n",
+    )
+    .unwrap();
+    let out = ok(&["simulate", "--scenario", f.to_str().unwrap()]);
+    assert!(out.contains("1 segment (rigid)"), "{out}");
+}
+
+#[test]
+fn a_closed_pipe_ends_the_command_quietly() {
+    use std::process::Stdio;
+    let d = scratch("pipe");
+    // The reader goes away before the command prints (`gannet paper | head -0`).
+    for args in [
+        vec!["paper", "--out", d.join("p").to_str().unwrap()],
+        vec!["table"],
+        vec!["fmu", "--out", d.join("f").to_str().unwrap()],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_gannet"))
+            .args(&args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .unwrap();
+        drop(child.stdout.take());
+        let o = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(0), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
+fn memory_follows_the_request() {
+    let d = scratch("memory");
+    let f = d.join("fine.toml");
+    std::fs::write(
+        &f,
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3.1\n[run]\noutput_interval = 1e-9\n",
+    )
+    .unwrap();
+    let s = f.to_str().unwrap();
+    // Without --csv nothing is sampled: the metrics come from the solver (10^8 samples would
+    // take minutes and gigabytes).
+    let m: serde_json::Value =
+        serde_json::from_str(&ok(&["simulate", "--scenario", s, "--json"])).unwrap();
+    assert!(m["c_max_body"].is_number());
+    // A plot keeps a bounded number of points whatever the interval.
+    let png = d.join("fine.png");
+    ok(&["simulate", "--scenario", s, "--plot", png.to_str().unwrap()]);
+    assert!(is_png(&png));
+    // A CSV of 10^8 rows is refused before anything is written, with the way out.
+    let csv = d.join("fine.csv");
+    let e = fails(&["simulate", "--scenario", s, "--csv", csv.to_str().unwrap()]);
+    assert!(
+        e.contains("run.output_interval")
+            && e.contains("1e-9")
+            && e.contains("run.max_samples = 1e7")
+            && e.contains("raise run.max_samples"),
+        "{e}"
+    );
+    assert!(!csv.exists());
+    // Raising the limit is how to get it: a coarser request that fits streams its rows.
+    std::fs::write(
+        &f,
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3.1\n[run]\noutput_interval = 1e-6\nmax_samples = 200000\n",
+    )
+    .unwrap();
+    ok(&["simulate", "--scenario", s, "--csv", csv.to_str().unwrap()]);
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap().lines().count(),
+        100_002
+    );
+    // Too many segments for the dense eigen-decomposition: refused, not aborted.
+    let masses = vec!["0.01"; 100_000].join(", ");
+    std::fs::write(
+        &f,
+        format!(
+            "[projectile]\nmasses = [{masses}]\nstiffness = 1e4\n[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n"
+        ),
+    )
+    .unwrap();
+    let e = fails(&["simulate", "--scenario", s]);
+    assert!(
+        e.contains("projectile.segments") && e.contains("100000") && e.contains("[1, 4000]"),
+        "{e}"
+    );
+}
+
+/// Bad input of every kind: exit code 2 and one line naming what is wrong, never a panic, an
+/// abort or Rust's Debug text.
+#[test]
+fn bad_inputs_are_one_line_errors() {
+    let d = scratch("fuzz");
+    let dir = d.to_str().unwrap().to_string();
+    let bad_toml = d.join("bad.toml");
+    std::fs::write(&bad_toml, "[nose\nbeta_deg = 60\n").unwrap();
+    let unknown = d.join("unknown.toml");
+    std::fs::write(
+        &unknown,
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nsteps = 3\n",
+    )
+    .unwrap();
+    let p = |f: &std::path::Path| f.to_str().unwrap().to_string();
+    let case = |a: &[&str], n: &[&str]| -> (Vec<String>, Vec<String>) {
+        (
+            a.iter().map(|s| s.to_string()).collect(),
+            n.iter().map(|s| s.to_string()).collect(),
+        )
+    };
+    let cases = [
+        case(
+            &["simulate", "--spring", "-100"],
+            &["projectile.spring", "-100", ">= 0"],
+        ),
+        case(&["simulate", "--spring", ""], &["projectile.spring"]),
+        case(&["simulate", "--spring", "bouncy"], &["--spring", "bouncy"]),
+        case(
+            &["simulate", "--plot", "noext"],
+            &["--plot", "noext", ".png"],
+        ),
+        case(
+            &["simulate", "--plot", "/nonexistent/dir/x.png"],
+            &["--plot", "/nonexistent/dir/x.png", "does not exist"],
+        ),
+        case(
+            &["simulate", "--csv", "/nonexistent/x.csv"],
+            &["--csv", "/nonexistent/x.csv"],
+        ),
+        case(&["simulate", "--csv", &dir], &["--csv", "folder"]),
+        case(
+            &["paper", "--out", "/nonexistent/a/b"],
+            &["--out", "/nonexistent/a/b"],
+        ),
+        case(
+            &["sweep", "--cone", "45", "--out", "/nonexistent/s"],
+            &["--out", "/nonexistent/s"],
+        ),
+        case(&["simulate", "--cone", "abc"], &["--cone", "abc"]),
+        case(&["simulate", "--cone"], &["--cone"]),
+        case(
+            &["simulate", "--cone", "nan"],
+            &["--cone", "nose.beta_deg", "NaN"],
+        ),
+        case(&["simulate", "--cone", "inf"], &["nose.beta_deg", "inf"]),
+        case(
+            &["simulate", "--cone", "85"],
+            &["nose.beta_deg", "85", "[10, 80]"],
+        ),
+        case(
+            &["simulate", "--speed", "0"],
+            &["--speed", "entry.speed", "> 0"],
+        ),
+        case(&["simulate", "--height", "-1"], &["entry.height", "-1"]),
+        case(
+            &["simulate", "--speed", "1", "--height", "1"],
+            &["--speed", "--height"],
+        ),
+        case(
+            &["simulate", "--duration", "-1"],
+            &["--duration", "run.duration", "-1"],
+        ),
+        case(
+            &["simulate", "--damping", "-1"],
+            &["projectile.damping", "-1"],
+        ),
+        case(&["simulate", "--bogus"], &["--bogus"]),
+        case(&["bogus"], &["bogus"]),
+        case(&[], &["subcommand"]),
+        case(
+            &["simulate", "--scenario", "/nonexistent.toml"],
+            &["/nonexistent.toml"],
+        ),
+        case(&["simulate", "--scenario", &dir], &[&dir]),
+        case(
+            &["simulate", "--scenario", &p(&bad_toml)],
+            &["bad.toml", "line 1"],
+        ),
+        case(
+            &["simulate", "--scenario", &p(&unknown)],
+            &["steps", "line 6"],
+        ),
+        case(
+            &["law", "--depth", "0.01", "--velocity", "1e300"],
+            &["velocity = 1e300", "not a finite number"],
+        ),
+        case(
+            &["law", "--depth", "nan", "--velocity", "1"],
+            &["--depth", "NaN"],
+        ),
+        case(&["law", "--depth", "0.01"], &["--velocity"]),
+        case(
+            &["sweep", "--cone", "45,abc", "--out", &dir],
+            &["--cone", "abc"],
+        ),
+        case(
+            &["sweep", "--set", "nope", "--out", &dir],
+            &["--set", "nope"],
+        ),
+        case(
+            &["sweep", "--set", "nose.colour=1", "--out", &dir],
+            &["colour"],
+        ),
+        case(
+            &["sweep", "--speed", "-1", "--out", &dir],
+            &["entry.speed", "-1"],
+        ),
+        case(
+            &["fmu", "--segments", "0", "--out", &dir],
+            &["segments", "1..="],
+        ),
+        case(
+            &["fmu", "--segments", "5000", "--out", &dir],
+            &["segments = 5000", "4000"],
+        ),
+        case(&["table", "extra"], &["extra"]),
+    ];
+    for (args, needles) in &cases {
+        let args: Vec<&str> = args.iter().map(String::as_str).collect();
+        let e = fails(&args);
+        let lines: Vec<&str> = e.lines().collect();
+        assert_eq!(lines.len(), 1, "{args:?}: {e}");
+        assert!(lines[0].starts_with("error: "), "{args:?}: {e}");
+        for bad in ["panicked", "Some(", "Error(", "Error {", "Os {", "Usage:"] {
+            assert!(!e.contains(bad), "{args:?}: {bad:?} in {e}");
+        }
+        for n in needles {
+            assert!(e.contains(n.as_str()), "{args:?}: {n:?} missing in {e}");
+        }
+    }
+    assert!(
+        !std::path::Path::new("/nonexistent").exists(),
+        "no folder created"
+    );
 }
 
 #[test]
