@@ -293,9 +293,7 @@ mod tests {
         };
         let e = c.validate().unwrap_err().to_string();
         assert!(
-            e.contains("projectile.segments")
-                && e.contains("1000001")
-                && e.contains("[1, 1e6]"),
+            e.contains("projectile.segments") && e.contains("1000001") && e.contains("[1, 1e6]"),
             "{e}"
         );
         // Projectile::new validates before it builds anything.

@@ -13,7 +13,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
 use crate::series;
-use gannet::plot::{self, Mark, Panel, Series};
+use gannet::plot::{self, Colour, Dash, Look, Marker, Panel, Series};
 
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
@@ -223,18 +223,12 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
         x_label: "evaluation".into(),
         y_label: format!("{} ({})", q.name, q.unit),
         series: vec![
-            Series {
-                label: "design tried".into(),
-                points: tried,
-                mark: Mark::Points,
-                colour: 7,
-            },
-            Series {
-                label: "best feasible so far".into(),
-                points: running,
-                mark: Mark::Line,
-                colour: 0,
-            },
+            Series::new(
+                "design tried",
+                tried,
+                Look::points(Colour::Grey, Marker::nth(0)),
+            ),
+            Series::new("best feasible so far", running, Look::line(Colour::Black)),
         ],
         ..Default::default()
     };
@@ -246,14 +240,25 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
         y_label: "C_body (-)".into(),
         ..Default::default()
     };
-    let mut designs = vec![("best design".to_string(), best.clone(), 0)];
-    for (spring, colour) in [(Spring::Rigid, 3), (Spring::Firm, 2)] {
+    // The paper's colours for its springs (rigid blue, firm orange); the best design in black.
+    let mut designs = vec![(
+        "best design".to_string(),
+        best.clone(),
+        Look::line(Colour::Black),
+    )];
+    for (spring, look) in [
+        (
+            Spring::Rigid,
+            Look::dashed(Colour::Palette(0), Dash::Dashed),
+        ),
+        (Spring::Firm, Look::dashed(Colour::Palette(1), Dash::Dashed)),
+    ] {
         let mut s = best.clone();
         s.projectile = Default::default();
         s.projectile.spring = Some(spring.label());
-        designs.push((format!("paper, {}", spring.label()), s, colour));
+        designs.push((format!("paper, {}", spring.label()), s, look));
     }
-    for (label, mut s, colour) in designs {
+    for (label, mut s, look) in designs {
         if let Some(u) = speed {
             s.entry = gannet_core::scenario::EntrySpec {
                 speed: Some(u),
@@ -265,13 +270,9 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
         let u0 = sc.entry.impact_speed(sc.projectile.law().water().g);
         let mut sc = sc;
         sc.run.duration = sc.run.duration.min(12.0 * h / u0).max(4.0 * h / u0);
-        let ts = series::record(&sc, h / u0 / 100.0)?;
-        curves.series.push(Series {
-            label,
-            points: ts.xy(T_STAR.quantity.name, C_BODY.quantity.name),
-            mark: Mark::Line,
-            colour,
-        });
+        let (x, y) = (T_STAR.quantity.name, C_BODY.quantity.name);
+        let ts = series::record(&sc, h / u0 / 100.0, &[x, y])?;
+        curves.series.push(Series::new(label, ts.xy(x, y), look));
     }
     plot::draw(&out.join("optimize.png"), &[history, curves], 1, 2)
 }
