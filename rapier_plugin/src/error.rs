@@ -5,7 +5,7 @@ use rapier3d_f64::prelude::RigidBodyHandle;
 #[derive(Debug, thiserror::Error)]
 pub enum PluginError {
     /// A parameter out of range: the field, the value and what is allowed.
-    #[error("{0}")]
+    #[error(transparent)]
     Invalid(#[from] gannet_core::Error),
     #[error("rigid body {0:?} is not in the RigidBodySet")]
     UnknownBody(RigidBodyHandle),

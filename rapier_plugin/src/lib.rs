@@ -32,6 +32,7 @@
 //! println!("depth {} m, added mass {} kg", nose.depth, nose.added_mass);
 //! ```
 
+pub mod compare;
 pub mod drop;
 pub mod error;
 pub mod geometry;

@@ -35,17 +35,56 @@ pub struct WettedBody {
 }
 
 /// Where a wetted body's buoyancy comes from.
+///
+/// A rigid projectile floats alike either way (its colliders are the law's cone and body). A
+/// sprung one does not once its rear body is wet: with [`Geometry`](Self::Geometry) the rear
+/// body's buoyancy acts on the rear body, with [`Law`](Self::Law) on the nose, through the
+/// spring. The paper's 1-D model is the second (its equation (3.5) and appendix B: only the
+/// head feels the water), so a scene reproduces the core's peaks with `Law`; `Geometry` is the
+/// physical scene. What each floats, when to choose which, and the differences measured on
+/// every prototype of the paper: the repository's `docs/rapier.md`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub enum Buoyancy {
     /// Its colliders' submerged volume (exact, or by clipping their meshes) at their centre of
     /// buoyancy, and every other floating body of the scene its own: a projectile's segments
-    /// float by their own geometry.
+    /// float by their own geometry (`per-segment`).
     #[default]
     Geometry,
     /// The law's `F_b = rho g V_s(S)` on the nose alone, for the cone and the body of length
-    /// `h_body` behind it along the nose's penetration: the paper's convention, in which the
-    /// nose carries a whole projectile's buoyancy.
+    /// `h_body` behind it along the nose's penetration: the paper's convention (`paper`), in
+    /// which the nose carries a whole projectile's buoyancy.
     Law,
+}
+
+impl Buoyancy {
+    /// Both conventions, the default first.
+    pub const ALL: [Buoyancy; 2] = [Buoyancy::Geometry, Buoyancy::Law];
+
+    /// `per-segment` ([`Geometry`](Self::Geometry)) or `paper` ([`Law`](Self::Law)); an error
+    /// names `field` (a flag, a key), the value and what is allowed.
+    pub fn parse(field: &str, s: &str) -> gannet_core::Result<Self> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "per-segment" => Ok(Buoyancy::Geometry),
+            "paper" => Ok(Buoyancy::Law),
+            _ => Err(invalid(field, format!("{s:?}"), "paper or per-segment")),
+        }
+    }
+
+    /// The name [`Self::parse`] reads.
+    pub fn label(&self) -> &'static str {
+        match self {
+            Buoyancy::Geometry => "per-segment",
+            Buoyancy::Law => "paper",
+        }
+    }
+
+    /// What floats, in words.
+    pub fn description(&self) -> &'static str {
+        match self {
+            Buoyancy::Geometry => "each segment floats by its own geometry",
+            Buoyancy::Law => "the law's buoyancy of cone and body on the nose, as the paper",
+        }
+    }
 }
 
 impl WettedBody {
