@@ -1,13 +1,18 @@
-//! A vertical drop of the paper's prototype in rapier, with the water-entry hook.
+//! A vertical drop of the paper's prototype in rapier, with the water-entry hook, beside the
+//! core's 1-D model of the same prototype.
 //!
 //!     cargo run --release --example rapier_drop -- --cone 60 --spring firm --speed 3.1 --json
+//!     cargo run --release --example rapier_drop -- --cone 45 --spring soft --speed 2.2 --buoyancy paper
 //!
-//! With `--json` it prints the keys of `gannet simulate --json` that a rapier drop measures.
+//! `--buoyancy per-segment` (the default) floats each segment by its own geometry, `paper` puts
+//! the buoyancy of cone and body on the nose as the paper's model does (docs/rapier.md). With
+//! `--json` it prints the keys of `gannet simulate --json` that a rapier drop measures, the core's
+//! body peak and the relative differences.
 
 use clap::Parser;
-use gannet_core::presets::{self, Spring};
-use gannet_rapier::drop::vertical_drop;
-use gannet_rapier::prelude::SegmentedProjectileBuilder;
+use gannet_core::presets::Spring;
+use gannet_rapier::compare;
+use gannet_rapier::prelude::Buoyancy;
 
 #[derive(Parser)]
 #[command(about = "Vertical water entry of the paper's prototype in rapier3d")]
@@ -27,6 +32,10 @@ struct Args {
     /// Simulated time after impact, s.
     #[arg(long, default_value_t = 0.1)]
     duration: f64,
+    /// Buoyancy: per-segment (each segment floats by its own geometry) or paper (the law's
+    /// buoyancy of cone and body on the nose, as the paper's 1-D model).
+    #[arg(long, default_value = "per-segment")]
+    buoyancy: String,
     /// Print one JSON object.
     #[arg(long)]
     json: bool,
@@ -35,30 +44,35 @@ struct Args {
 fn main() -> anyhow::Result<()> {
     let a = Args::parse();
     let spring = Spring::parse("--spring", &a.spring)?;
-    let chain = presets::prototype(a.cone, spring, presets::PAPER_DAMPING)?;
-    let r = vertical_drop(
-        SegmentedProjectileBuilder::paper(a.cone, spring)?,
-        a.cone,
-        &chain.masses,
-        a.speed,
-        a.dt,
-        a.duration,
-    )?;
+    let buoyancy = Buoyancy::parse("--buoyancy", &a.buoyancy)?;
+    let c = compare::paper_prototype(a.cone, spring, a.speed, a.dt, a.duration, buoyancy)?;
+    let r = &c.scene;
     if a.json {
         let v = serde_json::json!({
-            "c_max_body": r.c_max_body,
-            "t_star_max_body": r.t_star_max_body,
+            "c_max_body": c.c_max_body,
+            "t_star_max_body": c.t_star_max_body,
+            "peak_kind_body": c.core.peak_kind_body,
             "c_max_nose": r.c_max_nose,
             "t_star_max_nose": r.t_star_max_nose,
             "u0": a.speed,
             "beta_deg": a.cone,
             "spring": spring.label(),
             "dt": a.dt,
+            "buoyancy": buoyancy.label(),
+            "core": {
+                "c_max_body": c.core.c_max_body,
+                "t_star_max_body": c.core.t_star_max_body,
+            },
+            "relative_difference": {
+                "c_max_body": c.c_max_body_difference(),
+                "t_star_max_body": c.t_star_max_body_difference(),
+            },
             "warnings": r.warnings,
         });
         println!("{v}");
     } else {
         let f = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:.5}"));
+        let pct = |x: Option<f64>| x.map_or("-".into(), |v| format!("{:+.2} %", 100.0 * v));
         println!(
             "rapier drop: beta = {} deg, {}, U0 = {} m/s, dt = {} s",
             a.cone,
@@ -67,15 +81,34 @@ fn main() -> anyhow::Result<()> {
             a.dt
         );
         println!(
+            "  buoyancy {}: {}",
+            buoyancy.label(),
+            buoyancy.description()
+        );
+        println!(
             "  C_max body {} at t* = {}",
-            f(r.c_max_body),
-            f(r.t_star_max_body)
+            f(c.c_max_body),
+            f(c.t_star_max_body)
         );
         println!(
             "  C_max nose {} at t* = {}",
             f(r.c_max_nose),
             f(r.t_star_max_nose)
         );
+        println!(
+            "core (the 1-D model, its buoyancy on the nose): C_max body {} at t* = {}",
+            f(c.core.c_max_body),
+            f(c.core.t_star_max_body)
+        );
+        println!(
+            "rapier ({} buoyancy) - core, relative: C_max body {}, t* {}",
+            buoyancy.label(),
+            pct(c.c_max_body_difference()),
+            pct(c.t_star_max_body_difference())
+        );
+        for w in &r.warnings {
+            println!("warning: {w}");
+        }
     }
     Ok(())
 }
