@@ -107,22 +107,26 @@ pub fn run(a: &LawArgs) -> Result<()> {
         law.peak_depth(),
         law.cone_height()
     );
-    let head = |name: &str, unit: &str| format!("{:>16}", format!("{name} [{unit}]"));
-    let mut line = format!(
-        "{}{}",
-        head(DEPTH.name, DEPTH.unit),
-        head(VELOCITY.name, VELOCITY.unit)
-    );
-    for o in OUTPUTS {
-        line += &head(o.quantity.name, o.quantity.unit);
-    }
-    text += &line;
+    // Each column as wide as its header (`submerged_volume [m3]` is 21), at least 15, and a
+    // blank between columns.
+    let heads: Vec<String> = [(DEPTH.name, DEPTH.unit), (VELOCITY.name, VELOCITY.unit)]
+        .into_iter()
+        .chain(OUTPUTS.iter().map(|o| (o.quantity.name, o.quantity.unit)))
+        .map(|(name, unit)| format!("{name} [{unit}]"))
+        .collect();
+    let widths: Vec<usize> = heads.iter().map(|h| h.len().max(15)).collect();
+    let line: Vec<String> = heads
+        .iter()
+        .zip(&widths)
+        .map(|(h, w)| format!("{h:>w$}"))
+        .collect();
+    text += &line.join(" ");
     text.push('\n');
     for &(s, v) in &points {
         let f = law.evaluate(s, v);
-        let mut line = format!("{s:>16.5}{v:>16.3}");
-        for o in OUTPUTS {
-            line += &format!("{:>16.5e}", (o.value)(&f));
+        let mut line = format!("{s:>w0$.5} {v:>w1$.3}", w0 = widths[0], w1 = widths[1]);
+        for (o, w) in OUTPUTS.iter().zip(&widths[2..]) {
+            line += &format!(" {:>w$.5e}", (o.value)(&f));
         }
         text += &line;
         text.push('\n');

@@ -26,7 +26,7 @@ pub fn run(a: &TableArgs) -> Result<()> {
 
 /// Table 3 as aligned text: each row's numbers, what our value is (`peak_kind_body`, as
 /// `simulate --json` and the study's CSV name it, with the depth of the peak over `L_p`), what the
-/// paper's value is, and whether SPEC 6 checks it; then what the names mean.
+/// paper's value is, and whether the project checks it; then what the names mean.
 pub fn text(rows: &[Table3Result]) -> String {
     let mut s = String::new();
     let _ = writeln!(
@@ -36,7 +36,7 @@ pub fn text(rows: &[Table3Result]) -> String {
     );
     let _ = writeln!(
         s,
-        "{:>6} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>5} | {:<29} | {:<10} | SPEC 6",
+        "{:>6} | {:>8} {:>8} {:>8} {:>8} | {:>8} {:>8} {:>8} {:>8} | {:>5} | {:<29} | {:<10} | checked",
         "beta",
         "C_max",
         "paper",
@@ -101,7 +101,7 @@ pub fn text(rows: &[Table3Result]) -> String {
         .collect();
     let _ = writeln!(
         s,
-        "paper's: {} = the value at the transition S = L_p, not a slamming peak ({} deg, SPEC 6);",
+        "paper's: {} = the value at the transition S = L_p, not a slamming peak ({} deg);",
         PaperValue::Transition.name(),
         transition.join(", ")
     );
