@@ -259,8 +259,9 @@ fn paper_writes_the_study() {
             .unwrap()
             .to_string()
     };
-    assert_eq!(kind_of(10.0), "at_peak_depth");
-    for b in [25.0, 30.0, 40.0, 80.0] {
+    // Every rigid row is a maximum on the kink (the value falls just past S = L_p), the sharp
+    // cones' exceeded later by the entering body's buoyancy.
+    for b in [10.0, 25.0, 30.0, 40.0, 80.0] {
         assert_eq!(kind_of(b), "local_maximum", "{b}");
     }
 }
@@ -380,18 +381,22 @@ fn memory_follows_the_request() {
         std::fs::read_to_string(&csv).unwrap().lines().count(),
         100_002
     );
-    // Too many segments for the dense eigen-decomposition: refused, not aborted.
-    let masses = vec!["0.01"; 100_000].join(", ");
-    std::fs::write(
-        &f,
+    // 10^5 segments run (memory and time linear in N: no N x N matrix); more than the declared
+    // limit is refused before anything is built.
+    let chain = |n: usize| {
+        let masses = vec!["0.01"; n].join(", ");
         format!(
-            "[projectile]\nmasses = [{masses}]\nstiffness = 1e4\n[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n"
-        ),
-    )
-    .unwrap();
+            "[projectile]\nmasses = [{masses}]\nstiffness = 1e4\n[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = 0.01\n"
+        )
+    };
+    std::fs::write(&f, chain(100_000)).unwrap();
+    let m: serde_json::Value =
+        serde_json::from_str(&ok(&["simulate", "--scenario", s, "--json"])).unwrap();
+    assert_eq!(m["segments"], 100_000);
+    std::fs::write(&f, chain(1_000_001)).unwrap();
     let e = fails(&["simulate", "--scenario", s]);
     assert!(
-        e.contains("projectile.segments") && e.contains("100000") && e.contains("[1, 4000]"),
+        e.contains("projectile.segments") && e.contains("1000001") && e.contains("[1, 1e6]"),
         "{e}"
     );
 }
@@ -519,8 +524,8 @@ fn bad_inputs_are_one_line_errors() {
             &["segments", "1..="],
         ),
         case(
-            &["fmu", "--segments", "5000", "--out", &dir],
-            &["segments = 5000", "4000"],
+            &["fmu", "--segments", "10001", "--out", &dir],
+            &["segments = 10001", "1..=10000"],
         ),
         case(&["table", "extra"], &["extra"]),
     ];

@@ -27,8 +27,10 @@ pub fn segmented_projectile(segments: usize) -> Box<dyn Model> {
     Box::new(segmented_projectile::SegmentedProjectile::new(segments))
 }
 
-/// Largest segment count the packager accepts: the core's ([`gannet_core::parameters::SEGMENTS`]).
-pub const MAX_SEGMENTS: usize = gannet_core::parameters::MAX_SEGMENTS;
+/// Largest segment count the packager accepts. The modelDescription lists some ten variables a
+/// segment, each with its dependencies, which FMI tools read whole: some 7 kB a segment, 70 MB at
+/// this limit. The core itself runs chains up to [`gannet_core::parameters::MAX_SEGMENTS`].
+pub const MAX_SEGMENTS: usize = 10_000;
 
 /// The model a GUID names, if this binary generates the same GUID for it.
 pub fn from_guid(guid: &str) -> Option<Box<dyn Model>> {
@@ -69,8 +71,8 @@ impl Package {
 pub fn packages(segments: usize) -> Result<Vec<Package>, String> {
     if segments == 0 || segments > MAX_SEGMENTS {
         return Err(format!(
-            "segments = {segments} is out of range: allowed 1..={MAX_SEGMENTS} ({})",
-            gannet_core::parameters::SEGMENTS.description
+            "segments = {segments} is out of range: allowed 1..={MAX_SEGMENTS} (an FMU's \
+             modelDescription lists some 7 kB of variables a segment, which FMI tools read whole)"
         ));
     }
     Ok(vec![
