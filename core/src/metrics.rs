@@ -74,6 +74,9 @@ pub struct Metrics {
     pub ledger_max_residual: f64,
     /// The largest shortening `-e_j` of any link over the run (m), 0 if none shortens.
     pub max_compression: f64,
+    /// The largest shortening `x_1 - x_N` of the whole chain, rear body to nose (m): the
+    /// head's stroke towards the body; `max_compression` for N = 2, 0 if it never shortens.
+    pub max_neck_compression: f64,
     pub steps: usize,
     pub rhs_evals: usize,
 }
@@ -263,6 +266,13 @@ pub static MAX_COMPRESSION: Metric = metric(
     "the largest shortening of any link over the run, 0 if no link shortens",
     |m| Some(m.max_compression),
 );
+pub static MAX_NECK_COMPRESSION: Metric = metric(
+    "max_neck_compression",
+    "max(x_1 - x_N)",
+    "m",
+    "the largest shortening of the whole chain (rear body to nose) over the run: the head's stroke towards the body, max_compression for N = 2",
+    |m| Some(m.max_neck_compression),
+);
 pub static STEPS: Metric = metric("steps", "steps", "1", "accepted solver steps", |m| {
     Some(m.steps as f64)
 });
@@ -275,7 +285,7 @@ pub static RHS_EVALS: Metric = metric(
 );
 
 /// Every numeric metric, in the order of a sweep's CSV.
-pub static ALL: [&Metric; 26] = [
+pub static ALL: [&Metric; 27] = [
     &BETA,
     &SEGMENTS,
     &U0,
@@ -300,6 +310,7 @@ pub static ALL: [&Metric; 26] = [
     &ENERGY_END,
     &LEDGER_MAX,
     &MAX_COMPRESSION,
+    &MAX_NECK_COMPRESSION,
     &STEPS,
     &RHS_EVALS,
 ];

@@ -26,7 +26,10 @@ use crate::quantity::Quantity;
 use crate::scenario::PerLink;
 
 /// How a total is spread along the neck: relative weights from the rear to the head.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+///
+/// Read from `"uniform"`, `{ linear = r }`, `{ geometric = r }` or a list of numbers; anything
+/// else is refused with the word or key that was given and the four forms allowed.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(untagged)]
 pub enum Profile {
     /// `"uniform"` (every element alike; the only word allowed).
@@ -39,11 +42,56 @@ pub enum Profile {
 }
 
 /// The shaped profiles.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Shape {
     Linear(f64),
     Geometric(f64),
+}
+
+/// The forms a profile takes, for errors.
+const PROFILE_FORMS: &str =
+    "\"uniform\", { linear = r }, { geometric = r } or a list of weights [w_1, w_2, ..]";
+
+impl<'de> Deserialize<'de> for Profile {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> std::result::Result<Self, D::Error> {
+        use serde::de::Error as _;
+        let bad = |what: String| D::Error::custom(format!("{what}: expected {PROFILE_FORMS}"));
+        let number = |v: &toml::Value| match v {
+            toml::Value::Float(x) => Some(*x),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        };
+        match toml::Value::deserialize(d)? {
+            // The word is checked where the profile is used, with the field's name.
+            toml::Value::String(s) => Ok(Profile::Named(s)),
+            toml::Value::Array(a) => a
+                .iter()
+                .map(number)
+                .collect::<Option<Vec<f64>>>()
+                .map(Profile::Weights)
+                .ok_or_else(|| bad("a list with an element that is not a number".into())),
+            toml::Value::Table(t) => {
+                let mut it = t.iter();
+                match (it.next(), it.next()) {
+                    (Some((k, v)), None) => {
+                        let r = number(v).ok_or_else(|| bad(format!("{k} = {v}, not a number")))?;
+                        match k.as_str() {
+                            "linear" => Ok(Profile::Shaped(Shape::Linear(r))),
+                            "geometric" => Ok(Profile::Shaped(Shape::Geometric(r))),
+                            _ => Err(bad(format!("unknown profile `{k}`"))),
+                        }
+                    }
+                    _ => Err(bad(format!(
+                        "a table of {} keys ({})",
+                        t.len(),
+                        t.keys().cloned().collect::<Vec<_>>().join(", ")
+                    ))),
+                }
+            }
+            other => Err(bad(format!("{other}"))),
+        }
+    }
 }
 
 impl Default for Profile {

@@ -375,29 +375,67 @@ impl ScenarioSpec {
 }
 
 /// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
+///
+/// A number in the path indexes a list the table already holds (from 0): with
+/// `stiffness_profile = [1, 1, 1]` in `[projectile.neck]`, `projectile.neck.stiffness_profile.2`
+/// is its last weight.
 pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<()> {
-    let mut parts: Vec<&str> = path.split('.').collect();
-    let last = parts.pop().filter(|s| !s.is_empty()).ok_or_else(|| {
-        invalid(
+    let parts: Vec<&str> = path.split('.').collect();
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(invalid(
             "sweep key",
             format!("{path:?}"),
             "a dotted path such as nose.beta_deg",
-        )
-    })?;
-    let mut t = table;
-    for p in parts {
-        let entry = t
-            .entry(p.to_string())
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        t = entry.as_table_mut().ok_or_else(|| {
-            invalid(
+        ));
+    }
+    let (last, parents) = parts.split_last().expect("split gives one part at least");
+    // `at` is where the walk is, `done` the parts of the path it has walked.
+    let mut at = table;
+    for (i, p) in parents.iter().enumerate() {
+        let done = parts[..=i].join(".");
+        if parts[i + 1].parse::<usize>().is_ok() && !at.contains_key(*p) {
+            return Err(invalid(
                 "sweep key",
                 format!("{path:?}"),
-                format!("{p} is not a table"),
-            )
-        })?;
+                format!("an index into a list the base gives: {done} = [..] in the base"),
+            ));
+        }
+        let entry = at
+            .entry(p.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        if let toml::Value::Array(list) = entry {
+            // The next part indexes the list; it must be the last.
+            let rest = &parts[i + 1..];
+            let len = list.len();
+            let slot = rest[0]
+                .parse::<usize>()
+                .ok()
+                .filter(|_| rest.len() == 1)
+                .and_then(|j| list.get_mut(j))
+                .ok_or_else(|| {
+                    invalid(
+                        "sweep key",
+                        format!("{path:?}"),
+                        format!("{done} is a list of {len}: {done}.0 .. {done}.{}", len - 1),
+                    )
+                })?;
+            *slot = value;
+            return Ok(());
+        }
+        at = match entry {
+            toml::Value::Table(t) => t,
+            other => {
+                return Err(invalid(
+                    "sweep key",
+                    format!("{path:?}"),
+                    format!(
+                        "a path through tables or lists, but {done} is {other}: leave it out of the base or give it as a table"
+                    ),
+                ));
+            }
+        };
     }
-    t.insert(last.to_string(), value);
+    at.insert(last.to_string(), value);
     Ok(())
 }
 
@@ -631,6 +669,65 @@ mod tests {
                     e.contains(n),
                     "error for\n{text}\nshould contain {n:?}: {e}"
                 );
+            }
+        }
+    }
+
+    #[test]
+    fn set_path_reaches_the_neck_profiles_and_names_a_wrong_field() {
+        let base = format!(
+            "{BASE}[projectile.neck]\nsegments = 4\nmass = 0.03\nstiffness = 3000\ndamping = 10\ndamping_profile = [1, 1, 1]\n"
+        );
+        let set = |path: &str, v: f64| -> Result<Scenario> {
+            let mut t: toml::Table = toml::from_str(&base).unwrap();
+            set_path(&mut t, path, v.into())?;
+            ScenarioSpec::from_table(t)?.build()
+        };
+        // A profile's ratio: the table is created.
+        let s = set("projectile.neck.stiffness_profile.geometric", 2.0).unwrap();
+        let k = &s.projectile.chain().stiffness;
+        assert!((k[1] / k[0] - 2.0).abs() < 1e-12 && (k[2] / k[1] - 2.0).abs() < 1e-12);
+        // One weight of a listed profile.
+        let s = set("projectile.neck.damping_profile.2", 3.0).unwrap();
+        let c = &s.projectile.chain().damping;
+        assert!((c[2] / c[0] - 3.0).abs() < 1e-12 && c[0] == c[1], "{c:?}");
+        // Wrong fields are named, with what is allowed.
+        for (path, needles) in [
+            (
+                "projectile.neck.stiffness_profile.geometrc",
+                &[
+                    "geometrc",
+                    "projectile.neck.stiffness_profile",
+                    "{ geometric = r }",
+                ][..],
+            ),
+            (
+                "projectile.neck.damping_profile.3",
+                &[
+                    "projectile.neck.damping_profile is a list of 3",
+                    "damping_profile.2",
+                ],
+            ),
+            (
+                "projectile.neck.damping_profile.first",
+                &["projectile.neck.damping_profile.0"],
+            ),
+            (
+                "projectile.neck.stiffness.ratio",
+                &["projectile.neck.stiffness is 3000", "table"],
+            ),
+            (
+                "projectile.neck.stifness",
+                &["stifness", "stiffness_profile"],
+            ),
+            (
+                "projectile.neck.stiffness_profile.1",
+                &["projectile.neck.stiffness_profile = [..] in the base"],
+            ),
+        ] {
+            let e = set(path, 1.5).unwrap_err().to_string();
+            for n in needles {
+                assert!(e.contains(n), "{path}: {e} should contain {n:?}");
             }
         }
     }

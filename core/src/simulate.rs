@@ -119,6 +119,43 @@ impl Observable {
     }
 }
 
+/// A shortening the run follows (m, positive when shorter than at impact).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Shortening {
+    /// Of the most shortened link, `max_j (x_j - x_{j+1})`, 0 if none shortens.
+    Link,
+    /// Of the whole chain, rear body to nose, `x_1 - x_N`, 0 if it is not shorter.
+    Chain,
+}
+
+impl Shortening {
+    const ALL: [Shortening; 2] = [Shortening::Link, Shortening::Chain];
+
+    /// Its value on the state `y` of an `n`-segment chain (positions first).
+    fn value(self, y: &[f64], n: usize) -> f64 {
+        match self {
+            Shortening::Link => (0..n - 1).map(|j| y[j] - y[j + 1]).fold(0.0, f64::max),
+            Shortening::Chain => (y[0] - y[n - 1]).max(0.0),
+        }
+    }
+}
+
+/// The largest value of a [`Shortening`] so far, and the last two step ends' `(t, value)`.
+#[derive(Debug, Clone, Copy, Serialize, serde::Deserialize)]
+struct ShorteningTracker {
+    max: f64,
+    last: [(f64, f64); 2],
+}
+
+impl Default for ShorteningTracker {
+    fn default() -> Self {
+        ShorteningTracker {
+            max: 0.0,
+            last: [(f64::NEG_INFINITY, 0.0); 2],
+        }
+    }
+}
+
 /// How far a first peak must stand out, as a fraction of the run's force scale: the first peak
 /// is the first local maximum that rises above the value at impact by more than this.
 ///
@@ -234,9 +271,8 @@ pub struct Simulation {
     trackers: [PeakTracker; 3],
     events: Vec<EventRecord>,
     ledger_max: f64,
-    /// The largest shortening of any link so far (m), and the last two step ends' `(t, value)`.
-    max_compression: f64,
-    compression_last: [(f64, f64); 2],
+    /// The largest shortening so far of any link and of the whole chain (m): [`Shortening::ALL`].
+    shortening: [ShorteningTracker; 2],
     impulse: Option<f64>,
     reached_peak_depth: bool,
     buf_y: Vec<f64>,
@@ -304,8 +340,7 @@ impl Simulation {
             trackers: [PeakTracker::default(); 3],
             events: vec![],
             ledger_max: 0.0,
-            max_compression: 0.0,
-            compression_last: [(f64::NEG_INFINITY, 0.0); 2],
+            shortening: [ShorteningTracker::default(); 2],
             impulse: None,
             reached_peak_depth: false,
             buf_y: vec![0.0; n],
@@ -524,35 +559,38 @@ impl Simulation {
         }
     }
 
-    /// Follow the largest shortening of any link, `max_j (-e_j)` (SPEC 10): at the step ends,
-    /// and where it rose then fell, located on the dense output like a force peak.
+    /// Follow the largest shortening of any link, `max_j (-e_j)`, and of the whole
+    /// chain, `x_1 - x_N`: at the step ends, and where one rose then fell, located on the dense
+    /// output like a force peak.
     fn observe_compression(&mut self, t: f64) {
         let n = self.p.segments();
         if n < 2 {
             return;
         }
-        let shortening = |y: &[f64]| (0..n - 1).map(|j| y[j] - y[j + 1]).fold(0.0, f64::max);
-        let v = shortening(self.solver.y());
-        self.max_compression = self.max_compression.max(v);
-        let [a, b] = self.compression_last;
-        if t <= b.0 {
-            return;
-        }
-        if b.1 > a.1 && b.1 >= v && a.0.is_finite() {
-            let (solver, buf) = (&self.solver, &mut self.buf_y);
-            let f = |s: f64| {
-                if solver.dense(s, buf) {
-                    shortening(buf)
-                } else {
-                    f64::NEG_INFINITY
-                }
-            };
-            let (_, top) = brent_max(f, a.0, t, 1e-9 * (t - a.0));
-            if top.is_finite() {
-                self.max_compression = self.max_compression.max(top);
+        for (k, kind) in Shortening::ALL.into_iter().enumerate() {
+            let v = kind.value(self.solver.y(), n);
+            let tr = &mut self.shortening[k];
+            tr.max = tr.max.max(v);
+            let [a, b] = tr.last;
+            if t <= b.0 {
+                continue;
             }
+            if b.1 > a.1 && b.1 >= v && a.0.is_finite() {
+                let (solver, buf) = (&self.solver, &mut self.buf_y);
+                let f = |s: f64| {
+                    if solver.dense(s, buf) {
+                        kind.value(buf, n)
+                    } else {
+                        f64::NEG_INFINITY
+                    }
+                };
+                let (_, top) = brent_max(f, a.0, t, 1e-9 * (t - a.0));
+                if top.is_finite() {
+                    tr.max = tr.max.max(top);
+                }
+            }
+            tr.last = [b, (t, v)];
         }
-        self.compression_last = [b, (t, v)];
     }
 
     /// An observable on the dense output of the last two steps.
@@ -694,7 +732,8 @@ impl Simulation {
             depth_end: p.depth(self.solver.y()),
             energy_end_over_e0: energy.mechanical() / e0,
             ledger_max_residual: self.ledger_max,
-            max_compression: self.max_compression,
+            max_compression: self.shortening[0].max,
+            max_neck_compression: self.shortening[1].max,
             steps: self.solver.stats().accepted,
             rhs_evals: self.solver.stats().rhs_evals,
         }

@@ -316,3 +316,44 @@ fn max_compression_is_the_largest_shortening() {
     let m = paper::run_prototype(60.0, Spring::Rigid, 3.1).unwrap();
     assert_eq!(m.max_compression, 0.0);
 }
+
+/// `max_neck_compression` is the largest shortening `x_1 - x_N` of the whole chain: the link's
+/// own for N = 2, and on a neck of 8 segments at least any link's and within 1e-6 of a dense
+/// (1 us) sampling, never below it.
+#[test]
+fn max_neck_compression_is_the_whole_chains_shortening() {
+    use gannet_core::neck::NeckSpec;
+    use gannet_core::projectile::Projectile;
+    use gannet_core::simulate::{Sample, simulate_sampled};
+    let two = paper::run_prototype(60.0, Spring::Firm, 5.4).unwrap();
+    assert_eq!(two.max_neck_compression, two.max_compression);
+    let rigid = paper::run_prototype(60.0, Spring::Rigid, 5.4).unwrap();
+    assert_eq!(rigid.max_neck_compression, 0.0);
+    let law = paper::prototype(60.0, Spring::Firm).unwrap().law().clone();
+    let p = Projectile::new(NeckSpec::uniform(8, 0.04).chain(60.0).unwrap(), law).unwrap();
+    let mut sampled: f64 = 0.0;
+    let sim = simulate_sampled(
+        &p,
+        Entry::Speed(5.4),
+        &RunOptions::default(),
+        1e-6,
+        &mut |s: &Sample| sampled = sampled.max(s.y[0] - s.y[7]),
+    )
+    .unwrap();
+    let m = sim.metrics();
+    // Seven links in series share the stroke: the whole neck shortens by several links' worth.
+    assert!(
+        m.max_neck_compression > 3.0 * m.max_compression,
+        "{} vs {}",
+        m.max_neck_compression,
+        m.max_compression
+    );
+    assert!(
+        sampled <= m.max_neck_compression * (1.0 + 1e-9),
+        "{sampled}"
+    );
+    assert!(
+        sampled >= m.max_neck_compression * (1.0 - 1e-6),
+        "{sampled}"
+    );
+}
