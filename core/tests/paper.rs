@@ -329,7 +329,7 @@ fn max_neck_compression_is_the_whole_chains_shortening() {
     assert_eq!(two.max_neck_compression, two.max_compression);
     let rigid = paper::run_prototype(60.0, Spring::Rigid, 5.4).unwrap();
     assert_eq!(rigid.max_neck_compression, 0.0);
-    let law = paper::prototype(60.0, Spring::Firm).unwrap().law().clone();
+    let law = *paper::prototype(60.0, Spring::Firm).unwrap().law();
     let p = Projectile::new(NeckSpec::uniform(8, 0.04).chain(60.0).unwrap(), law).unwrap();
     let mut sampled: f64 = 0.0;
     let sim = simulate_sampled(
