@@ -1,0 +1,896 @@
+//! A worked study (docs/neck-study.md): the softest neck of 8 segments that keeps within a
+//! stroke limit, from a uniform neck to its optimised profile, beside the paper's N = 2 firm and
+//! soft springs, then the optimised design dropped obliquely in rapier with bending joints.
+//!
+//!     cargo run --release --example neck_study                  # into target/neck_study/
+//!     cargo run --release --example neck_study -- --out DIR     # DIR's parent must exist
+//!
+//! Steps:
+//! 1. the paper's rigid, firm and soft N = 2 projectiles and the uniform 8-segment neck
+//!    (examples/neck_study/uniform8.toml) at every speed; the stroke limit is the firm spring's
+//!    largest shortening at the fastest speed;
+//! 2. three searches with `gannet optimize`'s optimiser (`gannet::optimizer`): the worst
+//!    `c_global_max_body` over the speeds, subject to `max_neck_compression <= limit` at every
+//!    speed, varying (a) the neck's stiffness, (b) its stiffness and damping, (c) those and their
+//!    geometric profiles along the neck;
+//! 3. a table, `summary.json`, the best design as `optimised8.toml` and `neck_study.png`
+//!    (C_body against t*, and the neck's shortening against the limit);
+//! 4. the optimised design in rapier: dropped vertically, then obliquely with bending joints
+//!    (moving along its axis, then with a sideways velocity too), against the 1-D model
+//!    (`rapier_axial.csv`, `rapier_sideways.csv`).
+
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::Parser;
+use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
+use gannet_core::metrics::Metrics;
+use gannet_core::presets::Spring;
+use gannet_core::scenario::{EntrySpec, ScenarioSpec};
+use gannet_core::simulate::{Sample, simulate, simulate_sampled};
+use gannet_rapier::drop::vertical_drop;
+use gannet_rapier::prelude::*;
+use plotters::prelude::*;
+use rapier3d_f64::prelude::*;
+use serde_json::json;
+
+#[derive(Parser)]
+#[command(about = "The softest 8-segment neck within a stroke limit (docs/neck-study.md)")]
+pub struct Args {
+    /// Output folder, created if missing (its parent must exist) [default: neck_study/ in the
+    /// cargo target directory this example was built in].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// The uniform neck the study starts from (a scenario file with [projectile.neck]).
+    #[arg(long, value_name = "FILE", default_value = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/neck_study/uniform8.toml"))]
+    base: PathBuf,
+    /// Impact speeds the design must hold at (m/s): the objective is the worst, the stroke limit
+    /// holds at each.
+    #[arg(long, value_delimiter = ',', default_value = "2.2,3.1,5.4")]
+    speeds: Vec<f64>,
+    /// The speed of the table's first columns, the C_body plot and the rapier drop (m/s)
+    /// [default: the base scenario's].
+    #[arg(long)]
+    speed: Option<f64>,
+    /// The stroke limit on max_neck_compression (m) [default: the paper's firm N = 2 spring's
+    /// largest compression at the fastest speed].
+    #[arg(long)]
+    limit: Option<f64>,
+    /// Designs each search may evaluate (each one drop per speed).
+    #[arg(long, default_value_t = 600)]
+    max_evaluations: usize,
+    /// Tilt of the rapier drop from vertical (deg).
+    #[arg(long, default_value_t = 20.0)]
+    tilt: f64,
+    /// Sideways velocity added to the rapier drop (m/s), on top of the speed along the axis.
+    #[arg(long, default_value_t = 1.0)]
+    sideways: f64,
+    /// Bending (and torsion) stiffness of every link in rapier (N m/rad).
+    #[arg(long, default_value_t = 5.0)]
+    bending: f64,
+    /// Bending damping of every link in rapier (N m s/rad).
+    #[arg(long, default_value_t = 0.05)]
+    bending_damping: f64,
+    /// Time simulated in rapier after impact (s), in steps of 1e-5 s.
+    #[arg(long, default_value_t = 0.03)]
+    rapier_duration: f64,
+    /// A reduced run for tests: 60 designs per search, 15 ms in rapier.
+    #[arg(long)]
+    quick: bool,
+}
+
+/// The objective and the constraint's metric.
+const OBJECTIVE: &str = "c_global_max_body";
+const STROKE: &str = "max_neck_compression";
+
+/// One design of the comparison, at every speed.
+struct Design {
+    label: &'static str,
+    spec: ScenarioSpec,
+    /// At each of the study's speeds.
+    metrics: Vec<Metrics>,
+    colour: RGBColor,
+}
+
+/// One search: what it varies, and the best design it found.
+struct Search {
+    label: &'static str,
+    problem: Problem,
+    best: Evaluation,
+    seconds: f64,
+}
+
+fn main() {
+    if let Err(e) = run(Args::parse()) {
+        eprintln!("error: {e:#}");
+        std::process::exit(2);
+    }
+}
+
+pub fn run(mut a: Args) -> Result<()> {
+    let clock = Instant::now();
+    if a.quick {
+        a.max_evaluations = a.max_evaluations.min(60);
+        a.rapier_duration = a.rapier_duration.min(0.015);
+    }
+    let out = out_dir(a.out.as_deref())?;
+    let text = std::fs::read_to_string(&a.base)
+        .with_context(|| format!("reading {}", a.base.display()))?;
+    let base_spec =
+        ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.base.display()))?;
+    if base_spec.projectile.neck.is_none() {
+        bail!(
+            "{}: the study needs a [projectile.neck] design",
+            a.base.display()
+        );
+    }
+    let base: toml::Table = toml::from_str(&text)?;
+    let beta = base_spec.beta_deg()?;
+    let speed = match (a.speed, base_spec.entry.speed) {
+        (Some(u), _) | (None, Some(u)) => u,
+        (None, None) => bail!("give --speed or entry.speed in {}", a.base.display()),
+    };
+    if a.speeds.is_empty() || a.speeds.iter().any(|u| !(u.is_finite() && *u > 0.0)) {
+        bail!("--speeds {:?}: positive speeds in m/s", a.speeds);
+    }
+    let fastest = a.speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let progress = |step: &str| println!("[{:5.1} s] {step}", clock.elapsed().as_secs_f64());
+
+    // 1. The paper's N = 2 projectiles and the uniform neck, at every speed.
+    progress(&format!(
+        "{beta} deg nose, speeds {:?} m/s: the paper's prototypes and the uniform neck",
+        a.speeds
+    ));
+    let mut designs = vec![];
+    for (label, spring, colour) in [
+        ("rigid", Spring::Rigid, RGBColor(90, 90, 90)),
+        ("firm N=2", Spring::Firm, RGBColor(31, 119, 180)),
+        ("soft N=2", Spring::Soft, RGBColor(44, 160, 44)),
+    ] {
+        let spec = ScenarioSpec::prototype(beta, spring, speed);
+        designs.push(Design {
+            label,
+            metrics: at_speeds(&spec, &a.speeds)?,
+            spec,
+            colour,
+        });
+    }
+    designs.push(Design {
+        label: "uniform N=8",
+        metrics: at_speeds(&base_spec, &a.speeds)?,
+        spec: base_spec.clone(),
+        colour: RGBColor(255, 127, 14),
+    });
+    let firm_stroke = stroke_at(&designs[1], &a.speeds, fastest);
+    let limit = a.limit.unwrap_or(firm_stroke);
+    if !(limit.is_finite() && limit > 0.0) {
+        bail!("--limit {limit}: a stroke in m > 0");
+    }
+    println!(
+        "  stroke limit max_neck_compression <= {:.3} mm ({})",
+        limit * 1e3,
+        if a.limit.is_some() {
+            "--limit".to_string()
+        } else {
+            format!("the firm N = 2 spring's at {fastest} m/s")
+        }
+    );
+
+    // 2. The searches.
+    let k = ("projectile.neck.stiffness", 500.0, 20000.0);
+    let c = ("projectile.neck.damping", 0.0, 40.0);
+    let rk = ("projectile.neck.stiffness_profile.geometric", 0.1, 10.0);
+    let rc = ("projectile.neck.damping_profile.geometric", 0.1, 10.0);
+    let plans: [(&'static str, Vec<(&str, f64, f64)>); 3] = [
+        ("uniform, stiffness", vec![k]),
+        ("uniform, stiffness + damping", vec![k, c]),
+        ("profiled (optimised)", vec![k, c, rk, rc]),
+    ];
+    // The limit a profile can reach: the neck's mass on the head, one link at the body.
+    let mut two_body = base.clone();
+    let proto = gannet_core::presets::prototype(beta, Spring::Firm, 10.0)?;
+    let neck = base_spec.projectile.neck.as_ref().expect("checked above");
+    let head = neck.head_mass.unwrap_or(proto.masses[1]) + neck.mass;
+    for (field, v) in [
+        ("projectile.neck.segments", toml::Value::Integer(2)),
+        ("projectile.neck.mass", 0.0.into()),
+        ("projectile.neck.head_mass", head.into()),
+    ] {
+        gannet_core::scenario::set_path(&mut two_body, field, v)?;
+    }
+    let mut searches = vec![];
+    for (label, vars) in plans {
+        progress(&format!(
+            "search \"{label}\": {} variables, up to {} designs x {} speeds",
+            vars.len(),
+            a.max_evaluations,
+            a.speeds.len()
+        ));
+        let s = search(label, &base, &vars, limit, &a.speeds, a.max_evaluations)?;
+        report(&s);
+        searches.push(s);
+    }
+    progress("search \"two bodies, neck mass on the head\": the limit of a profile");
+    let s = search(
+        "two bodies, neck mass on the head, stiffness + damping",
+        &two_body,
+        &[k, c],
+        limit,
+        &a.speeds,
+        a.max_evaluations,
+    )?;
+    report(&s);
+    searches.push(s);
+    for (s, label, colour) in [
+        (&searches[1], "uniform N=8, k+c", RGBColor(148, 103, 189)),
+        (&searches[2], "optimised N=8", RGBColor(214, 39, 40)),
+        (&searches[3], "N=2, heavy head, k+c", RGBColor(140, 86, 75)),
+    ] {
+        let spec = s.problem.scenario(&s.best.values, None)?;
+        designs.push(Design {
+            label,
+            metrics: at_speeds(&spec, &a.speeds)?,
+            spec,
+            colour,
+        });
+    }
+    let optimised = designs[5].spec.clone();
+    let best_file = out.join("optimised8.toml");
+    std::fs::write(&best_file, toml::to_string(&optimised)?)
+        .with_context(|| format!("writing {}", best_file.display()))?;
+
+    // 3. The table and the plot.
+    progress("the comparison");
+    let i_speed = a
+        .speeds
+        .iter()
+        .position(|&u| (u - speed).abs() < 1e-12)
+        .context("--speed must be one of --speeds")?;
+    print_table(&designs, &a.speeds, i_speed, fastest, limit)?;
+    let chain = optimised.build()?.projectile.chain().clone();
+    println!(
+        "  optimised chain: k_j = [{}] N/m, c_j = [{}] N s/m",
+        list(&chain.stiffness, 0),
+        list(&chain.damping, 2)
+    );
+    let png = out.join("neck_study.png");
+    plot(&png, &designs[..6], beta, speed, fastest, limit)?;
+
+    // 4. rapier.
+    progress(&format!(
+        "rapier: the optimised design dropped vertically, then {} deg from vertical with bending joints",
+        a.tilt
+    ));
+    let rapier = rapier_drops(&a, &optimised, speed, &out)?;
+
+    let summary = json!({
+        "beta_deg": beta,
+        "speeds": a.speeds,
+        "speed": speed,
+        "objective": OBJECTIVE,
+        "constraint": format!("{STROKE} <= {limit}"),
+        "limit": limit,
+        "designs": designs.iter().map(|d| json!({
+            "label": d.label,
+            "metrics": d.metrics,
+            "worst_objective": worst(&d.metrics, OBJECTIVE),
+            "worst_stroke": worst(&d.metrics, STROKE),
+            "scenario": d.spec,
+        })).collect::<Vec<_>>(),
+        "searches": searches.iter().map(|s| json!({
+            "label": s.label,
+            "variables": s.problem.variables.iter().zip(&s.best.values).map(|(v, x)| json!({
+                "field": v.field, "lo": v.lo, "hi": v.hi, "best": x,
+            })).collect::<Vec<_>>(),
+            "objective": s.best.objective,
+            "constrained": s.best.constrained,
+            "feasible": s.best.feasible,
+            "designs": s.problem.evaluations(),
+            "seconds": s.seconds,
+        })).collect::<Vec<_>>(),
+        "optimised_scenario": best_file,
+        "rapier": rapier,
+    });
+    let summary_file = out.join("summary.json");
+    std::fs::write(&summary_file, serde_json::to_string_pretty(&summary)?)
+        .with_context(|| format!("writing {}", summary_file.display()))?;
+    progress(&format!(
+        "wrote {}, {}, {} and {}",
+        best_file.display(),
+        png.display(),
+        summary_file.display(),
+        out.join("rapier_*.csv").display()
+    ));
+    Ok(())
+}
+
+/// The output folder: created if missing, its parent never.
+fn out_dir(given: Option<&Path>) -> Result<PathBuf> {
+    let dir = match given {
+        Some(d) => d.to_path_buf(),
+        // target/<profile>/examples/neck_study: neck_study/ beside <profile>.
+        None => std::env::current_exe()?
+            .ancestors()
+            .nth(3)
+            .map(|t| t.join("neck_study"))
+            .unwrap_or_else(|| PathBuf::from("target/neck_study")),
+    };
+    if !dir.is_dir() {
+        let parent = dir
+            .parent()
+            .filter(|p| !p.as_os_str().is_empty())
+            .unwrap_or(Path::new("."));
+        if !parent.is_dir() {
+            bail!(
+                "--out {}: its parent {} does not exist (create it, or give another --out)",
+                dir.display(),
+                parent.display()
+            );
+        }
+        std::fs::create_dir(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    }
+    Ok(dir)
+}
+
+fn at_speed(spec: &ScenarioSpec, u: f64) -> ScenarioSpec {
+    let mut s = spec.clone();
+    s.entry = EntrySpec {
+        speed: Some(u),
+        height: None,
+    };
+    s
+}
+
+fn run_spec(spec: &ScenarioSpec) -> Result<Metrics> {
+    let sc = spec.build()?;
+    Ok(simulate(&sc.projectile, sc.entry, &sc.run)?)
+}
+
+fn at_speeds(spec: &ScenarioSpec, speeds: &[f64]) -> Result<Vec<Metrics>> {
+    speeds
+        .iter()
+        .map(|&u| run_spec(&at_speed(spec, u)))
+        .collect()
+}
+
+fn value(m: &Metrics, name: &str) -> f64 {
+    metric(name)
+        .ok()
+        .and_then(|q| (q.value)(m))
+        .unwrap_or(f64::NAN)
+}
+
+fn worst(ms: &[Metrics], name: &str) -> f64 {
+    ms.iter()
+        .map(|m| value(m, name))
+        .fold(f64::NEG_INFINITY, f64::max)
+}
+
+fn stroke_at(d: &Design, speeds: &[f64], u: f64) -> f64 {
+    speeds
+        .iter()
+        .position(|&s| s == u)
+        .map_or(f64::NAN, |i| d.metrics[i].max_neck_compression)
+}
+
+/// One line on a search's best design.
+fn report(s: &Search) {
+    println!(
+        "  worst {OBJECTIVE} = {:.4} ({}), {} designs in {:.1} s; {}",
+        s.best.objective.unwrap_or(f64::NAN),
+        if s.best.feasible {
+            "within the limit"
+        } else {
+            "NO design met the limit"
+        },
+        s.problem.evaluations(),
+        s.seconds,
+        s.problem
+            .variables
+            .iter()
+            .zip(&s.best.values)
+            .map(|(v, x)| format!("{} = {x:.4}", short(&v.field)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+}
+
+/// `projectile.neck.stiffness_profile.geometric` -> `stiffness_profile.geometric`.
+fn short(field: &str) -> &str {
+    field.strip_prefix("projectile.neck.").unwrap_or(field)
+}
+
+fn list(v: &[f64], digits: usize) -> String {
+    v.iter()
+        .map(|x| format!("{x:.digits$}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Minimise the worst objective over the speeds, subject to the stroke limit at every speed,
+/// with `gannet optimize`'s optimiser.
+fn search(
+    label: &'static str,
+    base: &toml::Table,
+    vars: &[(&str, f64, f64)],
+    limit: f64,
+    speeds: &[f64],
+    budget: usize,
+) -> Result<Search> {
+    let t = Instant::now();
+    let problem = Problem {
+        base: base.clone(),
+        variables: vars
+            .iter()
+            .map(|&(field, lo, hi)| Variable {
+                field: field.to_string(),
+                lo,
+                hi,
+            })
+            .collect(),
+        objective: metric(OBJECTIVE)?,
+        constraints: vec![Constraint::parse(&format!("{STROKE}<={limit}"))?],
+        speeds: speeds.to_vec(),
+        aggregate: Aggregate::Worst,
+        history: Mutex::new(vec![]),
+        max_evaluations: budget,
+        on_evaluation: Box::new(|| {}),
+    };
+    problem.check()?;
+    minimise(&problem)?;
+    let best = problem
+        .best()
+        .with_context(|| format!("search {label}: no design could be evaluated"))?;
+    Ok(Search {
+        label,
+        problem,
+        best,
+        seconds: t.elapsed().as_secs_f64(),
+    })
+}
+
+fn print_table(
+    designs: &[Design],
+    speeds: &[f64],
+    i: usize,
+    fastest: f64,
+    limit: f64,
+) -> Result<()> {
+    let u = speeds[i];
+    println!(
+        "\n  at {u} m/s          | k_s (N/m) | c_s (N s/m) | zeta | C_max body | t*_max | C_global | F_body (N) | stroke (mm) | worst link (mm)"
+    );
+    let uniform = worst(&designs[3].metrics, OBJECTIVE);
+    for d in designs {
+        let m = &d.metrics[i];
+        let p = d.spec.build()?.projectile;
+        let (ks, cs, zeta) = series_link(p.chain());
+        let or_dash = |x: f64, digits: usize| {
+            if x.is_finite() {
+                format!("{x:.digits$}")
+            } else {
+                "-".into()
+            }
+        };
+        println!(
+            "  {:<20} | {:>9} | {:>11} | {:>4} | {:>10.4} | {:>6.3} | {:>8.4} | {:>10.2} | {:>11.3} | {:>15.3}",
+            d.label,
+            or_dash(ks, 0),
+            or_dash(cs, 2),
+            or_dash(zeta, 2),
+            m.c_max_body.unwrap_or(f64::NAN),
+            m.t_star_max_body.unwrap_or(f64::NAN),
+            m.c_global_max_body.unwrap_or(f64::NAN),
+            m.c_global_max_body.unwrap_or(f64::NAN) * p.force_scale(u),
+            m.max_neck_compression * 1e3,
+            m.max_compression * 1e3,
+        );
+    }
+    println!(
+        "\n  over {speeds:?} m/s  | worst C_global (at m/s) | vs uniform N=8 | stroke at {fastest} m/s (mm) | limit {:.3} mm",
+        limit * 1e3
+    );
+    for d in designs {
+        let (w, at) = d.metrics.iter().map(|m| (value(m, OBJECTIVE), m.u0)).fold(
+            (f64::NEG_INFINITY, f64::NAN),
+            |a, b| if b.0 > a.0 { b } else { a },
+        );
+        let stroke = stroke_at(d, speeds, fastest);
+        println!(
+            "  {:<20} | {:>14.4} ({:>3}) | {:>+12.1} % | {:>24.3} | {}",
+            d.label,
+            w,
+            at,
+            100.0 * (w / uniform - 1.0),
+            stroke * 1e3,
+            if worst(&d.metrics, STROKE) <= limit * (1.0 + 1e-9) {
+                "within"
+            } else {
+                "beyond"
+            }
+        );
+    }
+    println!();
+    Ok(())
+}
+
+/// The links in series (`k_s`, `c_s`) and the damping ratio of the two-body equivalent (the
+/// rear body against the rest on them): `zeta = c_s / (2 sqrt(k_s m_1 m_r / (m_1 + m_r)))`.
+fn series_link(c: &gannet_core::chain::Chain) -> (f64, f64, f64) {
+    if c.len() < 2 {
+        return (f64::NAN, f64::NAN, f64::NAN);
+    }
+    let ks = 1.0 / c.stiffness.iter().map(|k| 1.0 / k).sum::<f64>();
+    let cs = 1.0 / c.damping.iter().map(|k| 1.0 / k).sum::<f64>();
+    let (m1, mr) = (c.masses[0], c.total_mass() - c.masses[0]);
+    (ks, cs, cs / (2.0 * (ks * m1 * mr / (m1 + mr)).sqrt()))
+}
+
+/// C_body(t*) at `speed` and the neck's shortening at `fastest`, with the limit; one colour per
+/// design, the legend below the panels.
+fn plot(
+    path: &Path,
+    designs: &[Design],
+    beta: f64,
+    speed: f64,
+    fastest: f64,
+    limit: f64,
+) -> Result<()> {
+    fonts();
+    let err = |e: &dyn std::fmt::Debug| anyhow::anyhow!("drawing {}: {e:?}", path.display());
+    let mut curves = vec![];
+    for d in designs {
+        let c = series(&d.spec, speed, 6.0, |p, s, q| p.body_force(s.dy) / q)?;
+        let n = d.spec.build()?.projectile.segments();
+        let stroke = if n > 1 {
+            series(&d.spec, fastest, 12.0, move |_, s, _| s.y[0] - s.y[n - 1])?
+                .into_iter()
+                .map(|(t, x)| (t, x * 1e3))
+                .collect()
+        } else {
+            vec![]
+        };
+        curves.push((d, c, stroke));
+    }
+    let root = BitMapBackend::new(path, (1280, 560)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| err(&e))?;
+    let (top, legend) = root.split_vertically(480);
+    let (left, right) = top.split_horizontally(640);
+    let ymax = |f: &dyn Fn(&(f64, f64)) -> f64, pick: usize| {
+        curves
+            .iter()
+            .flat_map(|(_, c, s)| if pick == 0 { c.iter() } else { s.iter() })
+            .map(f)
+            .fold(0.0, f64::max)
+    };
+    let c_top = 1.08 * ymax(&|p| p.1, 0);
+    let mut ch = ChartBuilder::on(&left)
+        .caption(
+            format!("Body load, {beta} deg nose at {speed} m/s"),
+            ("sans-serif", 20),
+        )
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..6.0, 0.0..c_top)
+        .map_err(|e| err(&e))?;
+    ch.configure_mesh()
+        .x_desc("t* = t U0 / h (-)")
+        .y_desc("C_body = m_1 f_1 / (0.5 rho A U0^2) (-)")
+        .light_line_style(WHITE)
+        .bold_line_style(RGBColor(225, 225, 225))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 15))
+        .draw()
+        .map_err(|e| err(&e))?;
+    for (d, c, _) in &curves {
+        ch.draw_series(LineSeries::new(c.clone(), d.colour.stroke_width(2)))
+            .map_err(|e| err(&e))?;
+    }
+    let s_top = 1.08 * ymax(&|p| p.1, 1).max(limit * 1e3);
+    let mut ch = ChartBuilder::on(&right)
+        .caption(
+            format!("Neck stroke at {fastest} m/s (limit {:.2} mm)", limit * 1e3),
+            ("sans-serif", 20),
+        )
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(60)
+        .build_cartesian_2d(0.0..12.0, 0.0..s_top)
+        .map_err(|e| err(&e))?;
+    ch.configure_mesh()
+        .x_desc("t* = t U0 / h (-)")
+        .y_desc("shortening x_1 - x_N (mm)")
+        .light_line_style(WHITE)
+        .bold_line_style(RGBColor(225, 225, 225))
+        .label_style(("sans-serif", 14))
+        .axis_desc_style(("sans-serif", 15))
+        .draw()
+        .map_err(|e| err(&e))?;
+    for (d, _, s) in &curves {
+        ch.draw_series(LineSeries::new(s.clone(), d.colour.stroke_width(2)))
+            .map_err(|e| err(&e))?;
+    }
+    ch.draw_series(DashedLineSeries::new(
+        vec![(0.0, limit * 1e3), (12.0, limit * 1e3)],
+        8,
+        5,
+        BLACK.stroke_width(1),
+    ))
+    .map_err(|e| err(&e))?;
+    // The legend, below the data: one entry per design, and the limit.
+    let entries: Vec<(String, ShapeStyle, bool)> = designs
+        .iter()
+        .map(|d| (d.label.to_string(), d.colour.stroke_width(3), false))
+        .chain(std::iter::once((
+            "stroke limit".to_string(),
+            BLACK.stroke_width(1),
+            true,
+        )))
+        .collect();
+    let width = 1280 / entries.len() as i32;
+    for (j, (label, style, dashed)) in entries.iter().enumerate() {
+        let x = 20 + j as i32 * width;
+        let y = 35;
+        if *dashed {
+            for s in 0..3 {
+                legend
+                    .draw(&PathElement::new(
+                        vec![(x + 12 * s, y), (x + 12 * s + 7, y)],
+                        *style,
+                    ))
+                    .map_err(|e| err(&e))?;
+            }
+        } else {
+            legend
+                .draw(&PathElement::new(vec![(x, y), (x + 30, y)], *style))
+                .map_err(|e| err(&e))?;
+        }
+        legend
+            .draw(&Text::new(
+                label.clone(),
+                (x + 38, y - 8),
+                ("sans-serif", 15).into_font(),
+            ))
+            .map_err(|e| err(&e))?;
+    }
+    root.present().map_err(|e| err(&e))?;
+    Ok(())
+}
+
+/// `(t*, value)` of a design at `u` up to `t_star_end`, sampled 200 times per h / U0.
+fn series(
+    spec: &ScenarioSpec,
+    u: f64,
+    t_star_end: f64,
+    f: impl Fn(&gannet_core::projectile::Projectile, &Sample, f64) -> f64,
+) -> Result<Vec<(f64, f64)>> {
+    let mut sc = at_speed(spec, u).build()?;
+    let h = sc.projectile.law().cone_height();
+    sc.run.duration = t_star_end * h / u;
+    let q = sc.projectile.force_scale(u);
+    let p = sc.projectile.clone();
+    let mut pts = vec![];
+    simulate_sampled(&p, sc.entry, &sc.run, h / u / 200.0, &mut |s: &Sample| {
+        pts.push((s.t * u / h, f(&p, s, q)))
+    })?;
+    Ok(pts)
+}
+
+/// The optimised design in rapier: a vertical drop at `speed` (the plugin's `vertical_drop`),
+/// then oblique ones with bending joints, each against the 1-D model over the same time.
+fn rapier_drops(
+    a: &Args,
+    spec: &ScenarioSpec,
+    speed: f64,
+    out: &Path,
+) -> Result<serde_json::Value> {
+    let dt = 1e-5;
+    let sc = at_speed(spec, speed).build()?;
+    let chain = sc.projectile.chain().clone();
+    let core = core_over(spec, a.rapier_duration);
+
+    // Vertical, no bending: rapier against the core on the same projectile.
+    let v = vertical_drop(
+        SegmentedProjectileBuilder::from_scenario(&sc)?,
+        sc.projectile.law().nose().beta_deg,
+        &chain.masses,
+        speed,
+        dt,
+        a.rapier_duration,
+    )?;
+    let v_global = v.samples.iter().map(|s| s.c_body).fold(0.0, f64::max);
+    let core_v = core(speed)?.c_global_max_body.unwrap_or(f64::NAN);
+    println!(
+        "  vertical at {speed} m/s: C_global body rapier {v_global:.4} / 1-D {core_v:.4} ({:+.2} %)",
+        100.0 * (v_global / core_v - 1.0)
+    );
+    let mut cases = vec![];
+    for (sideways, file) in [
+        (0.0, "rapier_axial.csv"),
+        (a.sideways, "rapier_sideways.csv"),
+    ] {
+        if cases.len() == 1 && sideways == 0.0 {
+            break;
+        }
+        cases.push(oblique(a, &sc, speed, sideways, &out.join(file), &core)?);
+    }
+    Ok(json!({
+        "dt": dt,
+        "duration": a.rapier_duration,
+        "vertical": {
+            "speed": speed,
+            "c_global_max_body": v_global,
+            "c_max_body": v.c_max_body,
+            "core_c_global_max_body": core_v,
+        },
+        "oblique": cases,
+    }))
+}
+
+/// The 1-D model's metrics of `spec` at a speed over `duration`.
+fn core_over(spec: &ScenarioSpec, duration: f64) -> impl Fn(f64) -> Result<Metrics> + '_ {
+    move |u| {
+        let mut s = at_speed(spec, u);
+        s.run.duration = duration;
+        run_spec(&s)
+    }
+}
+
+/// One oblique drop with bending joints: the nose `a.tilt` from vertical, moving at `speed`
+/// along its axis plus `sideways` horizontally. Writes `csv` and returns its peaks beside the
+/// 1-D model's at the axial speed. With a sideways velocity that is not the exact counterpart:
+/// the hook's penetration (the tip's depth over cos(tilt)) then grows at `u_depth`, slower or
+/// faster than the axial speed the law is given.
+fn oblique(
+    a: &Args,
+    sc: &gannet_core::scenario::Scenario,
+    speed: f64,
+    sideways: f64,
+    csv: &Path,
+    core: &dyn Fn(f64) -> Result<Metrics>,
+) -> Result<serde_json::Value> {
+    let dt = 1e-5;
+    let duration = a.rapier_duration;
+    let chain = sc.projectile.chain();
+    let n = chain.len();
+    let h = sc.projectile.law().cone_height();
+    let mut world = PhysicsWorld::default();
+    world.integration_parameters.dt = dt;
+    let g = sc.projectile.law().water().g;
+    world.gravity = Vector::new(0.0, -g, 0.0);
+    let mut water = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+    let tilt = a.tilt.to_radians();
+    let dir = Vector::new(tilt.sin(), -tilt.cos(), 0.0);
+    let vel = dir * speed + Vector::new(sideways, 0.0, 0.0);
+    let u_axial = vel.dot(dir);
+    let u_depth = -vel.y / tilt.cos();
+    let p = SegmentedProjectileBuilder::from_scenario(sc)?
+        .bending(a.bending, a.bending_damping)
+        .tip_at(Vector::new(0.0, 1e-4, 0.0))
+        .direction(dir)
+        .velocity(vel)
+        .cross_flow_drag(1.0)
+        .build(&mut world, &mut water)?;
+    let q = sc.projectile.force_scale(u_axial);
+    let m1 = chain.masses[0];
+    let centre = |w: &PhysicsWorld, i: usize| w.bodies[p.segments[i]].translation();
+    let axis = |w: &PhysicsWorld, i: usize| {
+        w.bodies[p.segments[i]]
+            .position()
+            .transform_vector(Vector::Y)
+    };
+    let length0 = (centre(&world, n - 1) - centre(&world, 0)).length();
+    let mut v_prev = world.bodies[p.rear].linvel();
+    let mut w =
+        csv::Writer::from_path(csv).with_context(|| format!("writing {}", csv.display()))?;
+    w.write_record([
+        "t [s]",
+        "t_star [1]",
+        "depth [m]",
+        "C_body_axial [1]",
+        "C_body_transverse [1]",
+        "neck_shortening [m]",
+        "bend_rear_to_nose [deg]",
+        "largest_link_bend [deg]",
+    ])?;
+    let (mut t_impact, mut t) = (None::<f64>, 0.0);
+    let (mut c_max, mut c_t, mut c_tr, mut short_max, mut bend_max, mut link_max) =
+        (0.0f64, 0.0, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
+    let angle = |x: Vector, y: Vector| x.dot(y).clamp(-1.0, 1.0).acos().to_degrees();
+    while t_impact.is_none_or(|t0| t - t0 < duration) && t < duration + 0.01 {
+        water.apply(&mut world)?;
+        world.step();
+        t += dt;
+        let v_now = world.bodies[p.rear].linvel();
+        // What an accelerometer on the rear body reads, a - g: along its axis, against the entry.
+        let s = (v_now - v_prev) / dt - world.gravity;
+        v_prev = v_now;
+        let d = water.diagnostics(p.nose).unwrap_or_default();
+        if t_impact.is_none() && d.depth > 0.0 {
+            t_impact = Some(t - d.depth / u_depth);
+        }
+        let Some(t0) = t_impact else { continue };
+        let ax = axis(&world, 0);
+        let axial = -s.dot(ax);
+        let transverse = (s + ax * axial).length();
+        let shortening = length0 - (centre(&world, n - 1) - centre(&world, 0)).length();
+        let bend = angle(ax, axis(&world, n - 1));
+        let link = (0..n - 1)
+            .map(|i| angle(axis(&world, i), axis(&world, i + 1)))
+            .fold(0.0, f64::max);
+        let c = m1 * axial / q;
+        if c > c_max {
+            (c_max, c_t) = (c, (t - t0) * u_axial / h);
+        }
+        c_tr = c_tr.max(m1 * transverse / q);
+        short_max = short_max.max(shortening);
+        bend_max = bend_max.max(bend);
+        link_max = link_max.max(link);
+        w.write_record(
+            [
+                t - t0,
+                (t - t0) * u_axial / h,
+                d.depth,
+                c,
+                m1 * transverse / q,
+                shortening,
+                bend,
+                link,
+            ]
+            .map(|x| format!("{x:.9e}")),
+        )?;
+    }
+    w.flush()?;
+    println!(
+        "  {} deg from vertical, {speed} m/s along the axis + {sideways} m/s sideways ({u_axial:.3} m/s axial, penetration at {u_depth:.3} m/s), bending {} N m/rad:",
+        a.tilt, a.bending
+    );
+    let m = core(u_axial)?;
+    let c1 = m.c_global_max_body.unwrap_or(f64::NAN);
+    println!(
+        "    C_global body (axial) rapier {c_max:.4} at t* = {c_t:.3} / 1-D at {u_axial:.3} m/s {c1:.4} at t* = {:.3} ({:+.2} %); neck shortening {:.3} / {:.3} mm",
+        m.t_star_global_max_body.unwrap_or(f64::NAN),
+        100.0 * (c_max / c1 - 1.0),
+        short_max * 1e3,
+        m.max_neck_compression * 1e3
+    );
+    println!(
+        "    transverse body load C {c_tr:.4}; bending: rear body to nose up to {bend_max:.3} deg, one link up to {link_max:.3} deg"
+    );
+    for warning in water.warnings() {
+        println!("    rapier: {warning}");
+    }
+    Ok(json!({
+        "tilt_deg": a.tilt,
+        "sideways": sideways,
+        "axial_speed": u_axial,
+        "penetration_speed": u_depth,
+        "bending_stiffness": a.bending,
+        "bending_damping": a.bending_damping,
+        "c_global_max_body_axial": c_max,
+        "t_star": c_t,
+        "c_max_body_transverse": c_tr,
+        "neck_shortening": short_max,
+        "bend_rear_to_nose_deg": bend_max,
+        "largest_link_bend_deg": link_max,
+        "core_c_global_max_body": c1,
+        "core_t_star_global_max_body": m.t_star_global_max_body,
+        "core_max_neck_compression": m.max_neck_compression,
+        "csv": csv,
+    }))
+}
+
+/// plotters draws text with ab_glyph: DejaVu Sans from the `dejavu` crate, registered once.
+fn fonts() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            dejavu::sans::regular(),
+        );
+    });
+}
