@@ -9,10 +9,11 @@
 //! 1. the paper's rigid, firm and soft N = 2 projectiles and the uniform 8-segment neck
 //!    (examples/neck_study/uniform8.toml) at every speed; the stroke limit is the firm spring's
 //!    largest shortening at the fastest speed;
-//! 2. three searches with `gannet optimize`'s optimiser (`gannet::optimizer`): the worst
+//! 2. four searches with `gannet optimize`'s optimiser (`gannet::optimizer`): the worst
 //!    `c_global_max_body` over the speeds, subject to `max_neck_compression <= limit` at every
 //!    speed, varying (a) the neck's stiffness, (b) its stiffness and damping, (c) those and their
-//!    geometric profiles along the neck;
+//!    geometric profiles along the neck, (d) the stiffness and damping of two bodies with the
+//!    neck's mass on the head, the limit of (c);
 //! 3. a table, `summary.json`, the best design as `optimised8.toml` and `neck_study.png`
 //!    (C_body against t*, and the neck's shortening against the limit);
 //! 4. the optimised design in rapier: dropped vertically, then obliquely with bending joints
@@ -81,6 +82,9 @@ pub struct Args {
     quick: bool,
 }
 
+/// A varied field and its bounds.
+type Bounds<'a> = (&'a str, f64, f64);
+
 /// The objective and the constraint's metric.
 const OBJECTIVE: &str = "c_global_max_body";
 const STROKE: &str = "max_neck_compression";
@@ -92,6 +96,8 @@ struct Design {
     /// At each of the study's speeds.
     metrics: Vec<Metrics>,
     colour: RGBColor,
+    /// Drawn in the plot (every design is in the table).
+    drawn: bool,
 }
 
 /// One search: what it varies, and the best design it found.
@@ -155,6 +161,7 @@ pub fn run(mut a: Args) -> Result<()> {
             metrics: at_speeds(&spec, &a.speeds)?,
             spec,
             colour,
+            drawn: true,
         });
     }
     designs.push(Design {
@@ -162,6 +169,7 @@ pub fn run(mut a: Args) -> Result<()> {
         metrics: at_speeds(&base_spec, &a.speeds)?,
         spec: base_spec.clone(),
         colour: RGBColor(255, 127, 14),
+        drawn: true,
     });
     let firm_stroke = stroke_at(&designs[1], &a.speeds, fastest);
     let limit = a.limit.unwrap_or(firm_stroke);
@@ -183,7 +191,7 @@ pub fn run(mut a: Args) -> Result<()> {
     let c = ("projectile.neck.damping", 0.0, 40.0);
     let rk = ("projectile.neck.stiffness_profile.geometric", 0.1, 10.0);
     let rc = ("projectile.neck.damping_profile.geometric", 0.1, 10.0);
-    let plans: [(&'static str, Vec<(&str, f64, f64)>); 3] = [
+    let plans: [(&'static str, Vec<Bounds>); 3] = [
         ("uniform, stiffness", vec![k]),
         ("uniform, stiffness + damping", vec![k, c]),
         ("profiled (optimised)", vec![k, c, rk, rc]),
@@ -223,10 +231,26 @@ pub fn run(mut a: Args) -> Result<()> {
     )?;
     report(&s);
     searches.push(s);
-    for (s, label, colour) in [
-        (&searches[1], "uniform N=8, k+c", RGBColor(148, 103, 189)),
-        (&searches[2], "optimised N=8", RGBColor(214, 39, 40)),
-        (&searches[3], "N=2, heavy head, k+c", RGBColor(140, 86, 75)),
+    for (s, label, colour, drawn) in [
+        (
+            &searches[0],
+            "uniform N=8, k only",
+            RGBColor(23, 190, 207),
+            false,
+        ),
+        (
+            &searches[1],
+            "uniform N=8, k+c",
+            RGBColor(148, 103, 189),
+            true,
+        ),
+        (&searches[2], "optimised N=8", RGBColor(214, 39, 40), true),
+        (
+            &searches[3],
+            "N=2, heavy head, k+c",
+            RGBColor(140, 86, 75),
+            false,
+        ),
     ] {
         let spec = s.problem.scenario(&s.best.values, None)?;
         designs.push(Design {
@@ -234,9 +258,10 @@ pub fn run(mut a: Args) -> Result<()> {
             metrics: at_speeds(&spec, &a.speeds)?,
             spec,
             colour,
+            drawn,
         });
     }
-    let optimised = designs[5].spec.clone();
+    let optimised = designs[6].spec.clone();
     let best_file = out.join("optimised8.toml");
     std::fs::write(&best_file, toml::to_string(&optimised)?)
         .with_context(|| format!("writing {}", best_file.display()))?;
@@ -256,7 +281,8 @@ pub fn run(mut a: Args) -> Result<()> {
         list(&chain.damping, 2)
     );
     let png = out.join("neck_study.png");
-    plot(&png, &designs[..6], beta, speed, fastest, limit)?;
+    let drawn: Vec<&Design> = designs.iter().filter(|d| d.drawn).collect();
+    plot(&png, &drawn, beta, speed, fastest, limit)?;
 
     // 4. rapier.
     progress(&format!(
@@ -414,7 +440,7 @@ fn list(v: &[f64], digits: usize) -> String {
 fn search(
     label: &'static str,
     base: &toml::Table,
-    vars: &[(&str, f64, f64)],
+    vars: &[Bounds],
     limit: f64,
     speeds: &[f64],
     budget: usize,
@@ -532,7 +558,7 @@ fn series_link(c: &gannet_core::chain::Chain) -> (f64, f64, f64) {
 /// design, the legend below the panels.
 fn plot(
     path: &Path,
-    designs: &[Design],
+    designs: &[&Design],
     beta: f64,
     speed: f64,
     fastest: f64,
@@ -540,15 +566,30 @@ fn plot(
 ) -> Result<()> {
     fonts();
     let err = |e: &dyn std::fmt::Debug| anyhow::anyhow!("drawing {}: {e:?}", path.display());
+    // t* up to 2.5 times the latest peak at `speed` (6 for the 60 deg nose), twice that for
+    // the stroke.
+    let i = designs[0]
+        .metrics
+        .iter()
+        .position(|m| m.u0 == speed)
+        .unwrap_or(0);
+    let t_end = (2.5
+        * designs
+            .iter()
+            .filter_map(|d| d.metrics[i].t_star_global_max_body)
+            .fold(1.0, f64::max))
+    .ceil();
     let mut curves = vec![];
     for d in designs {
-        let c = series(&d.spec, speed, 6.0, |p, s, q| p.body_force(s.dy) / q)?;
+        let c = series(&d.spec, speed, t_end, |p, s, q| p.body_force(s.dy) / q)?;
         let n = d.spec.build()?.projectile.segments();
         let stroke = if n > 1 {
-            series(&d.spec, fastest, 12.0, move |_, s, _| s.y[0] - s.y[n - 1])?
-                .into_iter()
-                .map(|(t, x)| (t, x * 1e3))
-                .collect()
+            series(&d.spec, fastest, 2.0 * t_end, move |_, s, _| {
+                s.y[0] - s.y[n - 1]
+            })?
+            .into_iter()
+            .map(|(t, x)| (t, x * 1e3))
+            .collect()
         } else {
             vec![]
         };
@@ -566,6 +607,7 @@ fn plot(
             .fold(0.0, f64::max)
     };
     let c_top = 1.08 * ymax(&|p| p.1, 0);
+    let c_bottom = -1.08 * ymax(&|p| -p.1, 0);
     let mut ch = ChartBuilder::on(&left)
         .caption(
             format!("Body load, {beta} deg nose at {speed} m/s"),
@@ -574,7 +616,7 @@ fn plot(
         .margin(12)
         .x_label_area_size(45)
         .y_label_area_size(60)
-        .build_cartesian_2d(0.0..6.0, 0.0..c_top)
+        .build_cartesian_2d(0.0..t_end, c_bottom..c_top)
         .map_err(|e| err(&e))?;
     ch.configure_mesh()
         .x_desc("t* = t U0 / h (-)")
@@ -590,6 +632,7 @@ fn plot(
             .map_err(|e| err(&e))?;
     }
     let s_top = 1.08 * ymax(&|p| p.1, 1).max(limit * 1e3);
+    let s_bottom = -1.08 * ymax(&|p| -p.1, 1);
     let mut ch = ChartBuilder::on(&right)
         .caption(
             format!("Neck stroke at {fastest} m/s (limit {:.2} mm)", limit * 1e3),
@@ -598,11 +641,11 @@ fn plot(
         .margin(12)
         .x_label_area_size(45)
         .y_label_area_size(60)
-        .build_cartesian_2d(0.0..12.0, 0.0..s_top)
+        .build_cartesian_2d(0.0..2.0 * t_end, s_bottom..s_top)
         .map_err(|e| err(&e))?;
     ch.configure_mesh()
         .x_desc("t* = t U0 / h (-)")
-        .y_desc("shortening x_1 - x_N (mm)")
+        .y_desc("shortening x_1 - x_N (mm), < 0: stretched")
         .light_line_style(WHITE)
         .bold_line_style(RGBColor(225, 225, 225))
         .label_style(("sans-serif", 14))
@@ -614,7 +657,7 @@ fn plot(
             .map_err(|e| err(&e))?;
     }
     ch.draw_series(DashedLineSeries::new(
-        vec![(0.0, limit * 1e3), (12.0, limit * 1e3)],
+        vec![(0.0, limit * 1e3), (2.0 * t_end, limit * 1e3)],
         8,
         5,
         BLACK.stroke_width(1),
