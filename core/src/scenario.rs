@@ -413,11 +413,11 @@ pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Resu
                 .filter(|_| rest.len() == 1)
                 .and_then(|j| list.get_mut(j))
                 .ok_or_else(|| {
-                    invalid(
-                        "sweep key",
-                        format!("{path:?}"),
-                        format!("{done} is a list of {len}: {done}.0 .. {done}.{}", len - 1),
-                    )
+                    let allowed = match len {
+                        0 => format!("{done} is an empty list: give its elements in the base"),
+                        _ => format!("{done} is a list of {len}: {done}.0 .. {done}.{}", len - 1),
+                    };
+                    invalid("sweep key", format!("{path:?}"), allowed)
                 })?;
             *slot = value;
             return Ok(());
@@ -730,6 +730,11 @@ mod tests {
                 assert!(e.contains(n), "{path}: {e} should contain {n:?}");
             }
         }
+        let mut t: toml::Table = toml::from_str("[projectile.neck]\nmass_profile = []\n").unwrap();
+        let e = set_path(&mut t, "projectile.neck.mass_profile.0", 1.0.into())
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("mass_profile is an empty list"), "{e}");
     }
 
     #[test]
