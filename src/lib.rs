@@ -1,5 +1,7 @@
-//! The `gannet` CLI's shared pieces, also used by the examples: PNG charts and the checks of the
-//! paths a user names for output.
+//! The `gannet` CLI's shared pieces, also used by the examples: PNG charts, the checks of the
+//! paths a user names for output, and the design optimiser (`gannet optimize`'s search, for
+//! studies written in Rust).
 
+pub mod optimizer;
 pub mod paths;
 pub mod plot;

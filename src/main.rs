@@ -9,7 +9,6 @@ mod args;
 mod commands;
 mod fmu_package;
 mod fmu_package3;
-mod optimizer;
 mod portable;
 mod series;
 mod stdout;

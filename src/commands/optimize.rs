@@ -11,7 +11,7 @@ use gannet_core::presets::Spring;
 use gannet_core::scenario::ScenarioSpec;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use crate::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
+use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
 use crate::series;
 use gannet::plot::{self, Colour, Dash, Look, Marker, Panel, Series};
 
