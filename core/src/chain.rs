@@ -129,6 +129,82 @@ impl Chain {
 /// How many of the lowest frequencies a projectile keeps and a run reports.
 pub const REPORTED_MODES: usize = 5;
 
+/// A natural mode of the free-free chain, undamped: `K u = omega^2 M u` (paper (B 2)).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Mode {
+    /// Its angular frequency `omega` (rad/s), one of [`Chain::lowest_eigenfrequencies`].
+    pub omega: f64,
+    /// The displacement of each segment, rear body first, normalised in the mass matrix:
+    /// `sum m_i u_i^2 = 1` (kg^-1/2). Its sign makes the nose's displacement positive (or, where
+    /// the nose does not move, the largest one).
+    pub shape: Vec<f64>,
+}
+
+impl Mode {
+    /// The frequency in Hz, `omega / (2 pi)`.
+    pub fn hertz(&self) -> f64 {
+        self.omega / std::f64::consts::TAU
+    }
+
+    /// The shape scaled so that its largest displacement is 1 (for a plot).
+    pub fn unit_peak_shape(&self) -> Vec<f64> {
+        let peak = self.shape.iter().fold(0.0_f64, |a, u| a.max(u.abs()));
+        self.shape.iter().map(|u| u / peak).collect()
+    }
+}
+
+impl Chain {
+    /// The `k` lowest non-zero modes (fewer if the chain has fewer), ascending: the eigenvalues
+    /// of [`Self::lowest_eigenfrequencies`] with their eigenvectors `z` of `M^-1/2 K M^-1/2` by
+    /// inverse iteration on the tridiagonal form ([`SymTridiagonal::eigenvectors`]), mapped
+    /// back to displacements `u = M^-1/2 z`: then `K u = omega^2 M u`, and `u_a^T M u_b` is 1
+    /// for `a = b` and 0 otherwise because the `z` are orthonormal. O(k N) time and memory.
+    ///
+    /// The rigid motions (one per piece the unsprung links cut the chain into) are computed too,
+    /// so that the modes are kept orthogonal to them (each mode's momentum `sum m_i u_i` is 0),
+    /// and left out.
+    pub fn lowest_modes(&self, k: usize) -> Vec<Mode> {
+        if self.len() < 2 {
+            return vec![];
+        }
+        let z = self.rigid_modes();
+        let pairs = self.scaled_stiffness().lowest_pairs(z + k);
+        pairs
+            .into_iter()
+            .skip(z)
+            .map(|(lambda, v)| {
+                let mut shape: Vec<f64> = v
+                    .iter()
+                    .zip(&self.masses)
+                    .map(|(z, m)| z / m.sqrt())
+                    .collect();
+                orient(&mut shape);
+                Mode {
+                    omega: lambda.max(0.0).sqrt(),
+                    shape,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Flip `u` so that the nose's displacement is positive, or the largest one where the nose's is
+/// zero to rounding: a mode's sign is arbitrary, a plot's should not be.
+fn orient(u: &mut [f64]) {
+    let peak = u.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
+    let nose = u.last().copied().unwrap_or(0.0);
+    let reference = if nose.abs() > 1e-9 * peak {
+        nose
+    } else {
+        u.iter()
+            .copied()
+            .fold(0.0, |a: f64, x| if x.abs() > a.abs() { x } else { a })
+    };
+    if reference < 0.0 {
+        u.iter_mut().for_each(|x| *x = -*x);
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -273,6 +349,197 @@ mod tests {
                 i + 1
             );
         }
+    }
+
+    /// The dense `K` and `M` of a chain, for small chains in tests only.
+    fn dense_k_m(c: &Chain) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
+        let n = c.len();
+        let mut k = nalgebra::DMatrix::<f64>::zeros(n, n);
+        for (j, &kj) in c.stiffness.iter().enumerate() {
+            k[(j, j)] += kj;
+            k[(j + 1, j + 1)] += kj;
+            k[(j, j + 1)] -= kj;
+            k[(j + 1, j)] -= kj;
+        }
+        let m = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(c.masses.clone()));
+        (k, m)
+    }
+
+    /// The chains the mode tests use: the paper's necks and an uneven one with an unsprung link.
+    fn test_chains() -> Vec<Chain> {
+        let mut chains = vec![];
+        for n in [2usize, 3, 8, 40] {
+            chains.push(
+                crate::presets::neck(60.0, crate::presets::Spring::Firm, 10.0, n, 0.04).unwrap(),
+            );
+        }
+        let n = 30;
+        chains.push(Chain {
+            masses: (0..n)
+                .map(|i| 0.01 + 0.2 * ((i * 37 % 11) as f64 / 11.0))
+                .collect(),
+            stiffness: (0..n - 1)
+                .map(|j| {
+                    if j == 12 {
+                        0.0
+                    } else {
+                        500.0 + 97.0 * (j % 7) as f64
+                    }
+                })
+                .collect(),
+            damping: vec![0.0; n - 1],
+        });
+        chains
+    }
+
+    #[test]
+    fn modes_solve_k_u_equals_omega_squared_m_u() {
+        for c in test_chains() {
+            let (k, m) = dense_k_m(&c);
+            let modes = c.lowest_modes(REPORTED_MODES);
+            let freqs = c.lowest_eigenfrequencies(REPORTED_MODES);
+            assert_eq!(modes.len(), freqs.len());
+            let k_norm = k.abs().row_sum().max();
+            for (a, mode) in modes.iter().enumerate() {
+                // The same frequencies, bit for bit: one bisection gives both.
+                assert_eq!(mode.omega, freqs[a]);
+                let u = nalgebra::DVector::from_vec(mode.shape.clone());
+                let r = &k * &u - mode.omega * mode.omega * (&m * &u);
+                // Backward stable: a residual of a few eps ||K|| ||u||.
+                assert!(
+                    r.norm() < 1e-13 * k_norm * u.norm(),
+                    "N {} mode {a}: residual {} of {}",
+                    c.len(),
+                    r.norm(),
+                    k_norm * u.norm()
+                );
+                for (b, other) in modes.iter().enumerate() {
+                    let w = nalgebra::DVector::from_vec(other.shape.clone());
+                    let want = if a == b { 1.0 } else { 0.0 };
+                    let got = (u.transpose() * &m * w)[(0, 0)];
+                    assert!(
+                        (got - want).abs() < 1e-10,
+                        "N {} u{a}' M u{b} = {got}",
+                        c.len()
+                    );
+                }
+                // Orthogonal to the rigid motion: a mode carries no momentum.
+                let p: f64 = mode.shape.iter().zip(&c.masses).map(|(u, m)| u * m).sum();
+                let scale: f64 = mode
+                    .shape
+                    .iter()
+                    .zip(&c.masses)
+                    .map(|(u, m)| (u * m).abs())
+                    .sum();
+                assert!(
+                    p.abs() < 1e-10 * scale,
+                    "N {} mode {a}: momentum {p}",
+                    c.len()
+                );
+                // The nose moves forward, or (a mode of the piece an unsprung link cuts off)
+                // the segment that moves most does.
+                let peak = mode.shape.iter().fold(0.0_f64, |a, u| a.max(u.abs()));
+                let nose = *mode.shape.last().unwrap();
+                let largest = mode
+                    .shape
+                    .iter()
+                    .copied()
+                    .find(|u| u.abs() == peak)
+                    .unwrap();
+                assert!(nose > 1e-9 * peak || (nose.abs() <= 1e-9 * peak && largest > 0.0));
+            }
+        }
+    }
+
+    #[test]
+    fn modes_are_the_dense_eigenvectors() {
+        for c in test_chains()
+            .into_iter()
+            .filter(|c| c.stiffness.iter().all(|&k| k > 0.0))
+        {
+            let n = c.len();
+            let s: Vec<f64> = c.masses.iter().map(|m| 1.0 / m.sqrt()).collect();
+            let (k, _) = dense_k_m(&c);
+            let scale = nalgebra::DMatrix::from_diagonal(&nalgebra::DVector::from_vec(s.clone()));
+            let eig = nalgebra::SymmetricEigen::new(&scale * k * &scale);
+            let mut order: Vec<usize> = (0..n).collect();
+            order.sort_by(|&a, &b| eig.eigenvalues[a].total_cmp(&eig.eigenvalues[b]));
+            let top = eig.eigenvalues.max();
+            for (a, mode) in c.lowest_modes(REPORTED_MODES).iter().enumerate() {
+                let col = order[a + 1]; // after the rigid mode
+                let dense: Vec<f64> = (0..n).map(|i| eig.eigenvectors[(i, col)] * s[i]).collect();
+                // The M-weighted cosine of the two shapes (both M-normalised).
+                let cos: f64 = (0..n)
+                    .map(|i| mode.shape[i] * dense[i] * c.masses[i])
+                    .sum::<f64>()
+                    .abs();
+                let lambda = mode.omega * mode.omega;
+                let gap = order
+                    .iter()
+                    .map(|&o| (eig.eigenvalues[o] - lambda).abs())
+                    .filter(|&g| g > 1e-9 * top)
+                    .fold(f64::INFINITY, f64::min);
+                let angle = 1e-13 * top / gap;
+                assert!(
+                    1.0 - cos < angle * angle + 1e-13,
+                    "N {n} mode {a}: cos {cos}, gap {gap}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn a_long_uniform_chain_has_the_lattice_modes() {
+        // N = 10^4: mode n of the uniform free-free chain is cos(n pi (i - 1/2) / N), i = 1..N,
+        // an independent closed form; no N x N matrix anywhere.
+        let (n, m, k) = (10_000usize, 1e-3, 1e6);
+        let c = Chain {
+            masses: vec![m; n],
+            stiffness: vec![k; n - 1],
+            damping: vec![0.0; n - 1],
+        };
+        let started = std::time::Instant::now();
+        let modes = c.lowest_modes(REPORTED_MODES);
+        let elapsed = started.elapsed();
+        assert_eq!(modes.len(), REPORTED_MODES);
+        for (a, mode) in modes.iter().enumerate() {
+            let order = (a + 1) as f64;
+            let exact: Vec<f64> = (0..n)
+                .map(|i| (order * std::f64::consts::PI * (i as f64 + 0.5) / n as f64).cos())
+                .collect();
+            let norm = exact.iter().map(|x| x * x * m).sum::<f64>().sqrt();
+            let cos: f64 = (0..n)
+                .map(|i| mode.shape[i] * exact[i] / norm * m)
+                .sum::<f64>()
+                .abs();
+            // The gaps are ~(pi / N)^2 k / m against ||T|| = 4 k / m: ~2.5e-7 relative, so the
+            // vector is good to ~eps / 2.5e-7 ~ 1e-9.
+            assert!(1.0 - cos < 1e-12, "mode {}: cos {cos}", a + 1);
+            // K u - omega^2 M u in O(N).
+            let res: f64 = (0..n)
+                .map(|i| {
+                    let left = if i > 0 {
+                        mode.shape[i] - mode.shape[i - 1]
+                    } else {
+                        0.0
+                    };
+                    let right = if i + 1 < n {
+                        mode.shape[i] - mode.shape[i + 1]
+                    } else {
+                        0.0
+                    };
+                    (k * (left + right) - mode.omega * mode.omega * m * mode.shape[i]).powi(2)
+                })
+                .sum::<f64>()
+                .sqrt();
+            let u: f64 = mode.shape.iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!(res < 1e-13 * 4.0 * k * u, "mode {}: residual {res}", a + 1);
+            for other in &modes[..a] {
+                let mo: f64 = (0..n).map(|i| mode.shape[i] * other.shape[i] * m).sum();
+                assert!(mo.abs() < 1e-9, "mode {}: {mo}", a + 1);
+            }
+        }
+        assert!(elapsed.as_secs_f64() < 2.0, "{elapsed:?}");
     }
 
     #[test]
