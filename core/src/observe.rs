@@ -213,6 +213,27 @@ pub mod projectile {
     pub static E_KINETIC: Output = out("E_kinetic", "E_k", "J", "sum 0.5 m_i v_i^2", |o| {
         o.energy.kinetic
     });
+    pub static E_KINETIC_BODY: Output = out(
+        "E_kinetic_body",
+        "E_k,1",
+        "J",
+        "0.5 m_1 v_1^2, the rear body's kinetic energy",
+        |o| o.energy.kinetic_body,
+    );
+    pub static E_KINETIC_NECK: Output = out(
+        "E_kinetic_neck",
+        "E_k,neck",
+        "J",
+        "sum 0.5 m_i v_i^2 over the neck segments i = 2 .. N-1 (0 for N <= 2)",
+        |o| o.energy.kinetic_neck,
+    );
+    pub static E_KINETIC_HEAD: Output = out(
+        "E_kinetic_head",
+        "E_k,N",
+        "J",
+        "0.5 m_N v_N^2, the head's (nose's) kinetic energy (0 for N = 1, whose one segment is the body)",
+        |o| o.energy.kinetic_head,
+    );
     pub static E_SPRING: Output = out("E_spring", "E_s", "J", "sum 0.5 k_j e_j^2", |o| {
         o.energy.spring
     });
@@ -289,13 +310,27 @@ pub mod projectile {
         |o, j| o.projectile.link_force(o.y, j),
     );
 
+    /// Link `j`'s compression, the shortening of its spring.
+    pub static COMPRESSION: Indexed = indexed(
+        "compression",
+        "-e_j",
+        "m",
+        "shortening x_j - x_(j+1) of a link, positive when shortened (max_compression is its largest value)",
+        |o, j| o.projectile.compression(o.y, j),
+    );
+
     /// The scalar outputs of a time series before the law's, in order.
     pub static HEAD: [&Output; 5] = [&TIME, &T_STAR, &DEPTH, &C_BODY, &C_NOSE];
     /// The outputs given per segment (N each), in order.
     pub static PER_SEGMENT: [&Indexed; 4] = [&POSITION, &VELOCITY, &ACCELERATION, &SPECIFIC_FORCE];
+    /// The outputs given per link (N - 1 each), in order.
+    pub static PER_LINK: [&Indexed; 2] = [&LINK_FORCE, &COMPRESSION];
     /// The energy terms after the law's outputs, in order.
-    pub static ENERGY: [&Output; 9] = [
+    pub static ENERGY: [&Output; 12] = [
         &E_KINETIC,
+        &E_KINETIC_BODY,
+        &E_KINETIC_NECK,
+        &E_KINETIC_HEAD,
         &E_SPRING,
         &E_WATER,
         &W_DRAG,
@@ -352,16 +387,54 @@ impl Column {
 }
 
 /// Every column of a projectile's time series: time, depth and coefficients, then per segment
-/// its position, velocity, acceleration and specific force, each link's force, the law's
-/// outputs and the energy terms.
+/// its position, velocity, acceleration and specific force, per link its force and compression,
+/// the law's outputs and the energy terms.
 pub fn columns(segments: usize) -> Vec<Column> {
-    use projectile::{ENERGY, HEAD, LINK_FORCE, PER_SEGMENT};
+    use projectile::{ENERGY, HEAD, PER_LINK, PER_SEGMENT};
     let mut c: Vec<Column> = HEAD.iter().map(|o| Column::Scalar(o)).collect();
     for o in PER_SEGMENT {
         c.extend((0..segments).map(|i| Column::Element(o, i)));
     }
-    c.extend((0..segments.saturating_sub(1)).map(|j| Column::Element(&LINK_FORCE, j)));
+    for o in PER_LINK {
+        c.extend((0..segments.saturating_sub(1)).map(|j| Column::Element(o, j)));
+    }
     c.extend(law::ALL.iter().map(|o| Column::Law(o)));
     c.extend(ENERGY.iter().map(|o| Column::Scalar(o)));
     c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::law::{Water, WaterEntryLaw};
+    use crate::nose::Nose;
+    use crate::presets::{self, Spring};
+
+    #[test]
+    fn a_neck_series_has_each_links_compression_and_the_kinetic_energy_by_part() {
+        let law = WaterEntryLaw::paper(Nose::paper(60.0), Water::default()).unwrap();
+        let chain = presets::neck(60.0, Spring::Firm, 10.0, 4, 0.03).unwrap();
+        let p = Projectile::new(chain, law).unwrap();
+        let n = p.segments();
+        // Positions: the nose pushed 1 mm up its chain, each segment moving at its own speed.
+        let mut y = p.state_at(0.01, 3.0);
+        y[n - 1] -= 1e-3;
+        y[n..2 * n].copy_from_slice(&[3.0, 2.9, 2.8, 2.5]);
+        let mut dy = vec![0.0; y.len()];
+        p.derivatives(&y, &mut dy);
+        let at = Instant::new(&p, 3.0, 0.0, &y, &dy);
+        let cols = columns(n);
+        let value = |name: &str| {
+            let c = cols.iter().find(|c| c.name() == name).expect(name);
+            c.value(&at)
+        };
+        assert_eq!(value("compression[1]"), 0.0);
+        assert!((value("compression[3]") - 1e-3).abs() < 1e-15);
+        assert!(cols.iter().any(|c| c.header() == "compression[3] [m]"));
+        assert!(!cols.iter().any(|c| c.name() == "compression[4]"));
+        let parts = value("E_kinetic_body") + value("E_kinetic_neck") + value("E_kinetic_head");
+        assert!((parts - value("E_kinetic")).abs() < 1e-15 * value("E_kinetic"));
+        let m = &p.chain().masses;
+        assert!((value("E_kinetic_head") - 0.5 * m[3] * 2.5 * 2.5).abs() < 1e-15);
+    }
 }

@@ -38,6 +38,12 @@ pub struct Projectile {
 pub struct Energy {
     /// `sum 0.5 m_i v_i^2`.
     pub kinetic: f64,
+    /// `kinetic` by part: the rear body's `0.5 m_1 v_1^2`, the neck segments' (2 to N - 1) and
+    /// the head's (the nose, N; 0 for a rigid projectile, whose one segment is its body). The
+    /// three sum to `kinetic`.
+    pub kinetic_body: f64,
+    pub kinetic_neck: f64,
+    pub kinetic_head: f64,
     /// `sum 0.5 k_j e_j^2`.
     pub spring: f64,
     /// `0.5 m_a v_N^2`, carried by the water.
@@ -133,6 +139,20 @@ impl Projectile {
         y[2 * self.segments() - 1]
     }
 
+    /// Compression `-e_j = x_j - x_{j+1}` of link `j` (m), the shortening of its spring:
+    /// positive when shortened (the sign of `max_compression`).
+    #[inline]
+    pub fn compression(&self, y: &[f64], j: usize) -> f64 {
+        y[j] - y[j + 1]
+    }
+
+    /// Kinetic energy `0.5 m_i v_i^2` of segment `i` (J).
+    #[inline]
+    pub fn segment_kinetic_energy(&self, y: &[f64], i: usize) -> f64 {
+        let v = y[self.segments() + i];
+        0.5 * self.chain.masses[i] * v * v
+    }
+
     /// Force `L_j = k_j e_j + c_j de_j/dt` of link `j` (N), tension positive.
     #[inline]
     pub fn link_force(&self, y: &[f64], j: usize) -> f64 {
@@ -183,7 +203,10 @@ impl Projectile {
         let n = self.segments();
         let g = self.law.water().g;
         let m = &self.chain.masses;
-        let kinetic = (0..n).map(|i| 0.5 * m[i] * y[n + i] * y[n + i]).sum();
+        let ke = |i: usize| self.segment_kinetic_energy(y, i);
+        let kinetic = (0..n).map(ke).sum();
+        let kinetic_head = if n > 1 { ke(n - 1) } else { 0.0 };
+        let kinetic_neck = (1..n.saturating_sub(1)).map(ke).sum();
         let spring = (0..n - 1)
             .map(|j| {
                 let e = y[j + 1] - y[j];
@@ -194,6 +217,9 @@ impl Projectile {
         let q = &y[2 * n..];
         Energy {
             kinetic,
+            kinetic_body: ke(0),
+            kinetic_neck,
+            kinetic_head,
             spring,
             water: 0.5 * self.law.added_mass(self.depth(y)).0 * v * v,
             work_drag: q[work::DRAG],

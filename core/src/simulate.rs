@@ -524,14 +524,15 @@ impl Simulation {
         }
     }
 
-    /// Follow the largest shortening of any link, `max_j (-e_j)` (SPEC 10): at the step ends,
-    /// and where it rose then fell, located on the dense output like a force peak.
+    /// Follow the largest shortening of any link, `max_j (-e_j)` (docs/model.md section 1): at
+    /// the step ends, and where it rose then fell, located on the dense output like a force peak.
     fn observe_compression(&mut self, t: f64) {
         let n = self.p.segments();
         if n < 2 {
             return;
         }
-        let shortening = |y: &[f64]| (0..n - 1).map(|j| y[j] - y[j + 1]).fold(0.0, f64::max);
+        let p = &self.p;
+        let shortening = |y: &[f64]| (0..n - 1).map(|j| p.compression(y, j)).fold(0.0, f64::max);
         let v = shortening(self.solver.y());
         self.max_compression = self.max_compression.max(v);
         let [a, b] = self.compression_last;
