@@ -341,7 +341,7 @@ impl ShiftedLu {
                 diag[i + 1] = u - f * diag[i + 1];
                 if i + 2 < n {
                     up2[i] = up1[i + 1];
-                    up1[i + 1] = -f * up1[i + 1];
+                    up1[i + 1] *= -f;
                 }
                 swapped[i] = true;
             }

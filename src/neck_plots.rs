@@ -1,0 +1,912 @@
+//! What a neck study looks at (N > 2 segments; N = 2 works too): the force in every link
+//! against `t*` (a heat map), the energy held in each part of the chain and spent by each loss
+//! over the run, and the lowest mode shapes of the free-free chain with their frequencies. PNG
+//! files (plotters).
+//!
+//! The data come from the core: a run's samples through the declared outputs
+//! ([`observe::projectile::LINK_FORCE`], [`observe::projectile::COMPRESSION`], the energy terms
+//! of [`Energy`]) and the chain's modes ([`Chain::lowest_modes`]). A [`NeckHistory`] keeps what
+//! the plots need of a run, bounded in memory whatever N and the run's length: at most
+//! [`MAX_LINK_ROWS`] rows of links and [`MAX_TIMES`] instants.
+//!
+//! The figures follow the project's conventions: `t* = t U0 / h` on the time axis, every axis
+//! labelled with its unit, legends beside the plot area (never over the data), the heat map's
+//! colour bar labelled with its quantity and unit, and one palette (matplotlib's tab10 without
+//! its grey) with a fixed colour per part of the chain.
+
+use std::path::{Path, PathBuf};
+use std::sync::Once;
+
+use anyhow::{Context, Result, anyhow};
+use gannet_core::chain::{Chain, Mode, REPORTED_MODES};
+use gannet_core::observe::{self, Instant};
+use gannet_core::projectile::{Energy, Projectile};
+use gannet_core::simulate::{Entry, RunOptions, Sample, simulate_sampled};
+use plotters::coord::Shift;
+use plotters::coord::ranged1d::Ranged;
+use plotters::coord::types::RangedCoordf64;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::FontStyle;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+/// The most heat-map rows kept: a longer neck's links are grouped, a row per group.
+pub const MAX_LINK_ROWS: usize = 400;
+/// The most instants kept: a longer run keeps every second, fourth, ... sample.
+pub const MAX_TIMES: usize = 4000;
+
+/// One kept instant of a run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NeckSample {
+    /// Time since impact (s).
+    pub t: f64,
+    /// `t* = t U0 / h`.
+    pub t_star: f64,
+    /// Per heat-map row, the force `L_j = k_j e_j + c_j de_j/dt` (N, tension positive) of the
+    /// row's most loaded link (largest `|L_j|`): with a row per link, each link's force.
+    pub link_force: Vec<f64>,
+    /// The compression `-e_j` (m, positive when shortened) of the same link.
+    pub compression: Vec<f64>,
+    /// The link each row's values are of (0 = link 1, the body side).
+    pub link: Vec<usize>,
+    /// The energy ledger at this instant (docs/model.md section 5).
+    pub energy: Energy,
+}
+
+/// What the neck plots keep of a run: the samples after impact (`t >= 0`), thinned to at most
+/// [`MAX_TIMES`], with the link forces in at most [`MAX_LINK_ROWS`] rows.
+#[derive(Debug, Clone)]
+pub struct NeckHistory {
+    /// `h` (m) and `U0` (m/s), for `t*`.
+    pub cone_height: f64,
+    pub u0: f64,
+    /// `E0 = 0.5 (sum m_i) U0^2` (J), the ledger's scale.
+    pub e0: f64,
+    /// N - 1.
+    pub links: usize,
+    /// Heat-map rows: link `j` (from 0) is in row `j * rows / links`.
+    pub rows: usize,
+    pub samples: Vec<NeckSample>,
+    /// Every how many samples after impact one is kept.
+    every: usize,
+    seen: usize,
+}
+
+impl NeckHistory {
+    /// An empty history for a run of `p` at impact speed `u0`.
+    pub fn new(p: &Projectile, u0: f64) -> Self {
+        let links = p.segments().saturating_sub(1);
+        NeckHistory {
+            cone_height: p.law().cone_height(),
+            u0,
+            e0: p.initial_energy(u0),
+            links,
+            rows: links.min(MAX_LINK_ROWS),
+            samples: vec![],
+            every: 1,
+            seen: 0,
+        }
+    }
+
+    /// Run `p` from `entry` with `opts`, sampled every `every` seconds (as `simulate --csv`
+    /// samples it), and keep what the plots need.
+    pub fn run(p: &Projectile, entry: Entry, opts: &RunOptions, every: f64) -> Result<Self> {
+        let u0 = entry.impact_speed(p.law().water().g);
+        let mut h = NeckHistory::new(p, u0);
+        simulate_sampled(p, entry, opts, every, &mut |s: &Sample| h.record(p, s))?;
+        Ok(h)
+    }
+
+    /// Keep sample `s` of a run of `p` (a sink for `simulate_sampled`); samples before impact
+    /// are left out.
+    pub fn record(&mut self, p: &Projectile, s: &Sample) {
+        if s.t < 0.0 || self.links == 0 {
+            return;
+        }
+        let k = self.seen;
+        self.seen += 1;
+        if k % self.every != 0 {
+            return;
+        }
+        let at = Instant::new(p, self.u0, s.t, s.y, s.dy);
+        self.samples.push(self.sample(&at));
+        if self.samples.len() >= 2 * MAX_TIMES {
+            // Keep every other one: the kept samples stay evenly spaced.
+            let kept = std::mem::take(&mut self.samples);
+            self.samples = kept.into_iter().step_by(2).collect();
+            self.every *= 2;
+        }
+    }
+
+    /// The heat-map row of link `j`.
+    pub fn row_of(&self, j: usize) -> usize {
+        j * self.rows / self.links
+    }
+
+    fn sample(&self, at: &Instant) -> NeckSample {
+        use observe::projectile::{COMPRESSION, LINK_FORCE};
+        let mut force = vec![0.0_f64; self.rows];
+        let mut link = vec![usize::MAX; self.rows];
+        for j in 0..self.links {
+            let r = self.row_of(j);
+            let l = (LINK_FORCE.value)(at, j);
+            if link[r] == usize::MAX || l.abs() > force[r].abs() {
+                force[r] = l;
+                link[r] = j;
+            }
+        }
+        let compression = link.iter().map(|&j| (COMPRESSION.value)(at, j)).collect();
+        NeckSample {
+            t: at.t,
+            t_star: (observe::projectile::T_STAR.value)(at),
+            link_force: force,
+            compression,
+            link,
+            energy: at.energy,
+        }
+    }
+
+    /// The largest `|L_j|` kept (N).
+    pub fn peak_link_force(&self) -> f64 {
+        self.samples
+            .iter()
+            .flat_map(|s| s.link_force.iter())
+            .fold(0.0, |a: f64, l| a.max(l.abs()))
+    }
+
+    /// The `t*` of the largest `|L_j|` kept (its first instant), 0 if no link is loaded.
+    pub fn peak_link_force_t_star(&self) -> f64 {
+        let mut best = (0.0, 0.0);
+        for s in &self.samples {
+            let l = s.link_force.iter().fold(0.0_f64, |a, l| a.max(l.abs()));
+            if l > best.0 {
+                best = (l, s.t_star);
+            }
+        }
+        best.1
+    }
+
+    /// The largest `|ledger residual| / E0` over the kept samples.
+    pub fn ledger_residual(&self) -> f64 {
+        self.samples
+            .iter()
+            .map(|s| s.energy.ledger_residual(self.e0).abs() / self.e0)
+            .fold(0.0, f64::max)
+    }
+}
+
+/// Where the three plots of a neck study go: beside `base` (the command's own PNG), named after
+/// its stem: `run.png` gives `run_link_forces.png`, `run_energy.png`, `run_modes.png`.
+pub fn neck_plot_paths(base: &Path) -> [PathBuf; 3] {
+    let stem = base
+        .file_stem()
+        .map_or_else(|| "neck".into(), |s| s.to_string_lossy().into_owned());
+    let dir = base.parent().unwrap_or(Path::new(""));
+    ["link_forces", "energy", "modes"].map(|what| dir.join(format!("{stem}_{what}.png")))
+}
+
+/// The three plots of a neck study of `p` and its run `history`, beside `base` (see
+/// [`neck_plot_paths`]); `title` names the design (the command's own title). Returns the files
+/// written.
+pub fn neck_study_plots(
+    p: &Projectile,
+    history: &NeckHistory,
+    base: &Path,
+    title: &str,
+) -> Result<Vec<PathBuf>> {
+    let [forces, energy, modes] = neck_plot_paths(base);
+    link_force_heatmap(history, &forces, title)?;
+    chain_energy(history, &energy, title)?;
+    mode_shapes(p.chain(), &modes, title)?;
+    Ok(vec![forces, energy, modes])
+}
+
+// ---------------------------------------------------------------------------------------------
+// Drawing helpers. They mirror plot.rs's conventions (its palette, fonts, legends beside the
+// plot area) without depending on it, so that the module stands alone until plot.rs's helpers
+// can be shared.
+
+/// matplotlib's tab10 without its grey: the palette the project's plots use.
+const PALETTE: [RGBColor; 9] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+];
+const GREY: RGBColor = RGBColor(127, 127, 127);
+
+const FONT: &str = "sans-serif";
+const TITLE_SIZE: u32 = 18;
+const LABEL_SIZE: u32 = 14;
+const AXIS_SIZE: u32 = 16;
+const LEGEND_ROW: i32 = 20;
+
+/// DejaVu Sans registered once, as plot.rs does (no system font needed).
+fn fonts() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
+        let _ = plotters::style::register_font(FONT, FontStyle::Bold, dejavu::sans::bold());
+    });
+}
+
+fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
+    anyhow!("{e}")
+}
+
+/// Open `path` for writing first, so that a bad path is an error naming it (plotters would
+/// report its own Debug text at the end).
+fn canvas(path: &Path, size: (u32, u32)) -> Result<DrawingArea<BitMapBackend<'_>, Shift>> {
+    fonts();
+    std::fs::File::create(path).with_context(|| format!("writing {}", path.display()))?;
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    Ok(root)
+}
+
+/// The height of a figure's title band (px).
+const FIGURE_TITLE: u32 = 34;
+
+/// Write the figure's `title` across the top of `root`; returns the area below it.
+fn titled<'a>(
+    root: &DrawingArea<BitMapBackend<'a>, Shift>,
+    title: &str,
+) -> Result<DrawingArea<BitMapBackend<'a>, Shift>> {
+    root.titled(title, (FONT, TITLE_SIZE + 2)).map_err(err)
+}
+
+/// A tick label: the value to four significant digits, without trailing zeros.
+fn tick(v: f64) -> String {
+    if v == 0.0 || !v.is_finite() {
+        return "0".into();
+    }
+    let a = v.abs();
+    if !(1e-3..1e5).contains(&a) {
+        let s = format!("{v:.3e}");
+        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
+        let m = m.trim_end_matches('0').trim_end_matches('.');
+        return format!("{m}e{e}");
+    }
+    let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+    let s = format!("{v:.digits$}");
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// The tick labels of an axis spanning `range`: [`tick`], with a value that is zero but for
+/// rounding (`-2.2e-16` on an axis from -1 to 1) written 0.
+fn axis_ticks(range: std::ops::Range<f64>) -> impl Fn(&f64) -> String {
+    let span = (range.end - range.start).abs();
+    move |v: &f64| tick(if v.abs() < 1e-9 * span { 0.0 } else { *v })
+}
+
+/// Ticks only at whole numbers (segment and link indices).
+fn integer_tick(v: &f64) -> String {
+    if (v - v.round()).abs() < 1e-9 {
+        format!("{}", v.round())
+    } else {
+        String::new()
+    }
+}
+
+/// How a legend entry is drawn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+enum Swatch {
+    /// A filled box: a band of a stacked plot.
+    Band,
+    Line,
+    Dashed,
+    /// A line with a marker on it.
+    LineMarker,
+}
+
+/// Draw `entries` in `area`, top-aligned at the image's pixel row `top` (a plot area's top):
+/// a swatch, then the label.
+fn draw_legend<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    entries: &[(String, RGBColor, Swatch)],
+    top: i32,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let font = (FONT, LABEL_SIZE).into_font().color(&BLACK);
+    let top = top - area.get_base_pixel().1;
+    for (i, (label, c, swatch)) in entries.iter().enumerate() {
+        let y = top + LEGEND_ROW * i as i32;
+        match swatch {
+            Swatch::Band => {
+                area.draw(&Rectangle::new(
+                    [(8, y - 6), (38, y + 6)],
+                    c.mix(0.85).filled(),
+                ))
+                .map_err(err)?;
+            }
+            Swatch::Line | Swatch::LineMarker => {
+                area.draw(&PathElement::new(vec![(6, y), (40, y)], c.stroke_width(2)))
+                    .map_err(err)?;
+                if *swatch == Swatch::LineMarker {
+                    area.draw(&Circle::new((23, y), 4, c.filled()))
+                        .map_err(err)?;
+                }
+            }
+            Swatch::Dashed => {
+                area.draw(&DashedPathElement::new(
+                    vec![(6, y), (40, y)],
+                    7,
+                    4,
+                    c.stroke_width(2),
+                ))
+                .map_err(err)?;
+            }
+        }
+        if !label.is_empty() {
+            area.draw(&Text::new(
+                label.clone(),
+                (48, y - LABEL_SIZE as i32 / 2 - 1),
+                font.clone(),
+            ))
+            .map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
+/// The legend's width in pixels for these labels (DejaVu Sans at 14 px: ~8 px a character).
+fn legend_width(labels: impl Iterator<Item = usize>) -> u32 {
+    (56 + 8 * labels.max().unwrap_or(0) as u32).max(120)
+}
+
+// ---------------------------------------------------------------------------------------------
+// (a) The link forces along the neck against t*.
+
+/// A diverging colour map for a signed quantity, `x` in [-1, 1]: blue for compression (< 0),
+/// white at 0, red for tension (> 0) (ColorBrewer's RdBu, reversed).
+fn diverging(x: f64) -> RGBColor {
+    const STOPS: [(f64, (f64, f64, f64)); 5] = [
+        (-1.0, (5.0, 48.0, 97.0)),
+        (-0.5, (67.0, 147.0, 195.0)),
+        (0.0, (247.0, 247.0, 247.0)),
+        (0.5, (214.0, 96.0, 77.0)),
+        (1.0, (103.0, 0.0, 31.0)),
+    ];
+    let x = x.clamp(-1.0, 1.0);
+    let k = STOPS
+        .windows(2)
+        .position(|w| x <= w[1].0)
+        .unwrap_or(STOPS.len() - 2);
+    let ((x0, a), (x1, b)) = (STOPS[k], STOPS[k + 1]);
+    let f = (x - x0) / (x1 - x0);
+    let mix = |p: f64, q: f64| (p + f * (q - p)).round() as u8;
+    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+}
+
+/// The slam's window: `t*` up to this many times that of the largest `|L_j|`.
+pub const SLAM_WINDOW: f64 = 3.0;
+
+/// The heat map of the link forces `L_j` (N, tension positive) along the neck (link 1 at the
+/// body, N - 1 at the head) against `t*`, on a symmetric colour scale with its colour bar: (a)
+/// the whole run and, below it on the same scale, (b) the slam, up to [`SLAM_WINDOW`] times the
+/// `t*` of the largest force (left out when that is most of the run). Each pixel shows the
+/// nearest kept instant; a long neck's rows show each group's most loaded link.
+pub fn link_force_heatmap(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
+    if h.samples.is_empty() || h.links == 0 {
+        return Err(anyhow!("{}: no link forces to draw", path.display()));
+    }
+    let t_end = h.samples.last().map_or(1.0, |s| s.t_star).max(1e-12);
+    let slam = SLAM_WINDOW * h.peak_link_force_t_star();
+    let zoom = (slam > 0.0 && slam < 0.7 * t_end).then_some(slam);
+    let (width, panel_h, bar_w) = (1000u32, 480u32, 150u32);
+    let panels = if zoom.is_some() { 2 } else { 1 };
+    let root = canvas(path, (width, FIGURE_TITLE + panels * panel_h))?;
+    let figure = titled(&root, &format!("Link forces along the neck, {title}"))?;
+    let (main, side) = figure.split_horizontally(width - bar_w);
+    let peak = h.peak_link_force();
+    let scale = if peak > 0.0 { peak } else { 1.0 };
+    let areas = main.split_evenly((panels as usize, 1));
+    let whole = if zoom.is_some() {
+        "a) The whole run"
+    } else {
+        ""
+    };
+    let rows_a = heat_panel(&areas[0], h, whole, t_end, scale)?;
+    let mut rows = rows_a.clone();
+    if let Some(t) = zoom {
+        let caption = format!(
+            "b) The slam: t* up to {SLAM_WINDOW} times that of the largest |L_j| (t* = {})",
+            tick(t / SLAM_WINDOW)
+        );
+        rows.end = heat_panel(&areas[1], h, &caption, t, scale)?.end;
+    }
+    let label = "link force L_j (N), tension > 0, compression < 0";
+    colour_bar(&side, rows, scale, label)?;
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+/// One heat map of `h` over `t*` in `[0, t_end]` in `area`; returns its plot area's pixel rows.
+fn heat_panel<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    h: &NeckHistory,
+    caption: &str,
+    t_end: f64,
+    scale: f64,
+) -> Result<std::ops::Range<i32>>
+where
+    DB::ErrorType: 'static,
+{
+    let links = h.links as f64;
+    let mut builder = ChartBuilder::on(area);
+    if !caption.is_empty() {
+        builder.caption(caption, (FONT, TITLE_SIZE));
+    }
+    let mut chart = builder
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(72)
+        .build_cartesian_2d(0.0..t_end, 0.5..links + 0.5)
+        .map_err(err)?;
+    paint_cells(&chart, h, scale)?;
+    let y_label = format!("link j (1 = body side, {} = head side)", h.links);
+    let x_tick = axis_ticks(chart.x_range());
+    let y_tick = axis_ticks(chart.y_range());
+    let mut mesh = chart.configure_mesh();
+    mesh.disable_mesh()
+        .x_desc("t* = t U0 / h (-)")
+        .y_desc(y_label.as_str())
+        .label_style((FONT, LABEL_SIZE))
+        .axis_desc_style((FONT, AXIS_SIZE))
+        .x_label_formatter(&x_tick);
+    if h.links <= 20 {
+        mesh.y_labels(h.links).y_label_formatter(&integer_tick);
+    } else {
+        mesh.y_label_formatter(&y_tick);
+    }
+    mesh.draw().map_err(err)?;
+    Ok(chart.plotting_area().get_pixel_range().1)
+}
+
+/// Fill the chart's plot area pixel by pixel with the nearest kept cell's colour.
+fn paint_cells<DB: DrawingBackend>(
+    chart: &ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    h: &NeckHistory,
+    scale: f64,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let area = chart.plotting_area().strip_coord_spec();
+    let (w, ht) = area.dim_in_pixel();
+    let (x, y) = (chart.x_range(), chart.y_range());
+    let t_of: Vec<f64> = h.samples.iter().map(|s| s.t_star).collect();
+    for px in 0..w {
+        let t = x.start + (px as f64 + 0.5) / w as f64 * (x.end - x.start);
+        let k = nearest(&t_of, t);
+        let s = &h.samples[k];
+        for py in 0..ht {
+            // Pixel rows run down, links up: link coordinate j + 1 in [0.5, N - 0.5].
+            let link = y.end - (py as f64 + 0.5) / ht as f64 * (y.end - y.start);
+            let j = ((link - 0.5).floor().max(0.0) as usize).min(h.links - 1);
+            let c = diverging(s.link_force[h.row_of(j)] / scale);
+            area.draw_pixel((px as i32, py as i32), &c).map_err(err)?;
+        }
+    }
+    Ok(())
+}
+
+/// The index of the value of ascending `xs` nearest to `x`.
+fn nearest(xs: &[f64], x: f64) -> usize {
+    let i = xs.partition_point(|&v| v < x);
+    if i == 0 {
+        0
+    } else if i == xs.len() {
+        xs.len() - 1
+    } else if x - xs[i - 1] <= xs[i] - x {
+        i - 1
+    } else {
+        i
+    }
+}
+
+/// A vertical colour bar for `[-scale, scale]` in `area`, spanning the image's pixel rows
+/// `rows` (the plot area's), with ticks and the rotated `label`.
+fn colour_bar<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    rows: std::ops::Range<i32>,
+    scale: f64,
+    label: &str,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let (x0, x1) = (14, 38);
+    let base = area.get_base_pixel().1;
+    let (top, bottom) = (rows.start - base, rows.end - base);
+    let span = (bottom - top).max(1) as f64;
+    for py in top..bottom {
+        let v = 1.0 - 2.0 * (py - top) as f64 / span;
+        area.draw(&PathElement::new(vec![(x0, py), (x1, py)], diverging(v)))
+            .map_err(err)?;
+    }
+    area.draw(&Rectangle::new(
+        [(x0, top), (x1, bottom)],
+        BLACK.stroke_width(1),
+    ))
+    .map_err(err)?;
+    let axis: RangedCoordf64 = (-scale..scale).into();
+    let font = (FONT, LABEL_SIZE)
+        .into_font()
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    for v in axis.key_points(9) {
+        let py = bottom - ((v + scale) / (2.0 * scale) * span).round() as i32;
+        area.draw(&PathElement::new(vec![(x1, py), (x1 + 5, py)], BLACK))
+            .map_err(err)?;
+        let snapped = if v.abs() < 1e-9 * scale { 0.0 } else { v };
+        area.draw(&Text::new(tick(snapped), (x1 + 8, py), font.clone()))
+            .map_err(err)?;
+    }
+    let (w, _) = area.dim_in_pixel();
+    let desc = (FONT, AXIS_SIZE)
+        .into_font()
+        .transform(FontTransform::Rotate270)
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Center, VPos::Center));
+    area.draw(&Text::new(
+        label.to_string(),
+        (w as i32 - 22, (top + bottom) / 2),
+        desc,
+    ))
+    .map_err(err)?;
+    Ok(())
+}
+
+// ---------------------------------------------------------------------------------------------
+// (b) The energy held in each part of the chain and spent by each loss.
+
+/// One term of the energy ledger: its label, colour and value.
+struct Part {
+    label: &'static str,
+    colour: RGBColor,
+    value: fn(&Energy) -> f64,
+}
+
+/// The ledger's terms, stacked in this order from the bottom: what the chain and the water hold,
+/// then what the losses have taken. They sum to `E0 + W_gravity` (docs/model.md section 5).
+const PARTS: [Part; 9] = [
+    Part {
+        label: "E_k,1: rear body, kinetic",
+        colour: PALETTE[0],
+        value: |e| e.kinetic_body,
+    },
+    Part {
+        label: "E_k,neck: neck segments, kinetic",
+        colour: PALETTE[1],
+        value: |e| e.kinetic_neck,
+    },
+    Part {
+        label: "E_k,N: head, kinetic",
+        colour: PALETTE[2],
+        value: |e| e.kinetic_head,
+    },
+    Part {
+        label: "E_s: springs",
+        colour: PALETTE[3],
+        value: |e| e.spring,
+    },
+    Part {
+        label: "E_w: water, 0.5 m_a v_N^2",
+        colour: PALETTE[8],
+        value: |e| e.water,
+    },
+    Part {
+        label: "W_c: dissipated, dampers",
+        colour: PALETTE[4],
+        value: |e| e.dissipated_dampers,
+    },
+    Part {
+        label: "D_u: dissipated, unsteady term",
+        colour: PALETTE[5],
+        value: |e| e.dissipated_unsteady,
+    },
+    Part {
+        label: "W_d: work against drag",
+        colour: PALETTE[6],
+        value: |e| e.work_drag,
+    },
+    Part {
+        label: "W_b: work against buoyancy",
+        colour: PALETTE[7],
+        value: |e| e.work_buoyancy,
+    },
+];
+
+/// The parts of the chain itself (drawn as lines in the lower panel, on their own scale: the rear
+/// body's kinetic energy, most of `E0`, would flatten them).
+const CHAIN_PARTS: [usize; 4] = [1, 2, 3, 5];
+
+/// The ledger's parts at one instant over `E0`, bottom first, and what came in,
+/// `(E0 + W_gravity) / E0`.
+pub fn energy_parts(e: &Energy, e0: f64) -> ([f64; 9], f64) {
+    (
+        PARTS.each_ref().map(|p| (p.value)(e) / e0),
+        (e0 + e.work_gravity) / e0,
+    )
+}
+
+/// Two panels against `t*`: (a) the whole ledger stacked over `E0` (the rear body's, the neck
+/// segments' and the head's kinetic energy, the springs', the water's, then the dampers', the
+/// unsteady term's, drag's and buoyancy's shares) under the line of what came in,
+/// `E0 + W_gravity`; (b) the neck's own parts (its segments' and the head's kinetic energy, the
+/// springs' and the dampers') as lines on their own scale. Parts that stay zero are left out.
+pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
+    if h.samples.is_empty() {
+        return Err(anyhow!("{}: no energy to draw", path.display()));
+    }
+    let series: Vec<(f64, [f64; 9], f64)> = h
+        .samples
+        .iter()
+        .map(|s| {
+            let (parts, came_in) = energy_parts(&s.energy, h.e0);
+            (s.t_star, parts, came_in)
+        })
+        .collect();
+    let shown: Vec<usize> = (0..PARTS.len())
+        .filter(|&k| series.iter().any(|s| s.1[k] != 0.0))
+        .collect();
+    let mut legend: Vec<(String, RGBColor, Swatch)> = shown
+        .iter()
+        .rev()
+        .map(|&k| (PARTS[k].label.to_string(), PARTS[k].colour, Swatch::Band))
+        .collect();
+    legend.insert(0, ("E0 + W_g: what came in".into(), BLACK, Swatch::Dashed));
+    let lines: Vec<usize> = CHAIN_PARTS
+        .into_iter()
+        .filter(|k| shown.contains(k))
+        .collect();
+    let lower_legend: Vec<(String, RGBColor, Swatch)> = lines
+        .iter()
+        .map(|&k| (PARTS[k].label.to_string(), PARTS[k].colour, Swatch::Line))
+        .collect();
+    let legend_w = legend_width(
+        legend
+            .iter()
+            .chain(&lower_legend)
+            .map(|e| e.0.chars().count()),
+    );
+    let (panel_w, panel_h) = (820u32, 420u32);
+    let root = canvas(path, (panel_w + legend_w, FIGURE_TITLE + 2 * panel_h))?;
+    let figure = titled(
+        &root,
+        &format!("Energy of the chain and the water, {title}"),
+    )?;
+    let (upper, lower) = figure.split_vertically(panel_h);
+    let t_end = series.last().map_or(1.0, |s| s.0).max(1e-12);
+    let residual = h.ledger_residual();
+    let caption_a =
+        format!("a) The ledger over E0: held, then spent (closes to {residual:.1e} E0)");
+    let caption_b = "b) The neck's own parts over E0 (the rear body's kinetic energy left out)";
+
+    let (plot, side) = upper.split_horizontally(panel_w);
+    let top = series
+        .iter()
+        .map(|s| s.2.max(s.1.iter().sum()))
+        .fold(0.0, f64::max);
+    let mut chart = energy_chart(&plot, &caption_a, t_end, (0.0, 1.05 * top.max(1e-12)))?;
+    let mut below = vec![0.0; series.len()];
+    for &k in &shown {
+        let above: Vec<f64> = below.iter().zip(&series).map(|(b, s)| b + s.1[k]).collect();
+        let mut outline: Vec<(f64, f64)> = series.iter().map(|s| s.0).zip(above.clone()).collect();
+        outline.extend(series.iter().map(|s| s.0).zip(below.iter().copied()).rev());
+        chart
+            .draw_series(std::iter::once(Polygon::new(
+                outline,
+                PARTS[k].colour.mix(0.85).filled(),
+            )))
+            .map_err(err)?;
+        below = above;
+    }
+    let came_in: Vec<(f64, f64)> = series.iter().map(|s| (s.0, s.2)).collect();
+    chart
+        .draw_series(std::iter::once(DashedPathElement::new(
+            came_in,
+            7,
+            4,
+            BLACK.stroke_width(2),
+        )))
+        .map_err(err)?;
+    let (_, yr) = chart.plotting_area().get_pixel_range();
+    draw_legend(&side, &legend, yr.start + 8)?;
+
+    let (plot, side) = lower.split_horizontally(panel_w);
+    let peak = series
+        .iter()
+        .flat_map(|s| lines.iter().map(move |&k| s.1[k]))
+        .fold(0.0, f64::max);
+    let mut chart = energy_chart(&plot, caption_b, t_end, (0.0, 1.05 * peak.max(1e-12)))?;
+    for &k in &lines {
+        let pts: Vec<(f64, f64)> = series.iter().map(|s| (s.0, s.1[k])).collect();
+        chart
+            .draw_series(LineSeries::new(pts, PARTS[k].colour.stroke_width(2)))
+            .map_err(err)?;
+    }
+    let (_, yr) = chart.plotting_area().get_pixel_range();
+    draw_legend(&side, &lower_legend, yr.start + 8)?;
+    root.present().map_err(err)?;
+    Ok(())
+}
+
+type Chart2d<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// An energy panel: `t*` against energy over `E0`, labelled.
+fn energy_chart<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    t_end: f64,
+    (y0, y1): (f64, f64),
+) -> Result<Chart2d<'a, DB>>
+where
+    DB::ErrorType: 'static,
+{
+    let mut chart = ChartBuilder::on(area)
+        .caption(caption, (FONT, TITLE_SIZE))
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(72)
+        .build_cartesian_2d(0.0..t_end, y0..y1)
+        .map_err(err)?;
+    let (fx, fy) = (axis_ticks(chart.x_range()), axis_ticks(chart.y_range()));
+    chart
+        .configure_mesh()
+        .x_desc("t* = t U0 / h (-)")
+        .y_desc("energy / E0 (-)")
+        .label_style((FONT, LABEL_SIZE))
+        .axis_desc_style((FONT, AXIS_SIZE))
+        .x_label_formatter(&fx)
+        .y_label_formatter(&fy)
+        .draw()
+        .map_err(err)?;
+    Ok(chart)
+}
+
+// ---------------------------------------------------------------------------------------------
+// (c) The lowest mode shapes of the free-free chain.
+
+/// The lowest modes of `chain` (up to [`REPORTED_MODES`], the frequencies a run reports): each
+/// segment's displacement, scaled to a largest one of 1, against the segment (1 = rear body,
+/// N = head), with each mode's frequency in Hz and rad/s in the legend. The modes are the
+/// undamped ones, `K u = omega^2 M u` (paper (B 2)); the rigid motion is left out.
+pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>> {
+    let modes = chain.lowest_modes(REPORTED_MODES);
+    if modes.is_empty() {
+        return Err(anyhow!(
+            "{}: a rigid projectile has no modes to draw",
+            path.display()
+        ));
+    }
+    let n = chain.len();
+    let legend: Vec<(String, RGBColor, Swatch)> = modes
+        .iter()
+        .enumerate()
+        .map(|(a, m)| {
+            // The first is the omega0 a run reports.
+            let name = if a == 0 {
+                "mode 1 (omega0)".to_string()
+            } else {
+                format!("mode {}", a + 1)
+            };
+            let label = format!("{name}: {} Hz, {} rad/s", tick(m.hertz()), tick(m.omega));
+            let swatch = if n <= 40 {
+                Swatch::LineMarker
+            } else {
+                Swatch::Line
+            };
+            (label, PALETTE[a % PALETTE.len()], swatch)
+        })
+        .collect();
+    let legend_w = legend_width(legend.iter().map(|e| e.0.chars().count()));
+    let (panel_w, panel_h) = (820u32, 460u32);
+    let root = canvas(path, (panel_w + legend_w, FIGURE_TITLE + panel_h))?;
+    let figure = titled(
+        &root,
+        &format!("Lowest modes of the free-free chain (undamped), {title}"),
+    )?;
+    let (plot, side) = figure.split_horizontally(panel_w);
+    let pad = if n > 1 { 0.02 * (n - 1) as f64 } else { 0.5 };
+    let mut chart = ChartBuilder::on(&plot)
+        .margin(12)
+        .x_label_area_size(45)
+        .y_label_area_size(72)
+        .build_cartesian_2d(1.0 - pad..n as f64 + pad, -1.08..1.08)
+        .map_err(err)?;
+    let (fx, fy) = (axis_ticks(chart.x_range()), axis_ticks(chart.y_range()));
+    let x_label = format!("segment i (1 = rear body, {n} = head)");
+    let mut mesh = chart.configure_mesh();
+    mesh.x_desc(x_label.as_str())
+        .y_desc("displacement u_i / max |u| (-)")
+        .label_style((FONT, LABEL_SIZE))
+        .axis_desc_style((FONT, AXIS_SIZE))
+        .y_label_formatter(&fy);
+    if n <= 20 {
+        mesh.x_labels(n).x_label_formatter(&integer_tick);
+    } else {
+        mesh.x_label_formatter(&fx);
+    }
+    mesh.draw().map_err(err)?;
+    chart
+        .draw_series(LineSeries::new(
+            vec![(1.0 - pad, 0.0), (n as f64 + pad, 0.0)],
+            GREY.stroke_width(1),
+        ))
+        .map_err(err)?;
+    for (a, m) in modes.iter().enumerate() {
+        let c = PALETTE[a % PALETTE.len()];
+        let pts: Vec<(f64, f64)> = m
+            .unit_peak_shape()
+            .into_iter()
+            .enumerate()
+            .map(|(i, u)| ((i + 1) as f64, u))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
+            .map_err(err)?;
+        if n <= 40 {
+            chart
+                .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
+                .map_err(err)?;
+        }
+    }
+    let (_, yr) = chart.plotting_area().get_pixel_range();
+    draw_legend(&side, &legend, yr.start + 8)?;
+    root.present().map_err(err)?;
+    Ok(modes)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_short() {
+        assert_eq!(tick(1000.0), "1000");
+        assert_eq!(tick(0.30000000000000004), "0.3");
+        assert_eq!(tick(61.2345), "61.23");
+        assert_eq!(tick(2.5e-6), "2.5e-6");
+        assert_eq!(tick(-150.0), "-150");
+        assert_eq!(tick(0.0), "0");
+    }
+
+    #[test]
+    fn the_colour_map_is_white_at_zero_and_blue_for_compression() {
+        assert_eq!(diverging(0.0), RGBColor(247, 247, 247));
+        let c = diverging(-1.0);
+        assert!(c.2 > c.0, "{c:?}");
+        let t = diverging(1.0);
+        assert!(t.0 > t.2, "{t:?}");
+    }
+
+    #[test]
+    fn nearest_picks_the_closest_instant() {
+        let xs = [0.0, 1.0, 2.0];
+        assert_eq!(nearest(&xs, -1.0), 0);
+        assert_eq!(nearest(&xs, 0.6), 1);
+        assert_eq!(nearest(&xs, 1.4), 1);
+        assert_eq!(nearest(&xs, 5.0), 2);
+    }
+
+    #[test]
+    fn paths_sit_beside_the_base() {
+        let [a, b, c] = neck_plot_paths(Path::new("out/run.png"));
+        assert_eq!(a, Path::new("out/run_link_forces.png"));
+        assert_eq!(b, Path::new("out/run_energy.png"));
+        assert_eq!(c, Path::new("out/run_modes.png"));
+    }
+}
