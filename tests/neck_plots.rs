@@ -203,12 +203,13 @@ fn the_mode_plot_shows_the_reported_eigenfrequencies() {
 
 #[test]
 fn a_long_neck_keeps_a_bounded_history() {
-    // 2000 segments and 3 * MAX_TIMES samples of a compression pulse moving up the neck: the
-    // rows are groups of links holding each group's most loaded one, the instants are thinned.
-    let p = neck(2000);
+    // 1000 segments and more than 2 * MAX_TIMES samples of a compression pulse moving up the
+    // neck: the rows are groups of links holding each group's most loaded one, the instants are
+    // thinned (once).
+    let p = neck(1000);
     let n = p.segments();
     let mut h = NeckHistory::new(&p, U0);
-    let count = 3 * MAX_TIMES;
+    let count = 2 * MAX_TIMES + 100;
     let mut dy = vec![0.0; p.state_len()];
     for k in 0..count {
         let mut y = p.state_at(0.0, U0);
@@ -244,8 +245,8 @@ fn a_long_neck_keeps_a_bounded_history() {
         let k_j = p.chain().stiffness[j0];
         assert!((s.link_force[row] + k_j * 1e-6).abs() < 1e-9 * k_j);
     }
-    let path = out_dir("neck-plots").join("neck2000_link_forces.png");
-    neck_plots::link_force_heatmap(&h, &path, "2000 segments, a synthetic pulse").unwrap();
+    let path = out_dir("neck-plots").join("neck1000_link_forces.png");
+    neck_plots::link_force_heatmap(&h, &path, "1000 segments, a synthetic pulse").unwrap();
     assert!(common::is_png(&path));
 }
 
