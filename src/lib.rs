@@ -2,6 +2,7 @@
 //! paths a user names for output, and the design optimiser (`gannet optimize`'s search, for
 //! studies written in Rust).
 
+pub mod neck_plots;
 pub mod optimizer;
 pub mod paths;
 pub mod plot;
