@@ -21,6 +21,7 @@ use anyhow::{Context, Result, anyhow};
 use gannet_core::chain::{Chain, Mode, REPORTED_MODES};
 use gannet_core::observe::{self, Instant};
 use gannet_core::projectile::{Energy, Projectile};
+use gannet_core::scenario::Scenario;
 use gannet_core::simulate::{Entry, RunOptions, Sample, simulate_sampled};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::Ranged;
@@ -173,6 +174,20 @@ impl NeckHistory {
             .map(|s| s.energy.ledger_residual(self.e0).abs() / self.e0)
             .fold(0.0, f64::max)
     }
+}
+
+/// The neck-study plots of the drop `sc` describes, beside `base` (see [`neck_plot_paths`]),
+/// for a neck (N > 2; nothing for the paper's one- and two-segment projectiles). Sampled every
+/// hundredth of `h / U0`, fine enough for the slam, or at the scenario's output interval if finer.
+pub fn for_scenario(sc: &Scenario, base: &Path, title: &str) -> Result<Vec<PathBuf>> {
+    let p = &sc.projectile;
+    if p.segments() <= 2 {
+        return Ok(vec![]);
+    }
+    let u0 = sc.entry.impact_speed(p.law().water().g);
+    let every = sc.output_interval.min(p.law().cone_height() / u0 / 100.0);
+    let history = NeckHistory::run(p, sc.entry, &sc.run, every)?;
+    neck_study_plots(p, &history, base, title)
 }
 
 /// Where the three plots of a neck study go: beside `base` (the command's own PNG), named after

@@ -44,10 +44,10 @@ pub fn run(a: &FmuArgs) -> Result<()> {
     }
     if let Some(d) = &a.descriptions {
         for f in fmu_package::write_descriptions(d)? {
-            println!("wrote {}", f.display());
+            crate::out!("wrote {}", f.display());
         }
         for f in crate::fmu_package3::write_descriptions(d)? {
-            println!("wrote {}", f.display());
+            crate::out!("wrote {}", f.display());
         }
         return Ok(());
     }
@@ -60,7 +60,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         _ => fmu_package::package_with(&a.out, a.segments, &lib, a.require_portable)?,
     };
     for f in written {
-        println!("wrote {}", f.display());
+        crate::out!("wrote {}", f.display());
     }
     Ok(())
 }

@@ -11,8 +11,8 @@ use gannet_core::presets::Spring;
 use gannet_core::scenario::ScenarioSpec;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
 use crate::series;
+use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
 use gannet::plot::{self, Colour, Dash, Look, Marker, Panel, Series};
 
 #[derive(Debug, Args)]
@@ -108,6 +108,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
         .with_context(|| format!("writing {}", best_file.display()))?;
     write_history(&p, &a.out.join("history.csv"))?;
     draw(&p, &best_spec, &a.out)?;
+    let neck = neck_plots(&p, &best_spec, &a.out)?;
     let worst = worst_metrics(&p, &best);
     if a.json {
         let mut bestv = serde_json::Map::new();
@@ -123,10 +124,10 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
             "feasible": best.feasible,
             "scenario": best_file,
         });
-        println!("{}", serde_json::to_string(&out)?);
+        crate::out!("{}", serde_json::to_string(&out)?);
         return Ok(());
     }
-    println!(
+    crate::out!(
         "{} = {} ({} designs, {} drops){}",
         p.objective.quantity.name,
         best.objective.map_or("-".into(), |v| format!("{v:.6}")),
@@ -139,10 +140,10 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
         }
     );
     for (v, x) in p.variables.iter().zip(&best.values) {
-        println!("  {} = {x:.6}", v.field);
+        crate::out!("  {} = {x:.6}", v.field);
     }
     for (c, v) in p.constraints.iter().zip(&best.constrained) {
-        println!(
+        crate::out!(
             "  {} = {} ({} {})",
             c.metric.quantity.name,
             v.map_or("-".into(), |v| format!("{v:.6}")),
@@ -150,12 +151,15 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
             c.bound
         );
     }
-    println!(
+    crate::out!(
         "wrote {}, {}, {}",
         best_file.display(),
         a.out.join("history.csv").display(),
         a.out.join("optimize.png").display()
     );
+    for f in &neck {
+        crate::out!("wrote {}", f.display());
+    }
     Ok(())
 }
 
@@ -275,4 +279,19 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
         curves.series.push(Series::new(label, ts.xy(x, y), look));
     }
     plot::draw(&out.join("optimize.png"), &[history, curves], 1, 2)
+}
+
+/// The best design's neck study (N > 2), at the first speed like its C_body curve: the link
+/// forces, the chain's energy and its modes beside optimize.png.
+fn neck_plots(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<Vec<PathBuf>> {
+    let mut spec = best.clone();
+    if let Some(&u) = p.speeds.first() {
+        spec.entry = gannet_core::scenario::EntrySpec {
+            speed: Some(u),
+            height: None,
+        };
+    }
+    let sc = spec.build()?;
+    let title = format!("best design, {}", super::simulate::title(&sc));
+    gannet::neck_plots::for_scenario(&sc, &out.join("optimize.png"), &title)
 }

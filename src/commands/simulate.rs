@@ -50,6 +50,9 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     };
     if let Some(f) = &a.plot {
         draw(&sc, &m, f)?;
+        for written in gannet::neck_plots::for_scenario(&sc, f, &title(&sc))? {
+            eprintln!("wrote {}", written.display());
+        }
     }
     if a.json {
         let mut v = serde_json::to_value(&m)?;
