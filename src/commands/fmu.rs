@@ -51,6 +51,8 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         }
         return Ok(());
     }
+    // A wrong segment count is the user's to fix before anything about the library is said.
+    gannet_fmu::models::packages(a.segments).map_err(anyhow::Error::msg)?;
     let lib = match &a.library {
         Some(l) => l.clone(),
         None => fmu_package::default_library()?,
