@@ -284,8 +284,21 @@ impl ScenarioSpec {
 
     /// Parse a TOML table (after a sweep set some of its fields).
     pub fn from_table(t: toml::Table) -> Result<Self> {
-        Self::deserialize(toml::Value::Table(t))
-            .map_err(|e| Error::Parse(e.message().trim().replace('\n', "; ")))
+        // The error's text names the field (`in projectile.neck...`): kept, on one line.
+        Self::deserialize(toml::Value::Table(t)).map_err(|e| {
+            let lines: Vec<String> = e
+                .to_string()
+                .lines()
+                .map(|l| l.trim().to_string())
+                .collect();
+            Error::Parse(
+                lines
+                    .into_iter()
+                    .filter(|l| !l.is_empty())
+                    .collect::<Vec<_>>()
+                    .join("; "),
+            )
+        })
     }
 
     /// The paper's prototype of cone `beta_deg` with `spring`, hitting the water at `speed`.
