@@ -11,13 +11,12 @@
 //!
 //! The figures follow the project's conventions: `t* = t U0 / h` on the time axis, every axis
 //! labelled with its unit, legends beside the plot area (never over the data), the heat map's
-//! colour bar labelled with its quantity and unit, and one palette (matplotlib's tab10 without
-//! its grey) with a fixed colour per part of the chain.
+//! colour bar labelled with its quantity and unit, and [`crate::plot`]'s palette, fonts, tick
+//! labels and legends, with a fixed colour per part of the chain.
 
 use std::path::{Path, PathBuf};
-use std::sync::Once;
 
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Result, anyhow};
 use gannet_core::chain::{Chain, Mode, REPORTED_MODES};
 use gannet_core::observe::{self, Instant};
 use gannet_core::projectile::{Energy, Projectile};
@@ -28,8 +27,13 @@ use plotters::coord::ranged1d::Ranged;
 use plotters::coord::types::RangedCoordf64;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
-use plotters::style::FontStyle;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use crate::plot::{
+    self, AXIS_SIZE, BAND_OPACITY, COLOURS, Chart2d, Colour, Dash, FONT, LABEL_SIZE, LegendEntry,
+    Look, MARKER_RADIUS, Marker, Shape, TITLE_SIZE, axis_ticks, canvas, describe_axes, draw_legend,
+    err, frame, integer_tick, legend_width, present,
+};
 
 /// The most heat-map rows kept: a longer neck's links are grouped, a row per group.
 pub const MAX_LINK_ROWS: usize = 400;
@@ -217,52 +221,8 @@ pub fn neck_study_plots(
 }
 
 // ---------------------------------------------------------------------------------------------
-// Drawing helpers. They mirror plot.rs's conventions (its palette, fonts, legends beside the
-// plot area) without depending on it, so that the module stands alone until plot.rs's helpers
-// can be shared.
-
-/// matplotlib's tab10 without its grey: the palette the project's plots use.
-const PALETTE: [RGBColor; 9] = [
-    RGBColor(31, 119, 180),
-    RGBColor(255, 127, 14),
-    RGBColor(44, 160, 44),
-    RGBColor(214, 39, 40),
-    RGBColor(148, 103, 189),
-    RGBColor(140, 86, 75),
-    RGBColor(227, 119, 194),
-    RGBColor(188, 189, 34),
-    RGBColor(23, 190, 207),
-];
-const GREY: RGBColor = RGBColor(127, 127, 127);
-
-const FONT: &str = "sans-serif";
-const TITLE_SIZE: u32 = 18;
-const LABEL_SIZE: u32 = 14;
-const AXIS_SIZE: u32 = 16;
-const LEGEND_ROW: i32 = 20;
-
-/// DejaVu Sans registered once, as plot.rs does (no system font needed).
-fn fonts() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
-        let _ = plotters::style::register_font(FONT, FontStyle::Bold, dejavu::sans::bold());
-    });
-}
-
-fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
-    anyhow!("{e}")
-}
-
-/// Open `path` for writing first, so that a bad path is an error naming it (plotters would
-/// report its own Debug text at the end).
-fn canvas(path: &Path, size: (u32, u32)) -> Result<DrawingArea<BitMapBackend<'_>, Shift>> {
-    fonts();
-    std::fs::File::create(path).with_context(|| format!("writing {}", path.display()))?;
-    let root = BitMapBackend::new(path, size).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
-    Ok(root)
-}
+// Drawing helpers: what plot.rs does not draw itself (a figure's title, a legend beside a chart
+// at its plot area's top); the palette, fonts, tick labels and legends are plot.rs's.
 
 /// The height of a figure's title band (px).
 const FIGURE_TITLE: u32 = 34;
@@ -275,109 +235,22 @@ fn titled<'a>(
     root.titled(title, (FONT, TITLE_SIZE + 2)).map_err(err)
 }
 
-/// A tick label: the value to four significant digits, without trailing zeros.
-fn tick(v: f64) -> String {
-    if v == 0.0 || !v.is_finite() {
-        return "0".into();
-    }
-    let a = v.abs();
-    if !(1e-3..1e5).contains(&a) {
-        let s = format!("{v:.3e}");
-        let (m, e) = s.split_once('e').unwrap_or((&s, "0"));
-        let m = m.trim_end_matches('0').trim_end_matches('.');
-        return format!("{m}e{e}");
-    }
-    let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-    let s = format!("{v:.digits$}");
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
+/// A value in a caption or a legend: four significant digits.
+fn value(v: f64) -> String {
+    plot::significant(v, 4)
 }
 
-/// The tick labels of an axis spanning `range`: [`tick`], with a value that is zero but for
-/// rounding (`-2.2e-16` on an axis from -1 to 1) written 0.
-fn axis_ticks(range: std::ops::Range<f64>) -> impl Fn(&f64) -> String {
-    let span = (range.end - range.start).abs();
-    move |v: &f64| tick(if v.abs() < 1e-9 * span { 0.0 } else { *v })
-}
-
-/// Ticks only at whole numbers (segment and link indices).
-fn integer_tick(v: &f64) -> String {
-    if (v - v.round()).abs() < 1e-9 {
-        format!("{}", v.round())
-    } else {
-        String::new()
-    }
-}
-
-/// How a legend entry is drawn.
-#[derive(Debug, Clone, Copy, PartialEq)]
-enum Swatch {
-    /// A filled box: a band of a stacked plot.
-    Band,
-    Line,
-    Dashed,
-    /// A line with a marker on it.
-    LineMarker,
-}
-
-/// Draw `entries` in `area`, top-aligned at the image's pixel row `top` (a plot area's top):
-/// a swatch, then the label.
-fn draw_legend<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    entries: &[(String, RGBColor, Swatch)],
-    top: i32,
+/// Draw `entries` in `side`, the area beside `chart`, top-aligned with its plot area.
+fn legend_beside<DB: DrawingBackend>(
+    side: &DrawingArea<DB, Shift>,
+    chart: &Chart2d<DB>,
+    entries: &[LegendEntry],
 ) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
-    let font = (FONT, LABEL_SIZE).into_font().color(&BLACK);
-    let top = top - area.get_base_pixel().1;
-    for (i, (label, c, swatch)) in entries.iter().enumerate() {
-        let y = top + LEGEND_ROW * i as i32;
-        match swatch {
-            Swatch::Band => {
-                area.draw(&Rectangle::new(
-                    [(8, y - 6), (38, y + 6)],
-                    c.mix(0.85).filled(),
-                ))
-                .map_err(err)?;
-            }
-            Swatch::Line | Swatch::LineMarker => {
-                area.draw(&PathElement::new(vec![(6, y), (40, y)], c.stroke_width(2)))
-                    .map_err(err)?;
-                if *swatch == Swatch::LineMarker {
-                    area.draw(&Circle::new((23, y), 4, c.filled()))
-                        .map_err(err)?;
-                }
-            }
-            Swatch::Dashed => {
-                area.draw(&DashedPathElement::new(
-                    vec![(6, y), (40, y)],
-                    7,
-                    4,
-                    c.stroke_width(2),
-                ))
-                .map_err(err)?;
-            }
-        }
-        if !label.is_empty() {
-            area.draw(&Text::new(
-                label.clone(),
-                (48, y - LABEL_SIZE as i32 / 2 - 1),
-                font.clone(),
-            ))
-            .map_err(err)?;
-        }
-    }
-    Ok(())
-}
-
-/// The legend's width in pixels for these labels (DejaVu Sans at 14 px: ~8 px a character).
-fn legend_width(labels: impl Iterator<Item = usize>) -> u32 {
-    (56 + 8 * labels.max().unwrap_or(0) as u32).max(120)
+    let (_, rows) = chart.plotting_area().get_pixel_range();
+    draw_legend(side, entries, rows.start + 8 - side.get_base_pixel().1)
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -437,14 +310,13 @@ pub fn link_force_heatmap(h: &NeckHistory, path: &Path, title: &str) -> Result<(
     if let Some(t) = zoom {
         let caption = format!(
             "b) The slam: t* up to {SLAM_WINDOW} times that of the largest |L_j| (t* = {})",
-            tick(t / SLAM_WINDOW)
+            value(t / SLAM_WINDOW)
         );
         rows.end = heat_panel(&areas[1], h, &caption, t, scale)?.end;
     }
     let label = "link force L_j (N), tension > 0, compression < 0";
     colour_bar(&side, rows, scale, label)?;
-    root.present().map_err(err)?;
-    Ok(())
+    present(&root, path)
 }
 
 /// One heat map of `h` over `t*` in `[0, t_end]` in `area`; returns its plot area's pixel rows.
@@ -459,14 +331,7 @@ where
     DB::ErrorType: 'static,
 {
     let links = h.links as f64;
-    let mut builder = ChartBuilder::on(area);
-    if !caption.is_empty() {
-        builder.caption(caption, (FONT, TITLE_SIZE));
-    }
-    let mut chart = builder
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(72)
+    let mut chart = frame(area, caption)
         .build_cartesian_2d(0.0..t_end, 0.5..links + 0.5)
         .map_err(err)?;
     paint_cells(&chart, h, scale)?;
@@ -474,12 +339,8 @@ where
     let x_tick = axis_ticks(chart.x_range());
     let y_tick = axis_ticks(chart.y_range());
     let mut mesh = chart.configure_mesh();
-    mesh.disable_mesh()
-        .x_desc("t* = t U0 / h (-)")
-        .y_desc(y_label.as_str())
-        .label_style((FONT, LABEL_SIZE))
-        .axis_desc_style((FONT, AXIS_SIZE))
-        .x_label_formatter(&x_tick);
+    describe_axes(&mut mesh, T_STAR, &y_label);
+    mesh.disable_mesh().x_label_formatter(&x_tick);
     if h.links <= 20 {
         mesh.y_labels(h.links).y_label_formatter(&integer_tick);
     } else {
@@ -490,11 +351,7 @@ where
 }
 
 /// Fill the chart's plot area pixel by pixel with the nearest kept cell's colour.
-fn paint_cells<DB: DrawingBackend>(
-    chart: &ChartContext<DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
-    h: &NeckHistory,
-    scale: f64,
-) -> Result<()>
+fn paint_cells<DB: DrawingBackend>(chart: &Chart2d<DB>, h: &NeckHistory, scale: f64) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
@@ -561,12 +418,12 @@ where
         .into_font()
         .color(&BLACK)
         .pos(Pos::new(HPos::Left, VPos::Center));
+    let label_of = axis_ticks(-scale..scale);
     for v in axis.key_points(9) {
         let py = bottom - ((v + scale) / (2.0 * scale) * span).round() as i32;
         area.draw(&PathElement::new(vec![(x1, py), (x1 + 5, py)], BLACK))
             .map_err(err)?;
-        let snapped = if v.abs() < 1e-9 * scale { 0.0 } else { v };
-        area.draw(&Text::new(tick(snapped), (x1 + 8, py), font.clone()))
+        area.draw(&Text::new(label_of(&v), (x1 + 8, py), font.clone()))
             .map_err(err)?;
     }
     let (w, _) = area.dim_in_pixel();
@@ -590,7 +447,7 @@ where
 /// One term of the energy ledger: its label, colour and value.
 struct Part {
     label: &'static str,
-    colour: RGBColor,
+    colour: Colour,
     value: fn(&Energy) -> f64,
 }
 
@@ -599,47 +456,47 @@ struct Part {
 const PARTS: [Part; 9] = [
     Part {
         label: "E_k,1: rear body, kinetic",
-        colour: PALETTE[0],
+        colour: Colour::Palette(0),
         value: |e| e.kinetic_body,
     },
     Part {
         label: "E_k,neck: neck segments, kinetic",
-        colour: PALETTE[1],
+        colour: Colour::Palette(1),
         value: |e| e.kinetic_neck,
     },
     Part {
         label: "E_k,N: head, kinetic",
-        colour: PALETTE[2],
+        colour: Colour::Palette(2),
         value: |e| e.kinetic_head,
     },
     Part {
         label: "E_s: springs",
-        colour: PALETTE[3],
+        colour: Colour::Palette(3),
         value: |e| e.spring,
     },
     Part {
         label: "E_w: water, 0.5 m_a v_N^2",
-        colour: PALETTE[8],
+        colour: Colour::Palette(8),
         value: |e| e.water,
     },
     Part {
         label: "W_c: dissipated, dampers",
-        colour: PALETTE[4],
+        colour: Colour::Palette(4),
         value: |e| e.dissipated_dampers,
     },
     Part {
         label: "D_u: dissipated, unsteady term",
-        colour: PALETTE[5],
+        colour: Colour::Palette(5),
         value: |e| e.dissipated_unsteady,
     },
     Part {
         label: "W_d: work against drag",
-        colour: PALETTE[6],
+        colour: Colour::Palette(6),
         value: |e| e.work_drag,
     },
     Part {
         label: "W_b: work against buoyancy",
-        colour: PALETTE[7],
+        colour: Colour::Palette(7),
         value: |e| e.work_buoyancy,
     },
 ];
@@ -677,26 +534,22 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
     let shown: Vec<usize> = (0..PARTS.len())
         .filter(|&k| series.iter().any(|s| s.1[k] != 0.0))
         .collect();
-    let mut legend: Vec<(String, RGBColor, Swatch)> = shown
+    let came_in_look = Look::dashed(Colour::Black, Dash::Dashed);
+    let mut legend: Vec<LegendEntry> = shown
         .iter()
         .rev()
-        .map(|&k| (PARTS[k].label.to_string(), PARTS[k].colour, Swatch::Band))
+        .map(|&k| LegendEntry::band(PARTS[k].label, PARTS[k].colour))
         .collect();
-    legend.insert(0, ("E0 + W_g: what came in".into(), BLACK, Swatch::Dashed));
+    legend.insert(0, LegendEntry::new("E0 + W_g: what came in", came_in_look));
     let lines: Vec<usize> = CHAIN_PARTS
         .into_iter()
         .filter(|k| shown.contains(k))
         .collect();
-    let lower_legend: Vec<(String, RGBColor, Swatch)> = lines
+    let lower_legend: Vec<LegendEntry> = lines
         .iter()
-        .map(|&k| (PARTS[k].label.to_string(), PARTS[k].colour, Swatch::Line))
+        .map(|&k| LegendEntry::new(PARTS[k].label, Look::line(PARTS[k].colour)))
         .collect();
-    let legend_w = legend_width(
-        legend
-            .iter()
-            .chain(&lower_legend)
-            .map(|e| e.0.chars().count()),
-    );
+    let legend_w = legend_width(&legend).max(legend_width(&lower_legend));
     let (panel_w, panel_h) = (820u32, 420u32);
     let root = canvas(path, (panel_w + legend_w, FIGURE_TITLE + 2 * panel_h))?;
     let figure = titled(
@@ -724,22 +577,22 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
         chart
             .draw_series(std::iter::once(Polygon::new(
                 outline,
-                PARTS[k].colour.mix(0.85).filled(),
+                PARTS[k].colour.rgb().mix(BAND_OPACITY).filled(),
             )))
             .map_err(err)?;
         below = above;
     }
     let came_in: Vec<(f64, f64)> = series.iter().map(|s| (s.0, s.2)).collect();
+    let (on, off) = Dash::Dashed.pattern().unwrap_or((9, 5));
     chart
         .draw_series(std::iter::once(DashedPathElement::new(
             came_in,
-            7,
-            4,
-            BLACK.stroke_width(2),
+            on,
+            off,
+            came_in_look.colour.rgb().stroke_width(2),
         )))
         .map_err(err)?;
-    let (_, yr) = chart.plotting_area().get_pixel_range();
-    draw_legend(&side, &legend, yr.start + 8)?;
+    legend_beside(&side, &chart, &legend)?;
 
     let (plot, side) = lower.split_horizontally(panel_w);
     let peak = series
@@ -750,16 +603,15 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
     for &k in &lines {
         let pts: Vec<(f64, f64)> = series.iter().map(|s| (s.0, s.1[k])).collect();
         chart
-            .draw_series(LineSeries::new(pts, PARTS[k].colour.stroke_width(2)))
+            .draw_series(LineSeries::new(pts, PARTS[k].colour.rgb().stroke_width(2)))
             .map_err(err)?;
     }
-    let (_, yr) = chart.plotting_area().get_pixel_range();
-    draw_legend(&side, &lower_legend, yr.start + 8)?;
-    root.present().map_err(err)?;
-    Ok(())
+    legend_beside(&side, &chart, &lower_legend)?;
+    present(&root, path)
 }
 
-type Chart2d<'a, DB> = ChartContext<'a, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+/// The time axis's description.
+const T_STAR: &str = "t* = t U0 / h (-)";
 
 /// An energy panel: `t*` against energy over `E0`, labelled.
 fn energy_chart<'a, DB: DrawingBackend + 'a>(
@@ -771,21 +623,13 @@ fn energy_chart<'a, DB: DrawingBackend + 'a>(
 where
     DB::ErrorType: 'static,
 {
-    let mut chart = ChartBuilder::on(area)
-        .caption(caption, (FONT, TITLE_SIZE))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(72)
+    let mut chart = frame(area, caption)
         .build_cartesian_2d(0.0..t_end, y0..y1)
         .map_err(err)?;
     let (fx, fy) = (axis_ticks(chart.x_range()), axis_ticks(chart.y_range()));
-    chart
-        .configure_mesh()
-        .x_desc("t* = t U0 / h (-)")
-        .y_desc("energy / E0 (-)")
-        .label_style((FONT, LABEL_SIZE))
-        .axis_desc_style((FONT, AXIS_SIZE))
-        .x_label_formatter(&fx)
+    let mut mesh = chart.configure_mesh();
+    describe_axes(&mut mesh, T_STAR, "energy / E0 (-)");
+    mesh.x_label_formatter(&fx)
         .y_label_formatter(&fy)
         .draw()
         .map_err(err)?;
@@ -808,7 +652,12 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
         ));
     }
     let n = chain.len();
-    let legend: Vec<(String, RGBColor, Swatch)> = modes
+    let dot = Marker {
+        shape: Shape::Circle,
+        filled: true,
+    };
+    let marked = n <= 40;
+    let legend: Vec<LegendEntry> = modes
         .iter()
         .enumerate()
         .map(|(a, m)| {
@@ -818,16 +667,12 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
             } else {
                 format!("mode {}", a + 1)
             };
-            let label = format!("{name}: {} Hz, {} rad/s", tick(m.hertz()), tick(m.omega));
-            let swatch = if n <= 40 {
-                Swatch::LineMarker
-            } else {
-                Swatch::Line
-            };
-            (label, PALETTE[a % PALETTE.len()], swatch)
+            let label = format!("{name}: {} Hz, {} rad/s", value(m.hertz()), value(m.omega));
+            let look = Look::line(Colour::Palette(a % COLOURS)).with_marker(marked.then_some(dot));
+            LegendEntry::new(label, look)
         })
         .collect();
-    let legend_w = legend_width(legend.iter().map(|e| e.0.chars().count()));
+    let legend_w = legend_width(&legend);
     let (panel_w, panel_h) = (820u32, 460u32);
     let root = canvas(path, (panel_w + legend_w, FIGURE_TITLE + panel_h))?;
     let figure = titled(
@@ -836,20 +681,14 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
     )?;
     let (plot, side) = figure.split_horizontally(panel_w);
     let pad = if n > 1 { 0.02 * (n - 1) as f64 } else { 0.5 };
-    let mut chart = ChartBuilder::on(&plot)
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(72)
+    let mut chart = frame(&plot, "")
         .build_cartesian_2d(1.0 - pad..n as f64 + pad, -1.08..1.08)
         .map_err(err)?;
     let (fx, fy) = (axis_ticks(chart.x_range()), axis_ticks(chart.y_range()));
     let x_label = format!("segment i (1 = rear body, {n} = head)");
     let mut mesh = chart.configure_mesh();
-    mesh.x_desc(x_label.as_str())
-        .y_desc("displacement u_i / max |u| (-)")
-        .label_style((FONT, LABEL_SIZE))
-        .axis_desc_style((FONT, AXIS_SIZE))
-        .y_label_formatter(&fy);
+    describe_axes(&mut mesh, &x_label, "displacement u_i / max |u| (-)");
+    mesh.y_label_formatter(&fy);
     if n <= 20 {
         mesh.x_labels(n).x_label_formatter(&integer_tick);
     } else {
@@ -859,11 +698,11 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
     chart
         .draw_series(LineSeries::new(
             vec![(1.0 - pad, 0.0), (n as f64 + pad, 0.0)],
-            GREY.stroke_width(1),
+            Colour::Grey.rgb().stroke_width(1),
         ))
         .map_err(err)?;
-    for (a, m) in modes.iter().enumerate() {
-        let c = PALETTE[a % PALETTE.len()];
+    for (m, entry) in modes.iter().zip(&legend) {
+        let c = entry.look.colour.rgb();
         let pts: Vec<(f64, f64)> = m
             .unit_peak_shape()
             .into_iter()
@@ -873,15 +712,15 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
         chart
             .draw_series(LineSeries::new(pts.clone(), c.stroke_width(2)))
             .map_err(err)?;
-        if n <= 40 {
+        if marked {
+            let dot = |p| Circle::new(p, MARKER_RADIUS, c.filled());
             chart
-                .draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))
+                .draw_series(pts.iter().copied().map(dot))
                 .map_err(err)?;
         }
     }
-    let (_, yr) = chart.plotting_area().get_pixel_range();
-    draw_legend(&side, &legend, yr.start + 8)?;
-    root.present().map_err(err)?;
+    legend_beside(&side, &chart, &legend)?;
+    present(&root, path)?;
     Ok(modes)
 }
 
@@ -890,13 +729,13 @@ mod tests {
     use super::*;
 
     #[test]
-    fn ticks_are_short() {
-        assert_eq!(tick(1000.0), "1000");
-        assert_eq!(tick(0.30000000000000004), "0.3");
-        assert_eq!(tick(61.2345), "61.23");
-        assert_eq!(tick(2.5e-6), "2.5e-6");
-        assert_eq!(tick(-150.0), "-150");
-        assert_eq!(tick(0.0), "0");
+    fn values_have_four_digits() {
+        assert_eq!(value(1000.0), "1000");
+        assert_eq!(value(0.30000000000000004), "0.3");
+        assert_eq!(value(61.2345), "61.23");
+        assert_eq!(value(2.5e-6), "2.5e-6");
+        assert_eq!(value(-150.0), "-150");
+        assert_eq!(value(0.0), "0");
     }
 
     #[test]

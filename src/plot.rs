@@ -10,7 +10,9 @@ use std::path::Path;
 use std::sync::Once;
 
 use anyhow::{Result, anyhow};
+use plotters::chart::MeshStyle;
 use plotters::coord::Shift;
+use plotters::coord::ranged1d::Ranged;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::FontStyle;
@@ -41,7 +43,7 @@ const PALETTE: [RGBColor; 9] = [
 pub const COLOURS: usize = PALETTE.len();
 
 impl Colour {
-    fn rgb(self) -> RGBColor {
+    pub(crate) fn rgb(self) -> RGBColor {
         match self {
             Colour::Palette(i) => PALETTE[i % PALETTE.len()],
             Colour::Black => BLACK,
@@ -71,7 +73,7 @@ impl Dash {
     ];
 
     /// Dash and gap lengths in pixels; `None` for a solid line.
-    fn pattern(self) -> Option<(u32, u32)> {
+    pub(crate) fn pattern(self) -> Option<(u32, u32)> {
         match self {
             Dash::Solid => None,
             Dash::Dashed => Some((9, 5)),
@@ -190,11 +192,13 @@ impl Series {
 }
 
 /// One line of a legend: a label and the look it stands for (a colour alone is drawn as a solid
-/// line of it, a line style alone in black).
+/// line of it, a line style alone in black), or a filled box of the colour for a band.
 #[derive(Debug, Clone, PartialEq)]
 pub struct LegendEntry {
     pub label: String,
     pub look: Look,
+    /// Drawn as a filled box of the look's colour: a band of a stacked plot.
+    pub band: bool,
 }
 
 impl LegendEntry {
@@ -202,9 +206,21 @@ impl LegendEntry {
         LegendEntry {
             label: label.into(),
             look,
+            band: false,
+        }
+    }
+
+    /// A band of a stacked plot, filled with `colour` (at [`BAND_OPACITY`]).
+    pub fn band(label: impl Into<String>, colour: Colour) -> Self {
+        LegendEntry {
+            band: true,
+            ..LegendEntry::new(label, Look::line(colour))
         }
     }
 }
+
+/// How opaque a band of a stacked plot (and its legend box) is drawn.
+pub const BAND_OPACITY: f64 = 0.85;
 
 /// A horizontal or vertical reference line.
 #[derive(Debug, Clone)]
@@ -253,22 +269,45 @@ impl Panel {
     }
 }
 
+/// The font family every figure is drawn in (see [`fonts`]).
+pub(crate) const FONT: &str = "sans-serif";
+/// Font sizes (px): a panel's caption, tick and legend labels, axis descriptions.
+pub(crate) const TITLE_SIZE: u32 = 18;
+pub(crate) const LABEL_SIZE: u32 = 14;
+pub(crate) const AXIS_SIZE: u32 = 16;
+
 /// plotters draws text with ab_glyph and needs a font registered once: DejaVu Sans, shipped by
 /// the `dejavu` crate so that no system font is needed.
 fn fonts() {
     static ONCE: Once = Once::new();
     ONCE.call_once(|| {
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            dejavu::sans::regular(),
-        );
-        let _ = plotters::style::register_font("sans-serif", FontStyle::Bold, dejavu::sans::bold());
+        let _ = plotters::style::register_font(FONT, FontStyle::Normal, dejavu::sans::regular());
+        let _ = plotters::style::register_font(FONT, FontStyle::Bold, dejavu::sans::bold());
     });
 }
 
-fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
+pub(crate) fn err<E: std::fmt::Display>(e: E) -> anyhow::Error {
     anyhow!("{e}")
+}
+
+/// A white PNG canvas of `size` at `path`, with the fonts registered. The file is created first,
+/// so that a path that cannot be written is an error naming it (plotters would report its own
+/// Debug text at the end); the folder must exist.
+pub(crate) fn canvas(
+    path: &Path,
+    size: (u32, u32),
+) -> Result<DrawingArea<BitMapBackend<'_>, Shift>> {
+    fonts();
+    crate::paths::create(path)?;
+    let root = BitMapBackend::new(path, size).into_drawing_area();
+    root.fill(&WHITE).map_err(err)?;
+    Ok(root)
+}
+
+/// Write the canvas `root` of [`canvas`] to its file at `path`.
+pub(crate) fn present(root: &DrawingArea<BitMapBackend<'_>, Shift>, path: &Path) -> Result<()> {
+    root.present()
+        .map_err(|e| anyhow!("writing {}: {e}", path.display()))
 }
 
 /// `10` with `n` as a superscript: `10³`, `10⁻²`.
@@ -284,20 +323,44 @@ pub fn power_of_ten(n: i32) -> String {
     s
 }
 
-/// A tick label: the value to six significant digits, without trailing zeros.
-fn tick(v: f64) -> String {
+/// `v` to `digits` significant digits, without trailing zeros; outside 1e-4 to 1e6 in powers of
+/// ten, `2.5e-6`.
+pub(crate) fn significant(v: f64, digits: usize) -> String {
     if v == 0.0 || !v.is_finite() {
         return "0".into();
     }
-    let r: f64 = format!("{v:.5e}").parse().unwrap_or(v);
+    let d = digits.max(1) - 1;
+    let r: f64 = format!("{v:.d$e}").parse().unwrap_or(v);
     let a = r.abs();
     if !(1e-4..1e6).contains(&a) {
         let e = a.log10().floor() as i32;
         let m = r / 10f64.powi(e);
-        let m: f64 = format!("{m:.4}").parse().unwrap_or(m);
+        let m: f64 = format!("{m:.d$}").parse().unwrap_or(m);
         return format!("{m}e{e}");
     }
     format!("{r}")
+}
+
+/// A tick label: the value to six significant digits, without trailing zeros.
+fn tick(v: f64) -> String {
+    significant(v, 6)
+}
+
+/// The tick labels of an axis spanning `range`: [`tick`], with a value that is zero but for
+/// rounding (`3.5e-18` on an axis from -1 to 1) written 0.
+pub(crate) fn axis_ticks(range: std::ops::Range<f64>) -> impl Fn(&f64) -> String {
+    let span = (range.end - range.start).abs();
+    move |v: &f64| tick(if v.abs() < 1e-9 * span { 0.0 } else { *v })
+}
+
+/// `v` if it is a whole number (but for rounding).
+fn whole(v: f64) -> Option<f64> {
+    ((v - v.round()).abs() < 1e-9).then(|| v.round())
+}
+
+/// Ticks only at whole numbers (indices: segments, links); none between them.
+pub(crate) fn integer_tick(v: &f64) -> String {
+    whole(*v).map_or_else(String::new, |n| format!("{n}"))
 }
 
 /// The panel's y value as plotted: its logarithm on a log axis.
@@ -373,6 +436,9 @@ fn bounds(p: &Panel) -> ((f64, f64), (f64, f64)) {
     ((x0, x1), (y0 - pad, y1 + pad))
 }
 
+/// A marker's radius (px).
+pub(crate) const MARKER_RADIUS: i32 = 5;
+
 /// Draw marker `m` centred at pixel `(x, y)` of `area`.
 fn draw_marker<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
@@ -383,7 +449,7 @@ fn draw_marker<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let r = 5;
+    let r = MARKER_RADIUS;
     let style = if m.filled {
         c.filled()
     } else {
@@ -441,11 +507,10 @@ where
     }
 }
 
-const LEGEND_FONT: u32 = 14;
 const LEGEND_ROW: i32 = 20;
 
 /// The width in pixels of a legend with these entries.
-fn legend_width(entries: &[LegendEntry]) -> u32 {
+pub(crate) fn legend_width(entries: &[LegendEntry]) -> u32 {
     let chars = entries
         .iter()
         .map(|e| e.label.chars().count())
@@ -454,8 +519,8 @@ fn legend_width(entries: &[LegendEntry]) -> u32 {
     (56 + 8 * chars as u32).max(110)
 }
 
-/// Draw the legend's entries, top-aligned in `area`.
-fn draw_legend<DB: DrawingBackend>(
+/// Draw the legend's entries, top-aligned at pixel row `top` of `area`.
+pub(crate) fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     entries: &[LegendEntry],
     top: i32,
@@ -463,24 +528,30 @@ fn draw_legend<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let font = ("sans-serif", LEGEND_FONT).into_font().color(&BLACK);
+    let font = (FONT, LABEL_SIZE).into_font().color(&BLACK);
     for (i, e) in entries.iter().enumerate() {
         let y = top + LEGEND_ROW * i as i32;
         let c = e.look.colour.rgb();
-        // An entry that stands for a colour alone is drawn as a solid line of it.
-        let line = match (e.look.line, e.look.marker) {
-            (None, None) => Some(Dash::Solid),
-            (l, _) => l,
-        };
-        if let Some(d) = line {
-            draw_line(area, vec![(6, y), (40, y)], d, c, 2)?;
-        }
-        if let Some(m) = e.look.marker {
-            draw_marker(area, (23, y), m, c)?;
+        if e.band {
+            let fill = c.mix(BAND_OPACITY).filled();
+            area.draw(&Rectangle::new([(8, y - 6), (38, y + 6)], fill))
+                .map_err(err)?;
+        } else {
+            // An entry that stands for a colour alone is drawn as a solid line of it.
+            let line = match (e.look.line, e.look.marker) {
+                (None, None) => Some(Dash::Solid),
+                (l, _) => l,
+            };
+            if let Some(d) = line {
+                draw_line(area, vec![(6, y), (40, y)], d, c, 2)?;
+            }
+            if let Some(m) = e.look.marker {
+                draw_marker(area, (23, y), m, c)?;
+            }
         }
         area.draw(&Text::new(
             e.label.clone(),
-            (48, y - LEGEND_FONT as i32 / 2 - 1),
+            (48, y - LABEL_SIZE as i32 / 2 - 1),
             font.clone(),
         ))
         .map_err(err)?;
@@ -498,19 +569,45 @@ where
     DB::ErrorType: 'static,
 {
     let ((x0, x1), (y0, y1)) = bounds(p);
-    let mut b = ChartBuilder::on(area);
-    b.caption(&p.title, ("sans-serif", 18))
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(72);
-    let chart = b.build_cartesian_2d(x0..x1, y0..y1).map_err(err)?;
+    let chart = frame(area, &p.title)
+        .build_cartesian_2d(x0..x1, y0..y1)
+        .map_err(err)?;
     draw_chart(chart, p, (x0, x1), (y0, y1))
+}
+
+/// The frame of a chart in `area`: its `caption` (none if empty) and the room for the tick labels
+/// and axis descriptions.
+pub(crate) fn frame<'a, 'b, DB: DrawingBackend>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+) -> ChartBuilder<'a, 'b, DB> {
+    let mut b = ChartBuilder::on(area);
+    if !caption.is_empty() {
+        b.caption(caption, (FONT, TITLE_SIZE));
+    }
+    b.margin(12).x_label_area_size(45).y_label_area_size(72);
+    b
+}
+
+/// Describe a chart's axes, `x` and `y` (each with its unit), in the figures' fonts.
+pub(crate) fn describe_axes<X: Ranged, Y: Ranged, DB: DrawingBackend>(
+    mesh: &mut MeshStyle<'_, '_, X, Y, DB>,
+    x: &str,
+    y: &str,
+) {
+    mesh.x_desc(x)
+        .y_desc(y)
+        .label_style((FONT, LABEL_SIZE))
+        .axis_desc_style((FONT, AXIS_SIZE));
 }
 
 type XCoord = plotters::coord::types::RangedCoordf64;
 
+/// A chart with linear axes.
+pub(crate) type Chart2d<'a, DB> = ChartContext<'a, DB, Cartesian2d<XCoord, XCoord>>;
+
 fn draw_chart<DB: DrawingBackend>(
-    mut chart: ChartContext<DB, Cartesian2d<XCoord, XCoord>>,
+    mut chart: Chart2d<DB>,
     p: &Panel,
     xs: (f64, f64),
     (y0, y1): (f64, f64),
@@ -529,25 +626,14 @@ where
             }
         }
     }
-    // A tick that is zero but for rounding (3.5e-18) reads 0.
-    let snap = |v: f64, span: f64| if v.abs() < 1e-9 * span { 0.0 } else { v };
-    let x_tick = |v: &f64| tick(snap(*v, xs.1 - xs.0));
-    let y_tick = |v: &f64| tick(snap(*v, y1 - y0));
+    let x_tick = axis_ticks(xs.0..xs.1);
+    let y_tick = axis_ticks(y0..y1);
     let mut mesh = chart.configure_mesh();
-    mesh.x_desc(p.x_label.as_str())
-        .y_desc(p.y_label.as_str())
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 16))
-        .x_label_formatter(&x_tick);
+    describe_axes(&mut mesh, &p.x_label, &p.y_label);
+    mesh.x_label_formatter(&x_tick);
     // A log axis holds log10(y), from one whole decade to another: a tick at every decade (or
     // every other one), labelled 10^n, and light lines at 2..9 of each decade drawn by hand.
-    let decade = |v: &f64| {
-        if (v - v.round()).abs() < 1e-9 {
-            power_of_ten(v.round() as i32)
-        } else {
-            String::new()
-        }
-    };
+    let decade = |v: &f64| whole(*v).map_or_else(String::new, |n| power_of_ten(n as i32));
     if p.log_y {
         mesh.y_labels((y1 - y0) as usize + 1)
             .y_label_formatter(&decade)
@@ -560,11 +646,7 @@ where
 }
 
 /// The series, error bars and reference lines, in the chart's plot area (clipped to it).
-fn draw_data<DB: DrawingBackend>(
-    chart: &ChartContext<DB, Cartesian2d<XCoord, XCoord>>,
-    p: &Panel,
-    (x0, x1): (f64, f64),
-) -> Result<()>
+fn draw_data<DB: DrawingBackend>(chart: &Chart2d<DB>, p: &Panel, (x0, x1): (f64, f64)) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
@@ -659,7 +741,6 @@ where
 /// The folder of `path` must exist (see [`crate::paths::output_file`]); nothing is created but
 /// the file.
 pub fn draw(path: &Path, panels: &[Panel], rows: usize, cols: usize) -> Result<()> {
-    fonts();
     let legends: Vec<Vec<LegendEntry>> = panels.iter().map(Panel::legend_entries).collect();
     let shared = legends.len() > 1 && legends.windows(2).all(|w| w[0] == w[1]);
     let (panel_w, panel_h) = (640u32, 440u32);
@@ -675,11 +756,7 @@ pub fn draw(path: &Path, panels: &[Panel], rows: usize, cols: usize) -> Result<(
     let width = cols as u32 * (panel_w + each) + right;
     let longest = legends.iter().map(Vec::len).max().unwrap_or(0) as u32;
     let height = (rows as u32 * panel_h).max(LEGEND_ROW as u32 * longest + 60);
-    // Check the file can be written before drawing (plotters reports a failed write as its own
-    // Debug text).
-    crate::paths::create(path)?;
-    let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
-    root.fill(&WHITE).map_err(err)?;
+    let root = canvas(path, (width, height))?;
     let (grid, side) = root.split_horizontally(width - right);
     if shared && !legends[0].is_empty() {
         draw_legend(&side, &legends[0], 50)?;
@@ -700,9 +777,7 @@ pub fn draw(path: &Path, panels: &[Panel], rows: usize, cols: usize) -> Result<(
             draw_legend(&side, legend, 50)?;
         }
     }
-    root.present()
-        .map_err(|e| anyhow!("writing {}: {e}", path.display()))?;
-    Ok(())
+    present(&root, path)
 }
 
 #[cfg(test)]
@@ -722,6 +797,17 @@ mod tests {
         assert_eq!(tick(0.30000000000000004), "0.3");
         assert_eq!(tick(2.5e-6), "2.5e-6");
         assert_eq!(tick(0.0), "0");
+        assert_eq!(significant(61.2345, 4), "61.23");
+        assert_eq!(significant(-150.0, 4), "-150");
+        assert_eq!(significant(2.5e-6, 4), "2.5e-6");
+        assert_eq!(significant(1.23456e-7, 4), "1.235e-7");
+    }
+
+    #[test]
+    fn whole_numbers_alone_are_ticked() {
+        assert_eq!(integer_tick(&3.0000000001), "3");
+        assert_eq!(integer_tick(&2.5), "");
+        assert_eq!(axis_ticks(-1.0..1.0)(&-2.2e-16), "0");
     }
 
     #[test]
