@@ -119,20 +119,8 @@ impl Observable {
     }
 }
 
-/// How far a first peak must stand out, as a fraction of the run's force scale: the first peak
-/// is the first local maximum that rises above the value at impact by more than this.
-///
-/// Why: before the compression wave crosses a long neck the rear body is in free fall, and its
-/// `C_body` is zero up to rounding, so ripples of ~1e-14 are local maxima too (SPEC 10: at
-/// N = 200 the "first peak" was 0.0 at t* = 0.0026, with `jerk_body` 0, the slam's 1.78 coming at
-/// t* = 1.85). A slam's peak is of the order of the force scale `q = 0.5 rho A U0^2` (the paper's
-/// first peaks run from 0.14 to 15 q), a ripple of the order of rounding or of the solver's
-/// tolerance (rtol 1e-7 on the state): 1e-3 lies orders of magnitude from both, so neither the
-/// paper's N = 2 peaks (Table 3 and the claims print the same numbers) nor a long neck's slam
-/// depend on its exact value. (A further condition, that the value fall back by as much after
-/// the peak, was tried and left out: the step ends that see the fall are too coarse to decide it
-/// the same way at every tolerance.)
-pub const PEAK_PROMINENCE: f64 = 1e-3;
+/// The first-peak rule, defined once in [`crate::peaks`] for this tracker and sampled series.
+pub use crate::peaks::PEAK_PROMINENCE;
 
 /// Follows one observable along the step ends and finds its first peak (see
 /// [`PEAK_PROMINENCE`]) and its largest local maximum.
@@ -464,7 +452,7 @@ impl Simulation {
                 Observable::Body | Observable::Nose => q,
             };
             tr.drop = PEAK_PROMINENCE * scale;
-            tr.floor = obs.value(&self.p, y, dy) + tr.drop;
+            tr.floor = crate::peaks::first_peak_floor(obs.value(&self.p, y, dy), scale);
         }
     }
 
