@@ -8,6 +8,12 @@
 //! the FMU's get/set state. `ode_solvers` has no event location; `differential-equations`
 //! and others drive a whole solve through callbacks and own the loop. The method and the
 //! step-size controller follow Hairer, Norsett & Wanner, Solving ODEs I, code DOPRI5.
+//!
+//! The loop around a method is written once, [`Stepper`], and shared with the implicit
+//! [`crate::stiff::Rodas4`]: the error norm, the step-size control and its rejections, landing
+//! on a time limit, the redo of the last step onto an event, the dense output of the last two
+//! steps. A method brings its stages, its error estimate, its dense output and its controller's
+//! memory ([`Method`]; here [`DormandPrince`]).
 
 use crate::error::{Error, Result};
 
@@ -150,22 +156,19 @@ pub struct Stats {
     pub jacobians: usize,
 }
 
-/// The integrator's whole state: cloning it snapshots the solve.
+/// The state both integrators share ([`Stepper`]): the current point, the trial step's end, the
+/// start of the last accepted step (to redo it onto an event) and the dense output of the last
+/// two steps, the tolerances, the next step size and the counters.
 #[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
-pub struct Dopri5 {
+pub struct StepState {
     tol: Tolerances,
     t: f64,
     y: Vec<f64>,
-    /// `f(t, y)`, reused as the first stage of the next step (FSAL).
+    /// `f(t, y)` (the explicit method's first stage of the next step, FSAL).
     dy: Vec<f64>,
+    /// The next step size to try.
     h: f64,
-    facold: f64,
-    k2: Vec<f64>,
-    k3: Vec<f64>,
-    k4: Vec<f64>,
-    k5: Vec<f64>,
-    k6: Vec<f64>,
-    ytmp: Vec<f64>,
+    /// The trial step's end and `f` there, filled by [`Method::attempt`].
     ynew: Vec<f64>,
     dynew: Vec<f64>,
     start_y: Vec<f64>,
@@ -177,14 +180,130 @@ pub struct Dopri5 {
     stats: Stats,
 }
 
-impl Dopri5 {
+impl StepState {
+    /// The current point: time, state and `f(t, y)`.
+    pub fn t(&self) -> f64 {
+        self.t
+    }
+    pub fn y(&self) -> &[f64] {
+        &self.y
+    }
+    pub fn dy(&self) -> &[f64] {
+        &self.dy
+    }
+    pub fn tolerances(&self) -> Tolerances {
+        self.tol
+    }
+
+    /// The trial step's end and `f` there, for [`Method::attempt`] to fill, beside the
+    /// current point and `f(t, y)`: `(y, dy, ynew, dynew)`.
+    pub fn trial(&mut self) -> (&[f64], &[f64], &mut [f64], &mut [f64]) {
+        (&self.y, &self.dy, &mut self.ynew, &mut self.dynew)
+    }
+
+    /// Count `rhs` evaluations and `jacobians` of a method's step.
+    pub fn count(&mut self, rhs: usize, jacobians: usize) {
+        self.stats.rhs_evals += rhs;
+        self.stats.jacobians += jacobians;
+    }
+
+    /// A component's weight in the error norm, `atol + rtol max(|a|, |b|)`, from its values
+    /// `a`, `b` at the two ends of the step.
+    #[inline]
+    fn scale(&self, a: f64, b: f64) -> f64 {
+        self.tol.atol + self.tol.rtol * a.abs().max(b.abs())
+    }
+
+    /// The scaled error norm of a trial step, the RMS of `err_i / (atol + rtol max(|y_i|,
+    /// |ynew_i|))` over the first `controlled` components (the rest are quadratures,
+    /// [`OdeSystem::controlled_dim`]): a step is accepted when it is <= 1.
+    pub fn error_norm(&self, err: &[f64], controlled: usize) -> f64 {
+        let mut sum = 0.0;
+        for ((&e, &y), &ynew) in err.iter().zip(&self.y).zip(&self.ynew).take(controlled) {
+            let e = e / self.scale(y, ynew);
+            sum += e * e;
+        }
+        (sum / controlled as f64).sqrt()
+    }
+
+    /// Hairer's first guess of a starting step, `0.01 |y| / |f|` in the error norm's weights
+    /// (1e-6 s where either vanishes), and `|f|^2` in those weights.
+    pub fn first_guess(&self) -> (f64, f64) {
+        let (mut dnf, mut dny) = (0.0, 0.0);
+        for (&y, &f) in self.y.iter().zip(&self.dy) {
+            let sk = self.scale(y, 0.0);
+            dnf += (f / sk).powi(2);
+            dny += (y / sk).powi(2);
+        }
+        let h = if dnf <= 1e-10 || dny <= 1e-10 {
+            1e-6
+        } else {
+            (dny / dnf).sqrt() * 0.01
+        };
+        (h, dnf)
+    }
+}
+
+/// A trial step of size `h` from `y` (where `f(y) = dy`) to `ynew` (`f(ynew) = dynew`).
+#[derive(Debug, Clone, Copy)]
+pub struct Trial<'a> {
+    pub y: &'a [f64],
+    pub dy: &'a [f64],
+    pub ynew: &'a [f64],
+    pub dynew: &'a [f64],
+    pub h: f64,
+}
+
+/// What an embedded method brings to a [`Stepper`]: its trial step with an error estimate, the
+/// dense output of an accepted step, its first step and its step-size policy. The rest (the
+/// error norm, the loop that takes one accepted step ending at or before a limit, the redo of
+/// the last step onto an event, the dense output of the last two steps) is the stepper's,
+/// written once for both integrators, [`Dopri5`] and [`crate::stiff::Rodas4`].
+pub trait Method<S: OdeSystem + ?Sized>: Sized {
+    /// The exponent of the error in the step-size factor, `1 / (q + 1)` for an error estimate
+    /// of order `q` (or less, for a PI controller).
+    const EXPONENT: f64;
+    /// The factor by which a step that could not be taken at all shrinks.
+    const FAILED: f64;
+    /// The method's workspace for `sys`.
+    fn new(sys: &S) -> Self;
+    /// The first step from `st`'s current point.
+    fn initial_step(&mut self, sys: &S, st: &mut StepState) -> f64;
+    /// A trial step of size `h` from `st`'s current point: fills [`StepState::trial`]'s end
+    /// (`ynew`, `f(ynew)`) and returns the [`StepState::error_norm`], or `None` if the step
+    /// cannot be taken (a singular matrix).
+    fn attempt(&mut self, sys: &S, st: &mut StepState, h: f64) -> Option<f64>;
+    /// The dense output of the trial step just attempted, as [`DenseStep`]'s five blocks `r`.
+    fn dense_output(&self, step: Trial<'_>, r: &mut [f64]);
+    /// An accepted step of size `h` and error `err <= 1`: the factor `h / h_next`, clamped.
+    fn accepted(&mut self, err: f64, h: f64) -> f64;
+    /// Forget the step-size history: after a restart, or a redo onto an event (the solution is
+    /// not smooth across it).
+    fn reset(&mut self);
+}
+
+/// The safety factor of the step-size control: aim at 0.9 of the largest step the error allows.
+pub const SAFETY: f64 = 0.9;
+/// A rejected step shrinks at most this many times.
+pub const MAX_SHRINK: f64 = 5.0;
+
+/// An embedded one-step method `M` with error control, dense output over the last two steps and
+/// the redo of the last step onto an event. Cloning (or serializing) it snapshots the solve;
+/// the serialized form lists the shared state's fields and the method's side by side.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct Stepper<M> {
+    #[serde(flatten)]
+    st: StepState,
+    #[serde(flatten)]
+    method: M,
+}
+
+impl<M> Stepper<M> {
     /// Start at `(t0, y0)`; `y0.len()` must equal `sys.dim()`.
-    pub fn new<S: OdeSystem + ?Sized>(
-        sys: &S,
-        tol: Tolerances,
-        t0: f64,
-        y0: &[f64],
-    ) -> Result<Self> {
+    pub fn new<S: OdeSystem + ?Sized>(sys: &S, tol: Tolerances, t0: f64, y0: &[f64]) -> Result<Self>
+    where
+        M: Method<S>,
+    {
         let n = sys.dim();
         if y0.len() != n {
             return Err(Error::Solver(format!(
@@ -199,115 +318,262 @@ impl Dopri5 {
             )));
         }
         let z = vec![0.0; n];
-        let mut s = Dopri5 {
-            tol,
-            t: t0,
-            y: y0.to_vec(),
-            dy: z.clone(),
-            h: 0.0,
-            facold: 1e-4,
-            k2: z.clone(),
-            k3: z.clone(),
-            k4: z.clone(),
-            k5: z.clone(),
-            k6: z.clone(),
-            ytmp: z.clone(),
-            ynew: z.clone(),
-            dynew: z.clone(),
-            start_y: z.clone(),
-            start_dy: z,
-            cur: DenseStep::with_dim(n),
-            prev: DenseStep::with_dim(n),
-            has_step: false,
-            has_prev: false,
-            stats: Stats::default(),
+        let mut s = Stepper {
+            st: StepState {
+                tol,
+                t: t0,
+                y: y0.to_vec(),
+                dy: z.clone(),
+                h: 0.0,
+                ynew: z.clone(),
+                dynew: z.clone(),
+                start_y: z.clone(),
+                start_dy: z,
+                cur: DenseStep::with_dim(n),
+                prev: DenseStep::with_dim(n),
+                has_step: false,
+                has_prev: false,
+                stats: Stats::default(),
+            },
+            method: M::new(sys),
         };
         s.restart(sys, t0, y0);
         Ok(s)
     }
 
     /// Continue from a new point (after a state was changed from outside).
-    pub fn restart<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, y: &[f64]) {
-        self.t = t;
-        self.y.copy_from_slice(y);
-        sys.rhs(t, &self.y, &mut self.dy);
-        self.stats.rhs_evals += 1;
-        self.h = self.initial_step(sys);
-        self.facold = 1e-4;
-        self.has_step = false;
-        self.has_prev = false;
+    pub fn restart<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, y: &[f64])
+    where
+        M: Method<S>,
+    {
+        let st = &mut self.st;
+        st.t = t;
+        st.y.copy_from_slice(y);
+        sys.rhs(t, &st.y, &mut st.dy);
+        st.stats.rhs_evals += 1;
+        st.h = self.method.initial_step(sys, st);
+        self.method.reset();
+        st.has_step = false;
+        st.has_prev = false;
     }
 
     pub fn t(&self) -> f64 {
-        self.t
+        self.st.t
     }
     pub fn y(&self) -> &[f64] {
-        &self.y
+        &self.st.y
     }
     /// `f(t, y)` at the current point.
     pub fn dy(&self) -> &[f64] {
-        &self.dy
+        &self.st.dy
     }
     pub fn stats(&self) -> Stats {
-        self.stats
+        self.st.stats
     }
     pub fn tolerances(&self) -> Tolerances {
-        self.tol
+        self.st.tol
     }
     /// The dense output of the last accepted step, if any.
     pub fn last_step(&self) -> Option<&DenseStep> {
-        self.has_step.then_some(&self.cur)
+        self.st.has_step.then_some(&self.st.cur)
     }
     /// The dense output of the step before the last one, if any.
     pub fn previous_step(&self) -> Option<&DenseStep> {
-        self.has_prev.then_some(&self.prev)
+        self.st.has_prev.then_some(&self.st.prev)
     }
 
-    /// Interpolate over the last two steps; `None` outside them.
+    /// Interpolate over the last two steps; `false` outside them.
     pub fn dense(&self, t: f64, out: &mut [f64]) -> bool {
-        if let Some(c) = self.last_step() {
-            if t >= c.t0 && t <= c.t1() {
-                c.eval(t, out);
-                return true;
-            }
-        }
-        if let Some(p) = self.previous_step() {
-            if t >= p.t0 && t <= p.t1() {
-                p.eval(t, out);
+        for st in [self.last_step(), self.previous_step()]
+            .into_iter()
+            .flatten()
+        {
+            if t >= st.t0 && t <= st.t1() {
+                st.eval(t, out);
                 return true;
             }
         }
         false
     }
 
-    fn sk(&self, a: f64, b: f64) -> f64 {
-        self.tol.atol + self.tol.rtol * a.abs().max(b.abs())
+    /// Accept the trial step of size `h`: move to its end and build its dense output.
+    fn accept<S: OdeSystem + ?Sized>(&mut self, h: f64)
+    where
+        M: Method<S>,
+    {
+        let st = &mut self.st;
+        let n = st.y.len();
+        std::mem::swap(&mut st.cur, &mut st.prev);
+        st.has_prev = st.has_step;
+        st.has_step = true;
+        st.start_y.copy_from_slice(&st.y);
+        st.start_dy.copy_from_slice(&st.dy);
+        let step = Trial {
+            y: &st.y[..n],
+            dy: &st.dy[..n],
+            ynew: &st.ynew[..n],
+            dynew: &st.dynew[..n],
+            h,
+        };
+        self.method.dense_output(step, &mut st.cur.r[..5 * n]);
+        st.cur.t0 = st.t;
+        st.cur.h = h;
+        st.t += h;
+        std::mem::swap(&mut st.y, &mut st.ynew);
+        std::mem::swap(&mut st.dy, &mut st.dynew);
+        st.stats.accepted += 1;
+    }
+
+    /// Take one accepted step that ends at or before `t_limit` (> t).
+    ///
+    /// The step tried is the controller's, cut to land on `t_limit` rather than leave a sliver.
+    /// An accepted step sets the next one by [`Method::accepted`] (no longer than itself right
+    /// after a rejection); a rejected one shrinks by `(err^EXPONENT / SAFETY)`, at most
+    /// [`MAX_SHRINK`] times, one that cannot be taken by [`Method::FAILED`].
+    pub fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_limit: f64) -> Result<()>
+    where
+        M: Method<S>,
+    {
+        let span = t_limit - self.st.t;
+        if span.is_nan() || span <= 0.0 {
+            return Err(Error::Solver(format!(
+                "cannot step from t = {} to {t_limit}",
+                self.st.t
+            )));
+        }
+        let mut reject = false;
+        loop {
+            let t = self.st.t;
+            let mut h = self.st.h.min(self.st.tol.max_step);
+            // Land on t_limit rather than leave a sliver.
+            if h >= span * (1.0 - 1e-12) || t + 1.01 * h >= t_limit {
+                h = span;
+            }
+            if h <= 1e-14 * t.abs().max(1e-3) {
+                return Err(Error::Solver(format!(
+                    "step size {h:e} s underflowed at t = {t} s (the solution is not smooth or not finite there)"
+                )));
+            }
+            match self
+                .method
+                .attempt(sys, &mut self.st, h)
+                .filter(|e| e.is_finite())
+            {
+                Some(err) if err <= 1.0 => {
+                    let mut hnew = h / self.method.accepted(err, h);
+                    if reject {
+                        hnew = hnew.min(h);
+                    }
+                    self.accept(h);
+                    self.st.h = hnew;
+                    return Ok(());
+                }
+                Some(err) => self.st.h = h / (err.powf(M::EXPONENT) / SAFETY).min(MAX_SHRINK),
+                // Singular, or an overflow: much shorter.
+                None => self.st.h = M::FAILED * h,
+            }
+            self.st.stats.rejected += 1;
+            reject = true;
+        }
+    }
+
+    /// Redo the last accepted step so that it ends at `t_end` (inside it): used to stop exactly
+    /// on an event. The shortened step is accepted as it is (its error is smaller); one that
+    /// cannot be taken (a singular matrix, which a shorter step makes less likely) leaves the
+    /// step as it was.
+    pub fn truncate_last_step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_end: f64)
+    where
+        M: Method<S>,
+    {
+        debug_assert!(self.st.has_step);
+        let st = &mut self.st;
+        let (t0, t1) = (st.cur.t0, st.t);
+        let h = t_end - t0;
+        if h <= 0.0 {
+            return;
+        }
+        // Back to the start of the last step, keeping the step before it as `prev` and the
+        // step's end in `start_y`, `start_dy` until the redo is accepted.
+        let back = |st: &mut StepState| {
+            std::mem::swap(&mut st.y, &mut st.start_y);
+            std::mem::swap(&mut st.dy, &mut st.start_dy);
+            std::mem::swap(&mut st.cur, &mut st.prev);
+        };
+        back(st);
+        st.t = t0;
+        let keep_prev = st.has_prev;
+        st.has_step = keep_prev;
+        st.stats.accepted -= 1;
+        if !self
+            .method
+            .attempt(sys, &mut self.st, h)
+            .is_some_and(f64::is_finite)
+        {
+            let st = &mut self.st;
+            back(st);
+            st.t = t1;
+            (st.has_step, st.has_prev) = (true, keep_prev);
+            st.stats.accepted += 1;
+            return;
+        }
+        self.accept(h);
+        self.st.has_prev = keep_prev;
+        // The solution is not smooth across the event: start again with a cautious step.
+        self.st.h = h.min(self.st.h).max(1e-3 * h);
+        self.method.reset();
+    }
+}
+
+/// Dormand-Prince 5(4) (Hairer's DOPRI5) as a [`Method`]: its stages, and the PI step-size
+/// controller's memory.
+#[derive(Debug, Clone, serde::Serialize, serde::Deserialize)]
+pub struct DormandPrince {
+    /// The last accepted step's error (at least 1e-4), for the PI controller.
+    facold: f64,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    k4: Vec<f64>,
+    k5: Vec<f64>,
+    k6: Vec<f64>,
+    ytmp: Vec<f64>,
+}
+
+/// The explicit integrator: Dormand-Prince 5(4) with error control, dense output and root
+/// location. Its whole state: cloning it snapshots the solve.
+pub type Dopri5 = Stepper<DormandPrince>;
+
+impl<S: OdeSystem + ?Sized> Method<S> for DormandPrince {
+    /// Hairer's PI controller: `err^0.17 err_old^-0.04`.
+    const EXPONENT: f64 = 0.17;
+    const FAILED: f64 = 0.1;
+
+    fn new(sys: &S) -> Self {
+        let z = vec![0.0; sys.dim()];
+        DormandPrince {
+            facold: 1e-4,
+            k2: z.clone(),
+            k3: z.clone(),
+            k4: z.clone(),
+            k5: z.clone(),
+            k6: z.clone(),
+            ytmp: z,
+        }
     }
 
     /// Hairer's starting step (HINIT).
-    fn initial_step<S: OdeSystem + ?Sized>(&mut self, sys: &S) -> f64 {
-        let n = self.y.len();
-        let (mut dnf, mut dny) = (0.0, 0.0);
+    fn initial_step(&mut self, sys: &S, st: &mut StepState) -> f64 {
+        let n = st.y.len();
+        let (h, dnf) = st.first_guess();
+        let h = h.min(st.tol.max_step);
         for i in 0..n {
-            let sk = self.sk(self.y[i], 0.0);
-            dnf += (self.dy[i] / sk).powi(2);
-            dny += (self.y[i] / sk).powi(2);
+            self.ytmp[i] = st.y[i] + h * st.dy[i];
         }
-        let mut h = if dnf <= 1e-10 || dny <= 1e-10 {
-            1e-6
-        } else {
-            (dny / dnf).sqrt() * 0.01
-        };
-        h = h.min(self.tol.max_step);
-        for i in 0..n {
-            self.ytmp[i] = self.y[i] + h * self.dy[i];
-        }
-        sys.rhs(self.t + h, &self.ytmp, &mut self.k2);
-        self.stats.rhs_evals += 1;
+        sys.rhs(st.t + h, &self.ytmp, &mut self.k2);
+        st.stats.rhs_evals += 1;
         let mut der2: f64 = 0.0;
         for i in 0..n {
-            let sk = self.sk(self.y[i], 0.0);
-            der2 += ((self.k2[i] - self.dy[i]) / sk).powi(2);
+            let sk = st.scale(st.y[i], 0.0);
+            der2 += ((self.k2[i] - st.dy[i]) / sk).powi(2);
         }
         let der2 = der2.sqrt() / h;
         let der12 = der2.abs().max(dnf.sqrt());
@@ -316,30 +582,24 @@ impl Dopri5 {
         } else {
             (0.01 / der12).powf(0.2)
         };
-        (100.0 * h).min(h1).min(self.tol.max_step)
+        (100.0 * h).min(h1).min(st.tol.max_step)
     }
 
-    /// One trial step of size `h` from `(t, y, dy)`: fills `ynew`, `dynew` and the stages;
-    /// returns the scaled error norm.
-    fn attempt<S: OdeSystem + ?Sized>(&mut self, sys: &S, h: f64) -> f64 {
-        let n = self.y.len();
-        let t = self.t;
-        let (rtol, atol) = (self.tol.rtol, self.tol.atol);
-        let Dopri5 {
-            y,
-            dy,
+    fn attempt(&mut self, sys: &S, st: &mut StepState, h: f64) -> Option<f64> {
+        let n = st.y.len();
+        let t = st.t;
+        let DormandPrince {
             k2,
             k3,
             k4,
             k5,
             k6,
             ytmp,
-            ynew,
-            dynew,
             ..
         } = self;
+        let (y, k1, ynew, dynew) = st.trial();
         // Re-slicing everything to n lets the compiler drop the bounds checks in the loops.
-        let (y, k1) = (&y[..n], &dy[..n]);
+        let (y, k1) = (&y[..n], &k1[..n]);
         let (k2, k3, k4, k5, k6) = (
             &mut k2[..n],
             &mut k3[..n],
@@ -374,34 +634,26 @@ impl Dopri5 {
                 y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
         }
         sys.rhs(t + h, ynew, dynew);
+        // The error estimate, into the stage workspace (free now).
         let nc = sys.controlled_dim().min(n);
-        let mut err = 0.0;
         for i in 0..nc {
-            let e = h
+            ytmp[i] = h
                 * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * dynew[i]);
-            let sk = atol + rtol * y[i].abs().max(ynew[i].abs());
-            err += (e / sk) * (e / sk);
         }
-        self.stats.rhs_evals += 6;
-        (err / nc as f64).sqrt()
+        st.stats.rhs_evals += 6;
+        Some(st.error_norm(&self.ytmp, nc))
     }
 
-    /// Accept the trial step of size `h`: move to its end and build its dense output.
-    fn accept(&mut self, h: f64) {
-        let n = self.y.len();
-        std::mem::swap(&mut self.cur, &mut self.prev);
-        self.has_prev = self.has_step;
-        self.has_step = true;
-        self.start_y.copy_from_slice(&self.y);
-        self.start_dy.copy_from_slice(&self.dy);
-        let (y, k1, ynew, dynew) = (
-            &self.y[..n],
-            &self.dy[..n],
-            &self.ynew[..n],
-            &self.dynew[..n],
-        );
+    fn dense_output(&self, step: Trial<'_>, r: &mut [f64]) {
+        let Trial {
+            y,
+            dy: k1,
+            ynew,
+            dynew,
+            h,
+        } = step;
+        let n = y.len();
         let (k3, k4, k5, k6) = (&self.k3[..n], &self.k4[..n], &self.k5[..n], &self.k6[..n]);
-        let r = &mut self.cur.r[..5 * n];
         for i in 0..n {
             let ydiff = ynew[i] - y[i];
             let bspl = h * k1[i] - ydiff;
@@ -412,82 +664,17 @@ impl Dopri5 {
             r[4 * n + i] = h
                 * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * dynew[i]);
         }
-        self.cur.t0 = self.t;
-        self.cur.h = h;
-        self.t += h;
-        std::mem::swap(&mut self.y, &mut self.ynew);
-        std::mem::swap(&mut self.dy, &mut self.dynew);
-        self.stats.accepted += 1;
     }
 
-    /// Take one accepted step that ends at or before `t_limit` (> t).
-    pub fn step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_limit: f64) -> Result<()> {
-        let span = t_limit - self.t;
-        if span.is_nan() || span <= 0.0 {
-            return Err(Error::Solver(format!(
-                "cannot step from t = {} to {t_limit}",
-                self.t
-            )));
-        }
-        let mut reject = false;
-        loop {
-            let mut h = self.h.min(self.tol.max_step);
-            // Land on t_limit rather than leave a sliver.
-            if h >= span * (1.0 - 1e-12) || self.t + 1.01 * h >= t_limit {
-                h = span;
-            }
-            if h <= 1e-14 * self.t.abs().max(1e-3) {
-                return Err(Error::Solver(format!(
-                    "step size {h:e} s underflowed at t = {} s (the solution is not smooth or not finite there)",
-                    self.t
-                )));
-            }
-            let err = self.attempt(sys, h);
-            if err.is_finite() && err <= 1.0 {
-                // Hairer's PI controller (beta = 0.04).
-                let fac11 = err.powf(0.17);
-                let fac = (fac11 * self.facold.powf(-0.04) / 0.9).clamp(0.2, 10.0);
-                let mut hnew = h / fac;
-                if reject {
-                    hnew = hnew.min(h);
-                }
-                self.facold = err.max(1e-4);
-                self.accept(h);
-                self.h = hnew;
-                return Ok(());
-            }
-            self.stats.rejected += 1;
-            reject = true;
-            self.h = if err.is_finite() {
-                h / (err.powf(0.17) / 0.9).min(5.0)
-            } else {
-                h * 0.1
-            };
-        }
+    fn accepted(&mut self, err: f64, _h: f64) -> f64 {
+        // Hairer's PI controller (beta = 0.04).
+        let fac11 = err.powf(<Self as Method<S>>::EXPONENT);
+        let fac = (fac11 * self.facold.powf(-0.04) / SAFETY).clamp(0.2, 10.0);
+        self.facold = err.max(1e-4);
+        fac
     }
 
-    /// Redo the last accepted step so that it ends at `t_end` (inside it): used to stop exactly
-    /// on an event. The shortened step is accepted as it is (its error is smaller).
-    pub fn truncate_last_step<S: OdeSystem + ?Sized>(&mut self, sys: &S, t_end: f64) {
-        debug_assert!(self.has_step);
-        let t0 = self.cur.t0;
-        let h = t_end - t0;
-        if h <= 0.0 {
-            return;
-        }
-        // Back to the start of the last step, keeping the step before it as `prev`.
-        self.t = t0;
-        self.y.copy_from_slice(&self.start_y);
-        self.dy.copy_from_slice(&self.start_dy);
-        std::mem::swap(&mut self.cur, &mut self.prev);
-        self.has_step = self.has_prev;
-        self.stats.accepted -= 1;
-        let keep_prev = self.has_prev;
-        self.attempt(sys, h);
-        self.accept(h);
-        self.has_prev = keep_prev;
-        // The solution is not smooth across the event: start again with a cautious step.
-        self.h = h.min(self.h).max(1e-3 * h);
+    fn reset(&mut self) {
         self.facold = 1e-4;
     }
 }
@@ -643,7 +830,7 @@ pub fn brent_max(mut f: impl FnMut(f64) -> f64, a: f64, b: f64, xtol: f64) -> (f
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
 
     struct Oscillator;
@@ -679,22 +866,30 @@ mod tests {
         assert!(worst < 1e-8, "dense output error {worst}");
     }
 
-    #[test]
-    fn truncation_ends_on_the_requested_time() {
+    /// Step `y'' = -y` from `(1, 0)` (the system `sys`) twice, then redo the last step to end
+    /// halfway through it: the stepper ends on that time, on the solution, with the step before
+    /// kept. The two integrators' tests both run it.
+    pub(crate) fn check_truncation<S: OdeSystem + ?Sized, M: Method<S>>(sys: &S) -> Stepper<M> {
         let tol = Tolerances {
             rtol: 1e-10,
             atol: 1e-10,
             max_step: 0.5,
         };
-        let mut s = Dopri5::new(&Oscillator, tol, 0.0, &[1.0, 0.0]).unwrap();
-        s.step(&Oscillator, 1.0).unwrap();
-        s.step(&Oscillator, 1.0).unwrap();
+        let mut s = Stepper::<M>::new(sys, tol, 0.0, &[1.0, 0.0]).unwrap();
+        s.step(sys, 1.0).unwrap();
+        s.step(sys, 1.0).unwrap();
         let st = s.last_step().unwrap().clone();
         let te = st.t0 + 0.5 * st.h;
-        s.truncate_last_step(&Oscillator, te);
+        s.truncate_last_step(sys, te);
         assert_eq!(s.t(), te);
         assert!((s.y()[0] - te.cos()).abs() < 1e-9);
         assert!(s.previous_step().is_some());
+        s
+    }
+
+    #[test]
+    fn truncation_ends_on_the_requested_time() {
+        check_truncation::<_, DormandPrince>(&Oscillator);
     }
 
     #[test]

@@ -174,16 +174,7 @@ impl Integrator {
     }
     /// Interpolate over the last two steps; `false` outside them.
     pub fn dense(&self, t: f64, out: &mut [f64]) -> bool {
-        for st in [self.last_step(), self.previous_step()]
-            .into_iter()
-            .flatten()
-        {
-            if t >= st.t0 && t <= st.t1() {
-                st.eval(t, out);
-                return true;
-            }
-        }
-        false
+        both!(self, s => s.dense(t, out))
     }
     /// One accepted step ending at or before `t_limit`.
     pub fn step(&mut self, p: &Projectile, t_limit: f64) -> Result<()> {

@@ -3,7 +3,7 @@
 //! as the explicit [`crate::ode::Dopri5`], for chains too stiff for an explicit method.
 //!
 //! Why a Rosenbrock method: a long neck's links are stiff (a shared spring makes each of the
-//! N - 1 links N - 1 times stiffer, SPEC 10) and, with the damper shared too, most of its modes
+//! N - 1 links N - 1 times stiffer, docs/model.md section 4) and, with the damper shared too, most of its modes
 //! are overdamped with real eigenvalues down to `-max (c_(i-1) + c_i) / m_i ~ -1e9 /s`. An explicit
 //! method's stable step falls as 1/N there; an L-stable one damps those modes out at any step,
 //! so its step is set by the accuracy the slam needs, independent of N. A Rosenbrock method is
@@ -29,9 +29,8 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Error, Result};
 use crate::jacobian::{ChainJacobian, Singular};
-use crate::ode::{DenseStep, OdeSystem, Stats, Tolerances};
+use crate::ode::{MAX_SHRINK, Method, OdeSystem, SAFETY, StepState, Stepper, Trial};
 use crate::projectile::Projectile;
 
 /// A Jacobian that can factor and solve its shifted system `(I - a J) z = r`.
@@ -114,169 +113,71 @@ const H33: f64 = 16.430_843_208_924_78;
 const H34: f64 = 24.767_225_114_183_86;
 const H35: f64 = -6.594_389_125_716_872;
 
-/// Step-size factors: at most 6 times longer, at least 5 times shorter, safety 0.9 (RODAS's).
+/// Step-size factors: at most 6 times longer, at least 5 times shorter ([`MAX_SHRINK`]), safety
+/// 0.9 ([`SAFETY`]) (RODAS's).
 const GROW: f64 = 6.0;
-const SHRINK: f64 = 0.2;
-const SAFETY: f64 = 0.9;
+const SHRINK: f64 = 1.0 / MAX_SHRINK;
 
-/// The integrator's whole state: cloning (or serializing) it snapshots the solve. The Jacobian
-/// is a workspace, rebuilt at every step, and is not serialized.
+/// RODAS4 as a [`Method`]: its stages, its Jacobian and the predictive step-size controller's
+/// memory. The Jacobian is a workspace, rebuilt at every step, and is not serialized.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(bound = "")]
-pub struct Rodas4<J: ShiftedSolve> {
-    tol: Tolerances,
-    t: f64,
-    y: Vec<f64>,
-    /// `f(t, y)`.
-    dy: Vec<f64>,
-    h: f64,
+pub struct Rosenbrock<J: ShiftedSolve> {
     /// The last accepted step and its error, for Gustafsson's predictive controller (0: none).
     h_acc: f64,
     err_acc: f64,
     u: [Vec<f64>; 6],
     ytmp: Vec<f64>,
     rtmp: Vec<f64>,
-    ynew: Vec<f64>,
-    dynew: Vec<f64>,
-    start_y: Vec<f64>,
-    start_dy: Vec<f64>,
-    cur: DenseStep,
-    prev: DenseStep,
-    has_step: bool,
-    has_prev: bool,
-    stats: Stats,
     #[serde(skip)]
     jac: J,
 }
 
-impl<J: ShiftedSolve> Rodas4<J> {
-    /// Start at `(t0, y0)`; `y0.len()` must equal `sys.dim()`.
-    pub fn new<S: StiffSystem<Jacobian = J> + ?Sized>(
-        sys: &S,
-        tol: Tolerances,
-        t0: f64,
-        y0: &[f64],
-    ) -> Result<Self> {
-        let n = sys.dim();
-        if y0.len() != n {
-            return Err(Error::Solver(format!(
-                "state has {} values, the system {n}",
-                y0.len()
-            )));
-        }
-        if !(tol.rtol.is_finite() && tol.rtol > 0.0 && tol.atol.is_finite() && tol.atol > 0.0) {
-            return Err(Error::Solver(format!(
-                "tolerances rtol = {}, atol = {} must be finite and > 0",
-                tol.rtol, tol.atol
-            )));
-        }
-        let z = vec![0.0; n];
-        let mut s = Rodas4 {
-            tol,
-            t: t0,
-            y: y0.to_vec(),
-            dy: z.clone(),
-            h: 0.0,
+/// The implicit integrator: RODAS4 with error control, dense output and the redo of the last
+/// step onto an event. Its whole state: cloning (or serializing) it snapshots the solve.
+pub type Rodas4<J> = Stepper<Rosenbrock<J>>;
+
+impl<J: ShiftedSolve, S: StiffSystem<Jacobian = J> + ?Sized> Method<S> for Rosenbrock<J> {
+    /// Order 3 error estimate: `h_new = h (0.9 / err)^(1/4)`.
+    const EXPONENT: f64 = 0.25;
+    /// A singular shifted matrix or an overflow: much shorter.
+    const FAILED: f64 = 0.25;
+
+    fn new(sys: &S) -> Self {
+        let z = vec![0.0; sys.dim()];
+        Rosenbrock {
             h_acc: 0.0,
             err_acc: 0.0,
             u: std::array::from_fn(|_| z.clone()),
             ytmp: z.clone(),
-            rtmp: z.clone(),
-            ynew: z.clone(),
-            dynew: z.clone(),
-            start_y: z.clone(),
-            start_dy: z,
-            cur: DenseStep::with_dim(n),
-            prev: DenseStep::with_dim(n),
-            has_step: false,
-            has_prev: false,
-            stats: Stats::default(),
+            rtmp: z,
             jac: sys.new_jacobian(),
-        };
-        s.restart(sys, t0, y0);
-        Ok(s)
-    }
-
-    /// Continue from a new point (after a state was changed from outside).
-    pub fn restart<S: StiffSystem<Jacobian = J> + ?Sized>(&mut self, sys: &S, t: f64, y: &[f64]) {
-        self.t = t;
-        self.y.copy_from_slice(y);
-        sys.rhs(t, &self.y, &mut self.dy);
-        self.stats.rhs_evals += 1;
-        self.h = self.initial_step();
-        self.h_acc = 0.0;
-        self.err_acc = 0.0;
-        self.has_step = false;
-        self.has_prev = false;
-    }
-
-    pub fn t(&self) -> f64 {
-        self.t
-    }
-    pub fn y(&self) -> &[f64] {
-        &self.y
-    }
-    /// `f(t, y)` at the current point.
-    pub fn dy(&self) -> &[f64] {
-        &self.dy
-    }
-    pub fn stats(&self) -> Stats {
-        self.stats
-    }
-    pub fn tolerances(&self) -> Tolerances {
-        self.tol
-    }
-    /// The dense output of the last accepted step, if any.
-    pub fn last_step(&self) -> Option<&DenseStep> {
-        self.has_step.then_some(&self.cur)
-    }
-    /// The dense output of the step before the last one, if any.
-    pub fn previous_step(&self) -> Option<&DenseStep> {
-        self.has_prev.then_some(&self.prev)
-    }
-
-    /// A first step from the size of the solution over its rate, `0.01 |y| / |f|` in the error
-    /// norm (Hairer's first guess; the controller corrects it within a few steps, up to 6x a
-    /// step). A stiff rate would make a second-derivative estimate meaningless, so none is made.
-    fn initial_step(&self) -> f64 {
-        let (mut dnf, mut dny) = (0.0, 0.0);
-        for (&y, &f) in self.y.iter().zip(&self.dy) {
-            let sk = self.tol.atol + self.tol.rtol * y.abs();
-            dnf += (f / sk).powi(2);
-            dny += (y / sk).powi(2);
         }
-        let h = if dnf <= 1e-10 || dny <= 1e-10 {
-            1e-6
-        } else {
-            (dny / dnf).sqrt() * 0.01
-        };
-        h.min(self.tol.max_step)
     }
 
-    /// One trial step of size `h` from `(t, y, dy)`: fills `ynew`, `dynew`, the stages; returns
-    /// the scaled error norm, or `None` if `I - h gamma J` is singular.
-    fn attempt<S: StiffSystem<Jacobian = J> + ?Sized>(&mut self, sys: &S, h: f64) -> Option<f64> {
-        let n = self.y.len();
+    /// Hairer's first guess, `0.01 |y| / |f|` in the error norm ([`StepState::first_guess`];
+    /// the controller corrects it within a few steps, up to 6x a step). A stiff rate would make
+    /// a second-derivative estimate meaningless, so none is made.
+    fn initial_step(&mut self, _sys: &S, st: &mut StepState) -> f64 {
+        st.first_guess().0.min(st.tolerances().max_step)
+    }
+
+    /// Returns `None` if `I - h gamma J` is singular.
+    fn attempt(&mut self, sys: &S, st: &mut StepState, h: f64) -> Option<f64> {
+        let n = st.y().len();
+        let t = st.t();
         if !sys.fits(&self.jac) {
             self.jac = sys.new_jacobian();
         }
-        sys.jacobian(&self.y, &mut self.jac);
-        self.stats.jacobians += 1;
+        sys.jacobian(st.y(), &mut self.jac);
+        st.count(0, 1);
         let hg = h * GAMMA;
         self.jac.factor(hg).ok()?;
-        let t = self.t;
-        let Rodas4 {
-            y,
-            dy,
-            u,
-            ytmp,
-            rtmp,
-            ynew,
-            dynew,
-            jac,
-            ..
+        let Rosenbrock {
+            u, ytmp, rtmp, jac, ..
         } = self;
-        let (y, f0) = (&y[..n], &dy[..n]);
+        let (y, f0, ynew, dynew) = st.trial();
+        let (y, f0) = (&y[..n], &f0[..n]);
         let (ytmp, rtmp) = (&mut ytmp[..n], &mut rtmp[..n]);
         let [u1, u2, u3, u4, u5, u6] = u;
         // Stage 1: (I - hg J) u1 = hg f(y0).
@@ -335,29 +236,16 @@ impl<J: ShiftedSolve> Rodas4<J> {
             ynew[i] = ytmp[i] + u6[i];
         }
         sys.rhs(t + h, ynew, dynew);
-        self.stats.rhs_evals += 6;
+        st.count(6, 0);
+        // u6 is the error estimate.
         let nc = sys.controlled_dim().min(n);
-        let (rtol, atol) = (self.tol.rtol, self.tol.atol);
-        let mut err = 0.0;
-        for i in 0..nc {
-            let sk = atol + rtol * y[i].abs().max(ynew[i].abs());
-            let e = u6[i] / sk;
-            err += e * e;
-        }
-        Some((err / nc as f64).sqrt())
+        Some(st.error_norm(&self.u[5], nc))
     }
 
-    /// Accept the trial step of size `h`: move to its end and build its dense output.
-    fn accept(&mut self, h: f64) {
-        let n = self.y.len();
-        std::mem::swap(&mut self.cur, &mut self.prev);
-        self.has_prev = self.has_step;
-        self.has_step = true;
-        self.start_y.copy_from_slice(&self.y);
-        self.start_dy.copy_from_slice(&self.dy);
+    fn dense_output(&self, step: Trial<'_>, r: &mut [f64]) {
+        let Trial { y, ynew, .. } = step;
+        let n = y.len();
         let [u1, u2, u3, u4, u5, _] = &self.u;
-        let (y, ynew) = (&self.y[..n], &self.ynew[..n]);
-        let r = &mut self.cur.r[..5 * n];
         // (1 - th) y0 + th (y1 + (1 - th) (d1 + th d2))
         //   = y0 + th ((y1 - y0) + (1 - th) (d1 + th (d2 + (1 - th) 0))).
         for i in 0..n {
@@ -367,122 +255,32 @@ impl<J: ShiftedSolve> Rodas4<J> {
             r[3 * n + i] = H31 * u1[i] + H32 * u2[i] + H33 * u3[i] + H34 * u4[i] + H35 * u5[i];
             r[4 * n + i] = 0.0;
         }
-        self.cur.t0 = self.t;
-        self.cur.h = h;
-        self.t += h;
-        std::mem::swap(&mut self.y, &mut self.ynew);
-        std::mem::swap(&mut self.dy, &mut self.dynew);
-        self.stats.accepted += 1;
     }
 
-    /// Take one accepted step that ends at or before `t_limit` (> t).
-    pub fn step<S: StiffSystem<Jacobian = J> + ?Sized>(
-        &mut self,
-        sys: &S,
-        t_limit: f64,
-    ) -> Result<()> {
-        let span = t_limit - self.t;
-        if span.is_nan() || span <= 0.0 {
-            return Err(Error::Solver(format!(
-                "cannot step from t = {} to {t_limit}",
-                self.t
-            )));
+    fn accepted(&mut self, err: f64, h: f64) -> f64 {
+        let mut fac =
+            (err.powf(<Self as Method<S>>::EXPONENT) / SAFETY).clamp(1.0 / GROW, 1.0 / SHRINK);
+        // Gustafsson's predictive controller (RODAS's default): fewer rejections where the
+        // error grows step after step, as it does into the slam.
+        if self.h_acc > 0.0 {
+            let gus = (self.h_acc / h) * (err * err / self.err_acc).powf(0.25) / SAFETY;
+            fac = fac.max(gus.clamp(1.0 / GROW, 1.0 / SHRINK));
         }
-        let mut reject = false;
-        loop {
-            let mut h = self.h.min(self.tol.max_step);
-            // Land on t_limit rather than leave a sliver.
-            if h >= span * (1.0 - 1e-12) || self.t + 1.01 * h >= t_limit {
-                h = span;
-            }
-            if h <= 1e-14 * self.t.abs().max(1e-3) {
-                return Err(Error::Solver(format!(
-                    "step size {h:e} s underflowed at t = {} s (the solution is not smooth or not finite there)",
-                    self.t
-                )));
-            }
-            let Some(err) = self.attempt(sys, h).filter(|e| e.is_finite()) else {
-                // Singular shifted matrix or an overflow: much shorter.
-                self.stats.rejected += 1;
-                reject = true;
-                self.h = 0.25 * h;
-                continue;
-            };
-            // Order 3 error estimate: h_new = h (0.9 / err)^(1/4), within [0.2, 6] h.
-            let fac = (err.powf(0.25) / SAFETY).clamp(1.0 / GROW, 1.0 / SHRINK);
-            if err <= 1.0 {
-                let mut fac = fac;
-                // Gustafsson's predictive controller (RODAS's default): fewer rejections where
-                // the error grows step after step, as it does into the slam.
-                if self.h_acc > 0.0 {
-                    let gus = (self.h_acc / h) * (err * err / self.err_acc).powf(0.25) / SAFETY;
-                    fac = fac.max(gus.clamp(1.0 / GROW, 1.0 / SHRINK));
-                }
-                self.h_acc = h;
-                self.err_acc = err.max(1e-2);
-                let mut hnew = h / fac;
-                if reject {
-                    hnew = hnew.min(h);
-                }
-                self.accept(h);
-                self.h = hnew;
-                return Ok(());
-            }
-            self.stats.rejected += 1;
-            self.h = h / fac;
-            reject = true;
-        }
+        self.h_acc = h;
+        self.err_acc = err.max(1e-2);
+        fac
     }
 
-    /// Redo the last accepted step so that it ends at `t_end` (inside it): used to stop exactly
-    /// on an event. The shortened step is accepted as it is (its error is smaller; a singular
-    /// matrix, which a shorter step makes less likely, leaves the step as it was).
-    pub fn truncate_last_step<S: StiffSystem<Jacobian = J> + ?Sized>(
-        &mut self,
-        sys: &S,
-        t_end: f64,
-    ) {
-        debug_assert!(self.has_step);
-        let t0 = self.cur.t0;
-        let h = t_end - t0;
-        if h <= 0.0 {
-            return;
-        }
-        let saved = (
-            self.t,
-            self.y.clone(),
-            self.dy.clone(),
-            self.cur.clone(),
-            self.prev.clone(),
-            self.has_step,
-            self.has_prev,
-        );
-        self.t = t0;
-        self.y.copy_from_slice(&self.start_y);
-        self.dy.copy_from_slice(&self.start_dy);
-        std::mem::swap(&mut self.cur, &mut self.prev);
-        self.has_step = self.has_prev;
-        self.stats.accepted -= 1;
-        let keep_prev = self.has_prev;
-        if self.attempt(sys, h).is_none_or(|e| !e.is_finite()) {
-            let (t, y, dy, cur, prev, hs, hp) = saved;
-            (self.t, self.y, self.dy, self.cur, self.prev) = (t, y, dy, cur, prev);
-            (self.has_step, self.has_prev) = (hs, hp);
-            self.stats.accepted += 1;
-            return;
-        }
-        self.accept(h);
-        self.has_prev = keep_prev;
-        // The solution is not smooth across the event: start again with a cautious step and
-        // no history for the predictive controller.
-        self.h = h.min(self.h).max(1e-3 * h);
+    fn reset(&mut self) {
         self.h_acc = 0.0;
+        self.err_acc = 0.0;
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ode::Tolerances;
 
     /// A 2-by-2 system with its dense Jacobian.
     #[derive(Debug, Clone, Default)]
@@ -593,20 +391,7 @@ mod tests {
     #[test]
     fn truncation_ends_on_the_requested_time_and_the_state_serializes() {
         let sys = Damped { w2: 1.0, c: 0.0 };
-        let tol = Tolerances {
-            rtol: 1e-10,
-            atol: 1e-10,
-            max_step: 0.5,
-        };
-        let mut s = Rodas4::new(&sys, tol, 0.0, &[1.0, 0.0]).unwrap();
-        s.step(&sys, 1.0).unwrap();
-        s.step(&sys, 1.0).unwrap();
-        let st = s.last_step().unwrap().clone();
-        let te = st.t0 + 0.5 * st.h;
-        s.truncate_last_step(&sys, te);
-        assert_eq!(s.t(), te);
-        assert!((s.y()[0] - te.cos()).abs() < 1e-9);
-        assert!(s.previous_step().is_some());
+        let mut s: Rodas4<Dense2> = crate::ode::tests::check_truncation(&sys);
         // A snapshot through serde goes on exactly as the original.
         let json = serde_json::to_string(&s).unwrap();
         let mut back: Rodas4<Dense2> = serde_json::from_str(&json).unwrap();
