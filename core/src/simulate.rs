@@ -239,12 +239,25 @@ impl Simulation {
         Self::with_solver(p, entry, tol, SolverChoice::Auto)
     }
 
-    /// [`Self::new`] with the integrator `solver`.
+    /// [`Self::new`] with the integrator `solver`; `auto` weighs the solvers over the default
+    /// duration ([`DURATION`]).
     pub fn with_solver(
         p: Projectile,
         entry: Entry,
         tol: Tolerances,
         solver: SolverChoice,
+    ) -> Result<Self> {
+        Self::with_solver_until(p, entry, tol, solver, DURATION.default_value())
+    }
+
+    /// [`Self::with_solver`] for a run to `t_end` (s, impact at 0): `auto` weighs the solvers'
+    /// costs over that run ([`SolverChoice::implicit_for`]).
+    pub fn with_solver_until(
+        p: Projectile,
+        entry: Entry,
+        tol: Tolerances,
+        solver: SolverChoice,
+        t_end: f64,
     ) -> Result<Self> {
         entry.validate()?;
         let g = p.law().water().g;
@@ -278,7 +291,13 @@ impl Simulation {
                 side: -1.0,
             });
         }
-        let implicit = solver.implicit_for(&p, u0);
+        let run = crate::solver::RunSpan {
+            u0,
+            after_impact: t_end,
+            before_impact: -t0,
+            tolerances: tol,
+        };
+        let implicit = solver.implicit_for(&p, &run);
         let solver = Integrator::new(&p, implicit, tol, t0, &y0)?;
         let n = p.state_len();
         let mut sim = Simulation {
@@ -692,7 +711,13 @@ impl Simulation {
 /// Run a drop for `opts.duration` after impact and return its metrics.
 pub fn simulate(p: &Projectile, entry: Entry, opts: &RunOptions) -> Result<Metrics> {
     opts.validate()?;
-    let mut sim = Simulation::with_solver(p.clone(), entry, opts.tolerances, opts.solver)?;
+    let mut sim = Simulation::with_solver_until(
+        p.clone(),
+        entry,
+        opts.tolerances,
+        opts.solver,
+        opts.duration,
+    )?;
     sim.advance_to(opts.duration, None)?;
     Ok(sim.metrics())
 }
@@ -707,7 +732,13 @@ pub fn simulate_sampled(
 ) -> Result<Simulation> {
     opts.validate()?;
     OUTPUT_INTERVAL.check(every)?;
-    let mut sim = Simulation::with_solver(p.clone(), entry, opts.tolerances, opts.solver)?;
+    let mut sim = Simulation::with_solver_until(
+        p.clone(),
+        entry,
+        opts.tolerances,
+        opts.solver,
+        opts.duration,
+    )?;
     let t0 = sim.time();
     {
         let y = sim.state().to_vec();
