@@ -21,7 +21,7 @@ fn neck(n: usize) -> Projectile {
     Projectile::new(chain, law).unwrap()
 }
 
-/// The targets' neck (SPEC 10): the paper's rear body and 60 deg nose with 40 g of neck between
+/// The targets' neck (docs/model.md section 4): the paper's rear body and 60 deg nose with 40 g of neck between
 /// them, the firm spring and the paper's damper both shared in series over the N - 1 links.
 fn shared_neck(n: usize) -> Projectile {
     let law = WaterEntryLaw::paper(Nose::paper(60.0), Water::default()).unwrap();
@@ -112,6 +112,27 @@ fn chains(c: &mut Criterion) {
                 b.iter(|| black_box(simulate(p, Entry::Speed(3.1), &opts).unwrap()))
             });
         }
+    }
+    g.finish();
+    // `auto` on the same drops: the solver it picks for each (its cost estimate is part of the
+    // time, and negligible).
+    let mut g = c.benchmark_group("auto");
+    g.sample_size(10);
+    for (name, p, duration) in [
+        ("chain drop 10 ms, N = 100", neck(100), 0.01),
+        ("chain drop 10 ms, N = 1000", neck(1000), 0.01),
+        ("shared neck 0.1 s, N = 10", shared_neck(10), 0.1),
+        ("shared neck 0.1 s, N = 1000", shared_neck(1000), 0.1),
+        ("shared neck 0.2 ms, N = 10", shared_neck(10), 2e-4),
+    ] {
+        let opts = RunOptions {
+            duration,
+            solver: SolverChoice::Auto,
+            ..Default::default()
+        };
+        g.bench_with_input(BenchmarkId::from_parameter(name), &p, |b, p| {
+            b.iter(|| black_box(simulate(p, Entry::Speed(3.1), &opts).unwrap()))
+        });
     }
     g.finish();
     let mut g = c.benchmark_group("lowest 5 eigenfrequencies (tridiagonal bisection)");

@@ -1,8 +1,9 @@
-//! The Jacobian of a projectile's right-hand side (SPEC 3), exactly: the chain's springs and
-//! dampers make it tridiagonal, the law adds its terms on the nose's row, and the work
-//! integrals (which nothing depends on) add rows of their own. Stored in O(N), with what its
-//! users need: the product `J d` (an FMU's directional derivatives) and the solve of
-//! `(I - a J) z = r` in O(N) (the stage equations of an implicit solver).
+//! The Jacobian of a projectile's right-hand side (the equations of motion of docs/model.md
+//! section 4, (4.1) and (B 1)), exactly: the chain's springs and dampers make it tridiagonal,
+//! the law adds its terms on the nose's row, and the work integrals (which nothing depends on)
+//! add rows of their own. Stored in O(N), with what its users need: the product `J d` (an
+//! FMU's directional derivatives) and the solve of `(I - a J) z = r` in O(N) (the stage
+//! equations of an implicit solver).
 //!
 //! Written here rather than with a sparse-matrix crate: the structure is fixed and known, and the
 //! shifted system reduces to one tridiagonal solve in the velocities (below), which no general
@@ -200,7 +201,7 @@ impl Projectile {
         let n = self.segments();
         let c = self.chain();
         let (m, k, damping) = (&c.masses, &c.stiffness, &c.damping);
-        // Segment i: m_i a_i = m_i g + L_i - L_(i-1), L_j = k_j e_j + c_j de_j/dt (SPEC 3).
+        // Segment i: m_i a_i = m_i g + L_i - L_(i-1), L_j = k_j e_j + c_j de_j/dt ((4.1), (B 1)).
         for i in 0..n {
             let (k_below, c_below) = if i > 0 {
                 (k[i - 1], damping[i - 1])
@@ -241,8 +242,8 @@ impl Projectile {
         }
         j.da_dx.diag[nose] -= (ds.hydro + a_nose * ds.added_mass) / total;
         j.da_dv.diag[nose] -= dv.hydro / total;
-        // The work integrals' rates (SPEC 4): F_d v_N, F_b v_N, sum c_j (de_j/dt)^2 and
-        // 0.5 dm/dS v_N^2 |v_N|.
+        // The work integrals' rates (the energy ledger, docs/model.md section 5): F_d v_N,
+        // F_b v_N, sum c_j (de_j/dt)^2 and 0.5 dm/dS v_N^2 |v_N|.
         j.dwork_ddepth = [0.0; QUADRATURES];
         j.dwork_dnose_velocity = [0.0; QUADRATURES];
         j.dwork_ddepth[work::DRAG] = ds.drag * v;
