@@ -112,8 +112,9 @@ pub struct FastestMode {
 /// `lambda^2 + g lambda + w^2 = 0` with each segment's row sums ([`stiffness_bound`]), `w` if
 /// it is underdamped (`g < 2 w`), `g / 2 + sqrt(g^2 / 4 - w^2)` if not. It is at most the
 /// bound, and much nearer the true mode where the damping is comparable to the stiffness (the
-/// bound adds the two: 3 times the rate of a critically damped top mode). Measured against the
-/// explicit solver's own step count (below), it is within 6 % (RMS) over 87 stiff runs.
+/// bound adds the two: 3 times the rate of a critically damped top mode). With the stable
+/// reach of [`estimate_cost`], it gives the explicit solver's step count on 87 stiff runs to
+/// 6 % (RMS).
 pub fn fastest_mode(p: &Projectile) -> FastestMode {
     let mut top = FastestMode {
         rate: 0.0,
@@ -206,7 +207,7 @@ const EXPLICIT_ACCURACY_SHARE: f64 = 0.5;
 /// a factorization and six tridiagonal solves besides the six right-hand sides). Measured per
 /// step: 0.45 / 0.56 us at N = 1, 0.47 / 1.39 at N = 10, 2.6 / 11 at N = 100, 60 / 205 at N =
 /// 1000 (where the explicit suffers from the cache more than the line says): the implicit step
-/// costs 1.2 to 4.3 times the explicit one, 3.3 asymptotically here.
+/// costs 1.2 to 4.3 times the explicit one, the lines' ratio tends to 3.3.
 const EXPLICIT_STEP_COST: (f64, f64) = (0.35, 0.03);
 const IMPLICIT_STEP_COST: (f64, f64) = (0.4, 0.1);
 
@@ -231,11 +232,11 @@ const IMPLICIT_STEP_COST: (f64, f64) = (0.4, 0.1);
 /// ones within 6 %; on those runs, the solver the estimate prefers was never more than 4 %
 /// slower than the other at the measured step counts (by wall time, on a loaded machine:
 /// within 20 % in 450 of the 454 runs, 1.5 times at worst). A rule on stiffness alone (the
-/// implicit above a stiffness ratio of 200, whatever the run's length) was up to 3 times
-/// slower at the step counts (4.7 by wall time): it took the implicit for the 5 %-damped neck
-/// of N = 100 (1.7 to 1.9 times slower over 10 to 20 ms) and for short runs, whose steps the
-/// explicit's stability barely limits, and the explicit for lightly damped necks of N = 10 to
-/// 30 over 0.1 s.
+/// implicit above a stiffness ratio of 200, whatever the run's length) took the implicit in
+/// 19 of them where the explicit was 1.2 to 3 times cheaper at the step counts (4.7 times by
+/// wall time): necks of N = 30 and 100 damped at 0 to 50 % of a segment's critical damping,
+/// whose ringing sets the implicit's steps too (the benchmark's 5 %-damped neck of N = 100
+/// over 10 ms: 1.9 times by wall time).
 pub fn estimate_cost(p: &Projectile, run: &RunSpan) -> CostEstimate {
     let tol = run.tolerances;
     let t = run.after_impact.max(0.0);
