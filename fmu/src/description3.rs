@@ -221,41 +221,6 @@ pub fn model_description(info: &ModelInfo, segments: Option<usize>) -> String {
     for k in 0..info.event_indicators {
         let _ = writeln!(
             x,
-            r#"    <Float64 name="event_indicator[{}]" valueReference="{}" description="event indicator {} (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>"#,
-            k + 1,
-            indicator_vr(info, k),
-            k + 1
-        );
-    }
-    let _ = writeln!(x, "  </ModelVariables>");
-    let _ = writeln!(x, "  <ModelStructure>");
-    for (vr, v) in info.variables.iter().enumerate() {
-        if v.causality == Causality::Output {
-            let d = dependencies(v.dependencies.as_ref());
-            let _ = writeln!(x, r#"    <Output valueReference="{vr}"{d}/>"#);
-        }
-    }
-    for &vr in &info.derivatives {
-        let d = dependencies(info.variables[vr].dependencies.as_ref());
-        let _ = writeln!(
-            x,
-            r#"    <ContinuousStateDerivative valueReference="{vr}"{d}/>"#
-        );
-    }
-    // As in 2.0: outputs, states and derivatives whose initial is calculated; their
-    // dependencies at initialization (on the parameters too) are not declared.
-    for (vr, v) in info.variables.iter().enumerate() {
-        if v.initial == Some(Initial::Calculated)
-            && (v.causality == Causality::Output
-                || info.states.contains(&vr)
-                || info.derivatives.contains(&vr))
-        {
-            let _ = writeln!(x, r#"    <InitialUnknown valueReference="{vr}"/>"#);
-        }
-    }
-    for k in 0..info.event_indicators {
-        let _ = writeln!(
-            x,
             r#"    <EventIndicator valueReference="{}"/>"#,
             indicator_vr(info, k)
         );

@@ -1,7 +1,11 @@
 //! The checked-in modelDescription.xml files are what the generator writes, and GUIDs follow
 //! the description.
 
+mod common;
+
+use common::xml;
 use gannet_fmu::description::guid;
+use gannet_fmu::description3;
 use gannet_fmu::models::{self, packages};
 
 #[test]
@@ -139,5 +143,59 @@ fn documentation_cites_the_paper_and_shows_the_model() {
             );
             assert!(html.trim_end().ends_with("</html>"));
         }
+    }
+}
+
+#[test]
+fn descriptions_are_well_formed_xml_with_each_section_once() {
+    for n in [1, 2, 5] {
+        for m in packages(n).unwrap() {
+            let id = m.identifier();
+            for (version, text) in [
+                ("2.0", m.model_description()),
+                (
+                    "3.0",
+                    description3::model_description(m.model.info(), m.segments),
+                ),
+            ] {
+                let root = xml::parse(&text)
+                    .unwrap_or_else(|e| panic!("{id} N = {n}, FMI {version}: {e}"));
+                assert_eq!(root.name, "fmiModelDescription");
+                assert_eq!(root.attr("fmiVersion"), Some(version));
+                for section in ["ModelVariables", "ModelStructure", "DefaultExperiment"] {
+                    root.child(section);
+                }
+                // Every model variable, and in 3.0 time and the event indicators.
+                let vars = root.child("ModelVariables").children.len();
+                let extra = if version == "3.0" {
+                    1 + m.model.info().event_indicators
+                } else {
+                    0
+                };
+                assert_eq!(
+                    vars,
+                    m.model.info().variables.len() + extra,
+                    "{id} {version}"
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn the_reader_refuses_what_is_not_well_formed() {
+    let ok = xml::parse(r#"<?xml version="1.0"?><a x="1 &amp; 2"><!-- c --><b/><c y='3'></c></a>"#)
+        .unwrap();
+    assert_eq!(ok.attr("x"), Some("1 & 2"));
+    assert_eq!(ok.child("c").attr("y"), Some("3"));
+    for bad in [
+        "<a><b></a></b>",
+        "<a>",
+        "<a/><b/>",
+        "<a x=1/>",
+        "</a>",
+        r#"<a x="1" x="2"/>"#,
+    ] {
+        assert!(xml::parse(bad).is_err(), "{bad}");
     }
 }

@@ -1,6 +1,8 @@
 //! A minimal FMI host over the exported C functions, capturing the log.
 #![allow(dead_code)]
 
+pub mod xml;
+
 use std::ffi::{CStr, CString, c_char, c_void};
 use std::sync::Mutex;
 

@@ -129,65 +129,6 @@
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
-    <Float64 name="event_indicator[1]" valueReference="43" description="event indicator 1 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[2]" valueReference="44" description="event indicator 2 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[3]" valueReference="45" description="event indicator 3 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
-  </ModelVariables>
-  <ModelStructure>
-    <Output valueReference="26" dependencies="11" dependenciesKind="dependent"/>
-    <Output valueReference="27" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="28" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="29" dependencies="11 13" dependenciesKind="dependent dependent"/>
-    <Output valueReference="30" dependencies="11 13" dependenciesKind="dependent dependent"/>
-    <Output valueReference="31" dependencies="11 13" dependenciesKind="dependent dependent"/>
-    <Output valueReference="32" dependencies="11" dependenciesKind="dependent"/>
-    <Output valueReference="33" dependencies="11" dependenciesKind="dependent"/>
-    <Output valueReference="34" dependencies="12 13" dependenciesKind="dependent dependent"/>
-    <Output valueReference="35" dependencies="10 11" dependenciesKind="dependent dependent"/>
-    <Output valueReference="36" dependencies="11 13" dependenciesKind="dependent dependent"/>
-    <Output valueReference="37" dependencies="10 11" dependenciesKind="dependent dependent"/>
-    <Output valueReference="38" dependencies="10 11 12 13 14 15 16 17" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-    <Output valueReference="39" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
-    <Output valueReference="40" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="18" dependencies="12" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="19" dependencies="13" dependenciesKind="dependent"/>
-    <ContinuousStateDerivative valueReference="20" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="21" dependencies="10 11 12 13" dependenciesKind="dependent dependent dependent dependent"/>
-    <ContinuousStateDerivative valueReference="22" dependencies="11 13" dependenciesKind="dependent dependent"/>
-    <ContinuousStateDerivative valueReference="23" dependencies="11 13" dependenciesKind="dependent dependent"/>
-    <ContinuousStateDerivative valueReference="24" dependencies="12 13" dependenciesKind="dependent dependent"/>
-    <ContinuousStateDerivative valueReference="25" dependencies="11 13" dependenciesKind="dependent dependent"/>
-    <InitialUnknown valueReference="10"/>
-    <InitialUnknown valueReference="11"/>
-    <InitialUnknown valueReference="12"/>
-    <InitialUnknown valueReference="13"/>
-    <InitialUnknown valueReference="14"/>
-    <InitialUnknown valueReference="15"/>
-    <InitialUnknown valueReference="16"/>
-    <InitialUnknown valueReference="17"/>
-    <InitialUnknown valueReference="18"/>
-    <InitialUnknown valueReference="19"/>
-    <InitialUnknown valueReference="20"/>
-    <InitialUnknown valueReference="21"/>
-    <InitialUnknown valueReference="22"/>
-    <InitialUnknown valueReference="23"/>
-    <InitialUnknown valueReference="24"/>
-    <InitialUnknown valueReference="25"/>
-    <InitialUnknown valueReference="26"/>
-    <InitialUnknown valueReference="27"/>
-    <InitialUnknown valueReference="28"/>
-    <InitialUnknown valueReference="29"/>
-    <InitialUnknown valueReference="30"/>
-    <InitialUnknown valueReference="31"/>
-    <InitialUnknown valueReference="32"/>
-    <InitialUnknown valueReference="33"/>
-    <InitialUnknown valueReference="34"/>
-    <InitialUnknown valueReference="35"/>
-    <InitialUnknown valueReference="36"/>
-    <InitialUnknown valueReference="37"/>
-    <InitialUnknown valueReference="38"/>
-    <InitialUnknown valueReference="39"/>
-    <InitialUnknown valueReference="40"/>
     <EventIndicator valueReference="43"/>
     <EventIndicator valueReference="44"/>
     <EventIndicator valueReference="45"/>

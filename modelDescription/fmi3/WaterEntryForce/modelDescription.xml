@@ -77,29 +77,5 @@
     <InitialUnknown valueReference="22"/>
     <InitialUnknown valueReference="23"/>
     <InitialUnknown valueReference="24"/>
-  </ModelVariables>
-  <ModelStructure>
-    <Output valueReference="13" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="14" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="15" dependencies="10 11" dependenciesKind="dependent dependent"/>
-    <Output valueReference="16" dependencies="10 11" dependenciesKind="dependent dependent"/>
-    <Output valueReference="17" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="18" dependencies="10 11" dependenciesKind="dependent dependent"/>
-    <Output valueReference="19" dependencies="10 12" dependenciesKind="dependent dependent"/>
-    <Output valueReference="20" dependencies="10 11 12" dependenciesKind="dependent dependent dependent"/>
-    <Output valueReference="21" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="22" dependencies="10" dependenciesKind="dependent"/>
-    <Output valueReference="23" dependencies="10" dependenciesKind="dependent"/>
-    <InitialUnknown valueReference="13"/>
-    <InitialUnknown valueReference="14"/>
-    <InitialUnknown valueReference="15"/>
-    <InitialUnknown valueReference="16"/>
-    <InitialUnknown valueReference="17"/>
-    <InitialUnknown valueReference="18"/>
-    <InitialUnknown valueReference="19"/>
-    <InitialUnknown valueReference="20"/>
-    <InitialUnknown valueReference="21"/>
-    <InitialUnknown valueReference="22"/>
-    <InitialUnknown valueReference="23"/>
   </ModelStructure>
 </fmiModelDescription>
