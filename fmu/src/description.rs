@@ -9,33 +9,10 @@ use std::fmt::Write;
 
 use sha2::{Digest, Sha256};
 
-use crate::instance::LOG_CATEGORIES;
 use crate::model::ModelInfo;
+use crate::variables::{Causality, Kind};
+use crate::xml::{self, esc};
 use gannet_core::quantity::Range;
-
-use crate::variables::{Causality, Initial, Kind, UNITS, Variability};
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-/// A number as XML text that reads back to the same f64.
-fn num(v: f64) -> String {
-    format!("{v:?}")
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::CalculatedParameter => "calculatedParameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-    }
-}
 
 /// The description with `guid` in place.
 fn render(info: &ModelInfo, guid: &str) -> String {
@@ -61,99 +38,26 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         x,
         r#"  <CoSimulation modelIdentifier="{id}" canHandleVariableCommunicationStepSize="true" {flags}/>"#
     );
-    let _ = writeln!(x, "  <UnitDefinitions>");
-    let used: Vec<&str> = info.variables.iter().filter_map(|v| v.unit).collect();
-    for u in UNITS.iter().filter(|u| used.contains(&u.name)) {
-        let mut base = String::new();
-        for (name, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
-            if e != 0 {
-                let _ = write!(base, r#" {name}="{e}""#);
-            }
-        }
-        if u.factor != 1.0 {
-            let _ = write!(base, r#" factor="{}""#, num(u.factor));
-        }
-        let _ = writeln!(
-            x,
-            r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
-            esc(u.name)
-        );
-    }
-    let _ = writeln!(x, "  </UnitDefinitions>");
-    let _ = writeln!(x, "  <LogCategories>");
-    for (name, d) in LOG_CATEGORIES {
-        let _ = writeln!(
-            x,
-            r#"    <Category name="{name}" description="{}"/>"#,
-            esc(d)
-        );
-    }
-    let _ = writeln!(x, "  </LogCategories>");
-    let e = info.experiment;
-    let _ = writeln!(
-        x,
-        r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
-        num(e.start),
-        num(e.stop),
-        num(e.tolerance),
-        num(e.step)
-    );
+    xml::unit_definitions(&mut x, info, &[]);
+    xml::log_categories(&mut x, "fmi2");
+    xml::default_experiment(&mut x, info);
     let _ = writeln!(x, "  <ModelVariables>");
     for (vr, v) in info.variables.iter().enumerate() {
         let _ = writeln!(x, "    <!-- index {} -->", vr + 1);
-        let mut a = format!(r#"name="{}" valueReference="{vr}""#, esc(&v.name));
-        if !v.description.is_empty() {
-            let _ = write!(a, r#" description="{}""#, esc(&v.description));
-        }
-        let _ = write!(a, r#" causality="{}""#, causality(v.causality));
-        let _ = write!(
-            a,
-            r#" variability="{}""#,
-            if v.variability == Variability::Fixed {
-                "fixed"
-            } else {
-                "continuous"
-            }
-        );
-        if v.initial == Some(Initial::Calculated) {
-            let _ = write!(a, r#" initial="calculated""#);
-        }
-        let mut t = String::new();
-        match v.kind {
-            Kind::Boolean => {
-                if let Some(s) = v.start {
-                    let _ = write!(t, r#" start="{}""#, if s != 0.0 { "true" } else { "false" });
-                }
-                let _ = writeln!(
-                    x,
-                    "    <ScalarVariable {a}>\n      <Boolean{t}/>\n    </ScalarVariable>"
-                );
-            }
+        let a = xml::variable_attributes(vr, v);
+        let (element, t) = match v.kind {
+            Kind::Boolean => ("Boolean", xml::boolean_start(v)),
             Kind::Real => {
-                if let Some(of) = v.derivative_of {
-                    let _ = write!(t, r#" derivative="{}""#, of + 1);
-                }
-                if let Some(u) = v.unit {
-                    let _ = write!(t, r#" unit="{}""#, esc(u));
-                }
-                // FMI's min and max are inclusive: an open end is declared as the nearest
-                // value the binary accepts.
-                let (min, max) = v.min_max();
-                if let Some(m) = min {
-                    let _ = write!(t, r#" min="{}""#, num(m));
-                }
-                if let Some(m) = max {
-                    let _ = write!(t, r#" max="{}""#, num(m));
-                }
-                if let Some(s) = v.start {
-                    let _ = write!(t, r#" start="{}""#, num(s));
-                }
-                let _ = writeln!(
-                    x,
-                    "    <ScalarVariable {a}>\n      <Real{t}/>\n    </ScalarVariable>"
-                );
+                let derivative = v
+                    .derivative_of
+                    .map_or(String::new(), |of| format!(r#" derivative="{}""#, of + 1));
+                ("Real", derivative + &xml::real_attributes(v))
             }
-        }
+        };
+        let _ = writeln!(
+            x,
+            "    <ScalarVariable {a}>\n      <{element}{t}/>\n    </ScalarVariable>"
+        );
     }
     let _ = writeln!(x, "  </ModelVariables>");
     let _ = writeln!(x, "  <ModelStructure>");
@@ -425,7 +329,7 @@ pub fn documentation(info: &ModelInfo, segments: Option<usize>) -> String {
             h,
             "<tr><td><code>{}</code></td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             esc(&v.name),
-            causality(v.causality),
+            xml::causality(v.causality),
             v.unit.unwrap_or(""),
             range,
             v.start.map_or(String::new(), |s| s.to_string()),

@@ -11,9 +11,9 @@
 use std::fmt::Write;
 
 use crate::description::guid;
-use crate::instance::LOG_CATEGORIES;
 use crate::model::ModelInfo;
-use crate::variables::{Causality, Initial, Kind, UNITS, Variability};
+use crate::variables::{Causality, Kind};
+use crate::xml::{self, esc};
 
 /// The value reference of the independent variable `time`.
 pub fn time_vr(info: &ModelInfo) -> usize {
@@ -41,27 +41,6 @@ pub fn extra(info: &ModelInfo, vr: usize) -> Option<Extra> {
         Some(Extra::Indicator(vr - n - 1))
     } else {
         None
-    }
-}
-
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-        .replace('"', "&quot;")
-}
-
-fn num(v: f64) -> String {
-    format!("{v:?}")
-}
-
-fn causality(c: Causality) -> &'static str {
-    match c {
-        Causality::Parameter => "parameter",
-        Causality::Input => "input",
-        Causality::Output => "output",
-        Causality::Local => "local",
-        Causality::CalculatedParameter => "calculatedParameter",
     }
 }
 
@@ -101,87 +80,26 @@ pub fn model_description(info: &ModelInfo, segments: Option<usize>) -> String {
         x,
         r#"  <CoSimulation modelIdentifier="{id}" {flags} canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>"#
     );
-    let _ = writeln!(x, "  <UnitDefinitions>");
-    let mut used: Vec<&str> = info.variables.iter().filter_map(|v| v.unit).collect();
-    used.push("s");
-    for u in UNITS.iter().filter(|u| used.contains(&u.name)) {
-        let mut base = String::new();
-        for (name, e) in [("kg", u.kg), ("m", u.m), ("s", u.s), ("rad", u.rad)] {
-            if e != 0 {
-                let _ = write!(base, r#" {name}="{e}""#);
-            }
-        }
-        if u.factor != 1.0 {
-            let _ = write!(base, r#" factor="{}""#, num(u.factor));
-        }
-        let _ = writeln!(
-            x,
-            r#"    <Unit name="{}"><BaseUnit{base}/></Unit>"#,
-            esc(u.name)
-        );
-    }
-    let _ = writeln!(x, "  </UnitDefinitions>");
-    let _ = writeln!(x, "  <LogCategories>");
-    for (name, d) in LOG_CATEGORIES {
-        // FMI 3.0 statuses are named fmi3*; the categories are the same.
-        let d = d.replace("fmi2", "fmi3");
-        let _ = writeln!(
-            x,
-            r#"    <Category name="{name}" description="{}"/>"#,
-            esc(&d)
-        );
-    }
-    let _ = writeln!(x, "  </LogCategories>");
-    let e = info.experiment;
-    let _ = writeln!(
-        x,
-        r#"  <DefaultExperiment startTime="{}" stopTime="{}" tolerance="{}" stepSize="{}"/>"#,
-        num(e.start),
-        num(e.stop),
-        num(e.tolerance),
-        num(e.step)
-    );
+    xml::unit_definitions(&mut x, info, &["s"]);
+    // FMI 3.0 statuses are named fmi3*; the categories are the same.
+    xml::log_categories(&mut x, "fmi3");
+    xml::default_experiment(&mut x, info);
     let _ = writeln!(x, "  <ModelVariables>");
     for (vr, v) in info.variables.iter().enumerate() {
-        let mut a = format!(r#"name="{}" valueReference="{vr}""#, esc(&v.name));
-        if !v.description.is_empty() {
-            let _ = write!(a, r#" description="{}""#, esc(&v.description));
-        }
-        let _ = write!(a, r#" causality="{}""#, causality(v.causality));
-        let variability = if v.variability == Variability::Fixed {
-            "fixed"
-        } else {
-            "continuous"
-        };
-        let _ = write!(a, r#" variability="{variability}""#);
-        if v.initial == Some(Initial::Calculated) {
-            let _ = write!(a, r#" initial="calculated""#);
-        }
+        let a = xml::variable_attributes(vr, v);
         match v.kind {
             Kind::Boolean => {
-                if let Some(s) = v.start {
-                    let _ = write!(a, r#" start="{}""#, s != 0.0);
-                }
-                let _ = writeln!(x, "    <Boolean {a}/>");
+                let _ = writeln!(x, "    <Boolean {a}{}/>", xml::boolean_start(v));
             }
             Kind::Real => {
-                if let Some(u) = v.unit {
-                    let _ = write!(a, r#" unit="{}""#, esc(u));
-                }
-                let (min, max) = v.min_max();
-                if let Some(m) = min {
-                    let _ = write!(a, r#" min="{}""#, num(m));
-                }
-                if let Some(m) = max {
-                    let _ = write!(a, r#" max="{}""#, num(m));
-                }
-                if let Some(s) = v.start {
-                    let _ = write!(a, r#" start="{}""#, num(s));
-                }
-                if let Some(of) = v.derivative_of {
-                    let _ = write!(a, r#" derivative="{of}""#);
-                }
-                let _ = writeln!(x, "    <Float64 {a}/>");
+                let derivative = v
+                    .derivative_of
+                    .map_or(String::new(), |of| format!(r#" derivative="{of}""#));
+                let _ = writeln!(
+                    x,
+                    "    <Float64 {a}{}{derivative}/>",
+                    xml::real_attributes(v)
+                );
             }
         }
     }

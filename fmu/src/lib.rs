@@ -21,3 +21,4 @@ pub mod instance;
 pub mod model;
 pub mod models;
 pub mod variables;
+pub mod xml;

@@ -6,6 +6,7 @@ use anyhow::Result;
 use clap::Args;
 
 use crate::fmu_package;
+use crate::fmu_package3::FMI3;
 
 #[derive(Debug, Args)]
 pub struct FmuArgs {
@@ -43,11 +44,10 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         return fmu_package::check_fmus(&a.check);
     }
     if let Some(d) = &a.descriptions {
-        for f in fmu_package::write_descriptions(d)? {
-            println!("wrote {}", f.display());
-        }
-        for f in crate::fmu_package3::write_descriptions(d)? {
-            println!("wrote {}", f.display());
+        for layout in [&fmu_package::FMI2, &FMI3] {
+            for f in fmu_package::write_descriptions(d, layout)? {
+                println!("wrote {}", f.display());
+            }
         }
         return Ok(());
     }
@@ -55,10 +55,12 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         Some(l) => l.clone(),
         None => fmu_package::default_library()?,
     };
-    let written = match a.fmi_version {
-        3 => crate::fmu_package3::package(&a.out, a.segments, &lib, a.require_portable)?,
-        _ => fmu_package::package_with(&a.out, a.segments, &lib, a.require_portable)?,
+    let layout = match a.fmi_version {
+        3 => &FMI3,
+        _ => &fmu_package::FMI2,
     };
+    let written =
+        fmu_package::package_version(&a.out, a.segments, layout, &lib, a.require_portable)?;
     for f in written {
         println!("wrote {}", f.display());
     }
