@@ -1,6 +1,6 @@
 //! Flags that describe one drop, turned into a scenario through the same checks as a file.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
@@ -50,6 +50,14 @@ pub fn number(s: &str) -> Result<f64, String> {
         .map_err(|_| "not a number (allowed: a number such as 60, 2.5 or 1e-3)".to_string())
 }
 
+/// The scenario file `f`, parsed (not yet checked: [`ScenarioSpec::build`] does that); an error
+/// names the file.
+pub fn read_scenario(f: &Path) -> Result<ScenarioSpec> {
+    let text =
+        std::fs::read_to_string(f).with_context(|| format!("reading scenario {}", f.display()))?;
+    ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))
+}
+
 /// The scenario field each flag sets: an error about the field names the flag too.
 const FLAGS: [(&str, &str); 6] = [
     ("--cone", "nose.beta_deg"),
@@ -78,11 +86,7 @@ impl DropArgs {
     /// set on its fields; a flag fills a field the file leaves out.
     pub fn spec(&self) -> Result<ScenarioSpec> {
         let mut spec = match &self.scenario {
-            Some(f) => {
-                let text = std::fs::read_to_string(f)
-                    .with_context(|| format!("reading scenario {}", f.display()))?;
-                ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
-            }
+            Some(f) => read_scenario(f)?,
             None => ScenarioSpec::paper_default(),
         };
         if let Some(c) = self.cone {

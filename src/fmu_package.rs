@@ -285,7 +285,7 @@ pub fn package_models(
             bytes: s.into_bytes().into(),
             executable: false,
         };
-        let entries = [
+        let mut entries = vec![
             text("modelDescription.xml", (layout.description)(m)),
             Entry {
                 path: format!("{}/{id}.so", layout.binaries),
@@ -294,6 +294,9 @@ pub fn package_models(
             },
             text("documentation/index.html", (layout.documentation)(m)),
         ];
+        for (name, contents) in m.resources() {
+            entries.push(text(&format!("resources/{name}"), contents));
+        }
         written.push(write_archive(out, id, &entries)?);
     }
     Ok(written)

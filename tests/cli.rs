@@ -562,6 +562,139 @@ fn fmu_packages_both_models() {
     assert!(e.contains("segments") && e.contains("1..="), "{e}");
 }
 
+/// The entries of an FMU archive: name to contents.
+fn fmu_entries(path: &std::path::Path) -> std::collections::BTreeMap<String, Vec<u8>> {
+    let mut z = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    (0..z.len())
+        .map(|i| {
+            let mut f = z.by_index(i).unwrap();
+            let mut b = vec![];
+            std::io::Read::read_to_end(&mut f, &mut b).unwrap();
+            (f.name().to_string(), b)
+        })
+        .collect()
+}
+
+#[test]
+fn fmu_packages_a_scenarios_projectile() {
+    let d = scratch("fmu-scenario");
+    let neck = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/neck.toml");
+    for (version, binaries, fmi) in [
+        ("2", "binaries/linux64/", "2.0"),
+        ("3", "binaries/x86_64-linux/", "3.0"),
+    ] {
+        let out = d.join(format!("v{version}"));
+        let text = ok(&[
+            "fmu",
+            "--scenario",
+            neck,
+            "--fmi-version",
+            version,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        // What was written and from what: N, the switches, the default experiment.
+        for s in [
+            "SegmentedProjectile.fmu",
+            "SegmentedProjectile of 5 segment(s) from",
+            "use_prototype_masses = false, use_paper_fit = true",
+            "stopTime 0.1 s (run.duration), tolerance 1e-7 (run.rtol), stepSize 1e-4 s (run.output_interval)",
+        ] {
+            assert!(text.contains(s), "{s}: {text}");
+        }
+        assert!(
+            !text.contains("note:"),
+            "neck.toml is all in the FMU: {text}"
+        );
+        // The projectile alone.
+        let files: Vec<_> = std::fs::read_dir(&out)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(files, ["SegmentedProjectile.fmu"]);
+        let e = fmu_entries(&out.join("SegmentedProjectile.fmu"));
+        let names: Vec<&str> = e.keys().map(String::as_str).collect();
+        assert!(names.iter().any(|n| n.starts_with(binaries)), "{names:?}");
+        let xml = String::from_utf8(e["modelDescription.xml"].clone()).unwrap();
+        assert!(xml.contains(&format!(r#"fmiVersion="{fmi}""#)));
+        assert!(xml.contains("-N5-") && xml.contains("start values from the scenario neck.toml"));
+        let html = String::from_utf8(e["documentation/index.html"].clone()).unwrap();
+        assert!(html.contains("<code>neck.toml</code>: N = 5"), "{html}");
+        // The binary recognises the description's GUID with the design shipped beside it.
+        let res = out.join("resources");
+        std::fs::create_dir_all(&res).unwrap();
+        std::fs::write(res.join("design.json"), &e["resources/design.json"]).unwrap();
+        let attr = if fmi == "2.0" {
+            "guid=\""
+        } else {
+            "instantiationToken=\""
+        };
+        let guid = xml.split(attr).nth(1).unwrap().split('"').next().unwrap();
+        assert!(
+            gannet_fmu::models::from_token(guid, Some(&res)).is_ok(),
+            "{guid}"
+        );
+    }
+    // What the FMU does not carry is said.
+    let tight = d.join("tight.toml");
+    std::fs::write(
+        &tight,
+        "[nose]\nbeta_deg = 45\n[entry]\nheight = 0.5\n[run]\natol = 1e-9\nsolver = \"explicit\"\n",
+    )
+    .unwrap();
+    let text = ok(&[
+        "fmu",
+        "--scenario",
+        tight.to_str().unwrap(),
+        "--out",
+        d.join("t").to_str().unwrap(),
+    ]);
+    for s in [
+        "SegmentedProjectile of 1 segment(s)",
+        "note: entry.height = 0.5 m is U0 = sqrt(2 g H) = 3.1321 m/s: the FMU starts at impact",
+        "note: run.atol = 1e-9 is not in the FMU",
+        "note: run.solver = explicit is not in the FMU",
+    ] {
+        assert!(text.contains(s), "{s}: {text}");
+    }
+    // Bad scenarios: one line, naming the file or the field.
+    let still = d.join("still.toml");
+    std::fs::write(
+        &still,
+        "[nose]\nbeta_deg = 60\n[water]\ng = 0\n[entry]\nheight = 1\n",
+    )
+    .unwrap();
+    let colour = d.join("colour.toml");
+    std::fs::write(
+        &colour,
+        "[nose]\nbeta_deg = 60\ncolour = 1\n[entry]\nspeed = 3\n",
+    )
+    .unwrap();
+    let missing = d.join("missing.toml");
+    let out = d.join("bad");
+    let out = out.to_str().unwrap();
+    for (file, needles) in [
+        (
+            &missing,
+            &["reading scenario", "missing.toml", "No such file"][..],
+        ),
+        (&still, &["still.toml", "entry.height", "water.g = 0"]),
+        (&colour, &["colour.toml", "colour"]),
+    ] {
+        let e = fails(&["fmu", "--scenario", file.to_str().unwrap(), "--out", out]);
+        assert_eq!(e.lines().count(), 1, "{e}");
+        for n in needles {
+            assert!(e.contains(n), "{n}: {e}");
+        }
+    }
+    let e = fails(&["fmu", "--scenario", neck, "--segments", "3", "--out", out]);
+    assert!(e.lines().count() == 1 && e.contains("--segments"), "{e}");
+    assert!(
+        !std::path::Path::new(out).exists(),
+        "nothing written for a refused scenario"
+    );
+}
+
 #[test]
 fn law_prints_the_force_law() {
     let v: serde_json::Value = serde_json::from_str(&ok(&[

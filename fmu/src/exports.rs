@@ -83,7 +83,7 @@ export! {
         instance_name: fmi2String,
         fmu_type: c_int,
         guid: fmi2String,
-        _resource_location: fmi2String,
+        resource_location: fmi2String,
         functions: *const fmi2CallbackFunctions,
         _visible: fmi2Boolean,
         logging_on: fmi2Boolean,
@@ -114,9 +114,11 @@ export! {
                     "fmuType {t} is neither fmi2ModelExchange (0) nor fmi2CoSimulation (1)"
                 )),
             };
-            let Some(model) = crate::models::from_guid(&guid) else {
-                return complain(format!("fmuGUID {guid} does not match this binary's models (is \
-                    modelDescription.xml from another build?)"));
+            let resources = text(resource_location)
+                .and_then(|l| crate::models::resource_folder(&l));
+            let model = match crate::models::from_token(&guid, resources.as_deref()) {
+                Ok(m) => m,
+                Err(why) => return complain(format!("fmuGUID {why}")),
             };
             let inst = Box::new(new(model, interface, logging_on != 0));
             inst.event(&format!("instantiated {} for {interface:?}", inst.model.info().identifier));

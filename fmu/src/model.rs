@@ -4,7 +4,8 @@
 use crate::variables::Variable;
 
 /// The start, stop, tolerance and step that fit the model's typical run.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct DefaultExperiment {
     pub start: f64,
     pub stop: f64,

@@ -67,8 +67,8 @@ fn every_declared_bound_is_the_binarys() {
     }
     // The law: beta (both ends), d, h_body, rho, g and the four fits; a projectile of N
     // segments: beta (both ends), U0, d, h_body, rho, g, N masses and N - 1 stiffnesses and
-    // dampers.
-    let projectile = |n: usize| 7 + n + 2 * (n - 1);
+    // dampers, and the four fits.
+    let projectile = |n: usize| 7 + n + 2 * (n - 1) + 4;
     assert_eq!(
         checked,
         3 * 10 + projectile(1) + projectile(2) + projectile(5)

@@ -48,6 +48,15 @@ fn token(p: &Package) -> CString {
 
 impl Fmu3 {
     fn with(p: &Package, cs: bool, event_mode: bool) -> Fmu3 {
+        Self::at(p, cs, event_mode, std::ptr::null()).unwrap_or_else(|log| panic!("{log:?}"))
+    }
+    /// Instantiated with the resource path `resources` (NULL or a C string); the log if not.
+    fn at(
+        p: &Package,
+        cs: bool,
+        event_mode: bool,
+        resources: *const c_char,
+    ) -> Result<Fmu3, Vec<String>> {
         let log = Box::new(Mutex::new(vec![]));
         let env = &*log as *const _ as *mut c_void;
         let token = token(p);
@@ -56,7 +65,7 @@ impl Fmu3 {
                 fmi3InstantiateCoSimulation(
                     c"t3".as_ptr(),
                     token.as_ptr(),
-                    std::ptr::null(),
+                    resources,
                     0,
                     0,
                     event_mode as u8,
@@ -71,7 +80,7 @@ impl Fmu3 {
                 fmi3InstantiateModelExchange(
                     c"t3".as_ptr(),
                     token.as_ptr(),
-                    std::ptr::null(),
+                    resources,
                     0,
                     0,
                     env,
@@ -79,7 +88,9 @@ impl Fmu3 {
                 )
             }
         };
-        assert!(!c.is_null(), "{:?}", log.lock().unwrap());
+        if c.is_null() {
+            return Err(log.lock().unwrap().clone());
+        }
         let names = p
             .model
             .info()
@@ -87,7 +98,7 @@ impl Fmu3 {
             .iter()
             .map(|v| v.name.clone())
             .collect();
-        Fmu3 { c, log, names }
+        Ok(Fmu3 { c, log, names })
     }
     fn new(p: &Package, cs: bool) -> Fmu3 {
         Self::with(p, cs, false)
@@ -760,4 +771,38 @@ fn checked_in_fmi3_descriptions_match_the_generator() {
             gannet_fmu::description::guid(m.model.info(), m.segments)
         )));
     }
+}
+
+#[test]
+fn a_scenario_fmu_takes_its_design_from_the_resource_path() {
+    use gannet_core::scenario::ScenarioSpec;
+    use gannet_fmu::models::{Design, design_package};
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/neck.toml"
+    ))
+    .unwrap();
+    let (design, _) =
+        Design::from_scenario(&ScenarioSpec::from_toml(&text).unwrap(), "neck.toml").unwrap();
+    let p = design_package(design).unwrap();
+    let dir = std::env::temp_dir().join(format!("gannet-fmi3-scenario-{}", std::process::id()));
+    let res = dir.join("resources");
+    std::fs::create_dir_all(&res).unwrap();
+    for (name, text) in p.resources() {
+        std::fs::write(res.join(name), text).unwrap();
+    }
+    // FMI 3.0 gives the folder as a path, with its trailing separator.
+    let path = CString::new(format!("{}/", res.display())).unwrap();
+    for cs in [ME, CS] {
+        let f = Fmu3::at(&p, cs, false, path.as_ptr()).unwrap();
+        assert_eq!(f.init(Some(1e-7)), fmi3OK, "{:?}", f.log());
+        assert_eq!(f.get("m[2]"), 0.02);
+        assert_eq!(f.get("k[1]"), 32640.0);
+    }
+    // Without it the token is refused, naming the design's file.
+    let log = Fmu3::at(&p, CS, false, std::ptr::null())
+        .err()
+        .expect("refused")
+        .join("\n");
+    assert!(log.contains("resources/design.json"), "{log}");
 }

@@ -125,6 +125,44 @@ fn masses_set_but_not_used_are_warned_of() {
 }
 
 #[test]
+fn the_projectiles_fits_are_the_laws_own_when_the_paper_fit_is_off() {
+    use gannet_core::fits::FitOverrides;
+    use gannet_core::scenario::ScenarioSpec;
+    // Set while use_paper_fit = true, a fit value is not used, and said so.
+    let f = Fmu::new(&projectile(2), ME);
+    assert_eq!(f.set("tau", 1.5), fmi2OK);
+    assert_eq!(f.init(0.0, None), fmi2Warning);
+    assert!(
+        f.last_log().contains("tau = 1.5 is not used"),
+        "{:?}",
+        f.log()
+    );
+    // With it off, the projectile peaks as the core's with that decay (the others start as
+    // the paper's at the default cone).
+    let f = Fmu::new(&projectile(2), CS);
+    assert_eq!(f.set_bool("use_paper_fit", false), fmi2OK);
+    assert_eq!(f.set("tau", 1.5), fmi2OK);
+    assert_eq!(f.init(0.0, None), fmi2OK, "{:?}", f.log());
+    let got = cs_peak(&f, 1e-5, 0.02);
+    let mut spec = ScenarioSpec::paper_default();
+    spec.nose.fit = FitOverrides {
+        decay: Some(1.5),
+        ..FitOverrides::default()
+    };
+    let s = spec.build().unwrap();
+    let m = gannet_core::simulate::simulate(&s.projectile, s.entry, &s.run).unwrap();
+    let (want, paper) = (
+        m.c_max_body.unwrap(),
+        paper::run_prototype(60.0, Spring::Firm, 3.1)
+            .unwrap()
+            .c_max_body
+            .unwrap(),
+    );
+    assert!((got - want).abs() < 1e-4 * want, "{got} vs {want}");
+    assert!((want - paper).abs() > 1e-3 * paper, "tau moves the peak");
+}
+
+#[test]
 fn peak_depth_is_a_calculated_parameter() {
     let p = force();
     let xml = p.model_description();

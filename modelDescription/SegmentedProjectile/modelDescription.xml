@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-2529be334323f97c98f2338752ed1237}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-06f2d3fc31170be0a766aa95e06ae550}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="SegmentedProjectile" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -193,6 +193,26 @@
     <!-- index 42 -->
     <ScalarVariable name="use_prototype_masses" valueReference="41" description="true: the masses of the paper's prototype for beta_deg (10 to 80 deg) and the spring its stiffness k names (8160 N/m firm, 1740 N/m soft, any other a custom 4 g spring; N = 1 rigid; N &gt; 2 a neck of 10 g segments between the prototype's body and nose, k being the links' in series); false: the masses m as given" causality="parameter" variability="fixed">
       <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 43 -->
+    <ScalarVariable name="use_paper_fit" valueReference="42" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given" causality="parameter" variability="fixed">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <!-- index 44 -->
+    <ScalarVariable name="C_ds" valueReference="43" description="steady drag coefficient (used when use_paper_fit = false)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="0.5950747274892492"/>
+    </ScalarVariable>
+    <!-- index 45 -->
+    <ScalarVariable name="Lp_over_h" valueReference="44" description="peak depth over cone height (used when use_paper_fit = false)" causality="parameter" variability="fixed">
+      <Real unit="1" min="5e-324" start="0.9176"/>
+    </ScalarVariable>
+    <!-- index 46 -->
+    <ScalarVariable name="k_added_mass" valueReference="45" description="added-mass coefficient k, kappa = k tan^3(beta) (used when use_paper_fit = false)" causality="parameter" variability="fixed">
+      <Real unit="1" min="0.0" start="0.91792"/>
+    </ScalarVariable>
+    <!-- index 47 -->
+    <ScalarVariable name="tau" valueReference="46" description="decay rate of dm/dS past the peak (used when use_paper_fit = false)" causality="parameter" variability="fixed">
+      <Real unit="1" min="1.0000000000000002e-6" start="1.9017999999999997"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

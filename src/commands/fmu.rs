@@ -1,9 +1,12 @@
-//! `gannet fmu`: package WaterEntryForce.fmu and SegmentedProjectile.fmu.
+//! `gannet fmu`: package WaterEntryForce.fmu and SegmentedProjectile.fmu, or the
+//! SegmentedProjectile of a scenario file.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
-use anyhow::Result;
+use anyhow::{Context, Result, anyhow};
 use clap::Args;
+use gannet_core::quantity::number;
+use gannet_fmu::models::{Design, Package, design_package};
 
 use crate::fmu_package;
 use crate::fmu_package3::FMI3;
@@ -16,6 +19,12 @@ pub struct FmuArgs {
     /// Segments of SegmentedProjectile (1 = rigid; 2 = the paper's nose and body).
     #[arg(long, value_name = "N", default_value_t = 2)]
     pub segments: usize,
+    /// Instead, package SegmentedProjectile.fmu alone for this scenario file: its N, and every
+    /// parameter starting as its design (the nose, the water, U0, the masses with
+    /// use_prototype_masses = false, the links, the fits), its run.duration, run.rtol and
+    /// run.output_interval as the default experiment. The design ships in resources/design.json.
+    #[arg(long, value_name = "FILE", conflicts_with_all = ["segments", "check", "descriptions"])]
+    pub scenario: Option<PathBuf>,
     /// The shared library to ship [default: the portable build in
     /// target/x86_64-unknown-linux-gnu/release/ if there is one, else libgannet_fmu.so built
     /// beside gannet]. A library that needs a shared library beyond glibc's is refused; one that
@@ -51,6 +60,8 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         }
         return Ok(());
     }
+    // The scenario is read and checked before anything else.
+    let scenario = a.scenario.as_deref().map(scenario_package).transpose()?;
     let lib = match &a.library {
         Some(l) => l.clone(),
         None => fmu_package::default_library()?,
@@ -59,10 +70,52 @@ pub fn run(a: &FmuArgs) -> Result<()> {
         3 => &FMI3,
         _ => &fmu_package::FMI2,
     };
+    let Some((package, notes)) = scenario else {
+        let written =
+            fmu_package::package_version(&a.out, a.segments, layout, &lib, a.require_portable)?;
+        for f in written {
+            println!("wrote {}", f.display());
+        }
+        return Ok(());
+    };
     let written =
-        fmu_package::package_version(&a.out, a.segments, layout, &lib, a.require_portable)?;
+        fmu_package::package_models(&a.out, &[package], layout, &lib, a.require_portable)?;
     for f in written {
         println!("wrote {}", f.display());
     }
+    for line in notes {
+        println!("{line}");
+    }
     Ok(())
+}
+
+/// The SegmentedProjectile of the scenario `file` and what to say about it: the design packaged,
+/// the default experiment, and a note for each field the FMU does not carry.
+fn scenario_package(file: &Path) -> Result<(Package, Vec<String>)> {
+    let spec = crate::args::read_scenario(file)?;
+    let source = file.file_name().map_or_else(
+        || file.display().to_string(),
+        |f| f.to_string_lossy().into_owned(),
+    );
+    let (design, notes) =
+        Design::from_scenario(&spec, &source).with_context(|| format!("in {}", file.display()))?;
+    let e = design.experiment;
+    let mut lines = vec![
+        format!(
+            "SegmentedProjectile of {} segment(s) from {}: every parameter starts as the scenario's (use_prototype_masses = {}, use_paper_fit = {})",
+            design.segments(),
+            file.display(),
+            design.use_prototype_masses,
+            design.fits.is_none()
+        ),
+        format!(
+            "DefaultExperiment: stopTime {} s (run.duration), tolerance {} (run.rtol), stepSize {} s (run.output_interval)",
+            number(e.stop),
+            number(e.tolerance),
+            number(e.step)
+        ),
+    ];
+    lines.extend(notes.into_iter().map(|n| format!("note: {n}")));
+    let package = design_package(design).map_err(|e| anyhow!("in {}: {e}", file.display()))?;
+    Ok((package, lines))
 }

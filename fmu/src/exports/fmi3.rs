@@ -71,6 +71,7 @@ fn instantiate(
     function: &str,
     name: fmi3String,
     token: fmi3String,
+    resource_path: fmi3String,
     interface: Interface,
     logging_on: bool,
     env: fmi3InstanceEnvironment,
@@ -95,10 +96,10 @@ fn instantiate(
         let Some(token) = text(token) else {
             return complain("instantiationToken is NULL".into());
         };
-        let Some(model) = crate::models::from_guid(&token) else {
-            return complain(format!(
-                "instantiationToken {token} does not match this binary's models (is modelDescription.xml from another build?)"
-            ));
+        let resources = text(resource_path).and_then(|l| crate::models::resource_folder(&l));
+        let model = match crate::models::from_token(&token, resources.as_deref()) {
+            Ok(m) => m,
+            Err(why) => return complain(format!("instantiationToken {why}")),
         };
         let mut inst = Box::new(new(model, interface, logging_on));
         inst.event_mode_used = event_mode_used;
@@ -187,13 +188,13 @@ export3! {
     unsafe fn fmi3InstantiateModelExchange(
         instance_name: fmi3String,
         token: fmi3String,
-        _resource_path: fmi3String,
+        resource_path: fmi3String,
         _visible: fmi3BooleanByte,
         logging_on: fmi3BooleanByte,
         environment: fmi3InstanceEnvironment,
         log: fmi3LogMessageCallback,
     ) -> fmi3Instance {
-        instantiate(FUNCTION, instance_name, token, Interface::ModelExchange, logging_on != 0,
+        instantiate(FUNCTION, instance_name, token, resource_path, Interface::ModelExchange, logging_on != 0,
             environment, log, false)
     }
 
@@ -202,7 +203,7 @@ export3! {
     unsafe fn fmi3InstantiateCoSimulation(
         instance_name: fmi3String,
         token: fmi3String,
-        _resource_path: fmi3String,
+        resource_path: fmi3String,
         _visible: fmi3BooleanByte,
         logging_on: fmi3BooleanByte,
         event_mode_used: fmi3BooleanByte,
@@ -213,7 +214,7 @@ export3! {
         log: fmi3LogMessageCallback,
         _intermediate_update: fmi3IntermediateUpdateCallback,
     ) -> fmi3Instance {
-        instantiate(FUNCTION, instance_name, token, Interface::CoSimulation, logging_on != 0,
+        instantiate(FUNCTION, instance_name, token, resource_path, Interface::CoSimulation, logging_on != 0,
             environment, log, event_mode_used != 0)
     }
 

@@ -60,6 +60,12 @@ pub const CS: i32 = 1;
 
 impl Fmu {
     pub fn new(package: &Package, kind: i32) -> Fmu {
+        Self::try_at(package, kind, c"file:///tmp")
+            .unwrap_or_else(|log| panic!("instantiate failed: {log:?}"))
+    }
+
+    /// Instantiated with the resource location `resources` (a URI); the log if it fails.
+    pub fn try_at(package: &Package, kind: i32, resources: &CStr) -> Result<Fmu, Vec<String>> {
         let log = Box::new(Mutex::new(vec![]));
         let cb = callbacks(&log);
         let guid = CString::new(gannet_fmu::description::guid(
@@ -72,17 +78,15 @@ impl Fmu {
                 c"test".as_ptr(),
                 kind,
                 guid.as_ptr(),
-                c"file:///tmp".as_ptr(),
+                resources.as_ptr(),
                 &cb,
                 0,
                 0,
             )
         };
-        assert!(
-            !c.is_null(),
-            "instantiate failed: {:?}",
-            log.lock().unwrap()
-        );
+        if c.is_null() {
+            return Err(log.lock().unwrap().clone());
+        }
         let names = package
             .model
             .info()
@@ -90,7 +94,7 @@ impl Fmu {
             .iter()
             .map(|v| v.name.clone())
             .collect();
-        Fmu { c, log, names }
+        Ok(Fmu { c, log, names })
     }
 
     pub fn vr(&self, name: &str) -> u32 {

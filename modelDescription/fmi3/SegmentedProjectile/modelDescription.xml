@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SegmentedProjectile" instantiationToken="{gannet-SegmentedProjectile-N2-2529be334323f97c98f2338752ed1237}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SegmentedProjectile" instantiationToken="{gannet-SegmentedProjectile-N2-06f2d3fc31170be0a766aa95e06ae550}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="SegmentedProjectile" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
@@ -69,10 +69,15 @@
     <Float64 name="f[1]" valueReference="39" description="specific force g - a of segment 1, what an accelerometer reads" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Float64 name="f[2]" valueReference="40" description="specific force g - a of segment 2, what an accelerometer reads" causality="output" variability="continuous" initial="calculated" unit="m/s2"/>
     <Boolean name="use_prototype_masses" valueReference="41" description="true: the masses of the paper's prototype for beta_deg (10 to 80 deg) and the spring its stiffness k names (8160 N/m firm, 1740 N/m soft, any other a custom 4 g spring; N = 1 rigid; N &gt; 2 a neck of 10 g segments between the prototype's body and nose, k being the links' in series); false: the masses m as given" causality="parameter" variability="fixed" start="true"/>
-    <Float64 name="time" valueReference="42" description="simulation time" causality="independent" variability="continuous" unit="s"/>
-    <Float64 name="event_indicator[1]" valueReference="43" description="event indicator 1 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[2]" valueReference="44" description="event indicator 2 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
-    <Float64 name="event_indicator[3]" valueReference="45" description="event indicator 3 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Boolean name="use_paper_fit" valueReference="42" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given" causality="parameter" variability="fixed" start="true"/>
+    <Float64 name="C_ds" valueReference="43" description="steady drag coefficient (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="0.0" start="0.5950747274892492"/>
+    <Float64 name="Lp_over_h" valueReference="44" description="peak depth over cone height (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="5e-324" start="0.9176"/>
+    <Float64 name="k_added_mass" valueReference="45" description="added-mass coefficient k, kappa = k tan^3(beta) (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="0.0" start="0.91792"/>
+    <Float64 name="tau" valueReference="46" description="decay rate of dm/dS past the peak (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="1.0000000000000002e-6" start="1.9017999999999997"/>
+    <Float64 name="time" valueReference="47" description="simulation time" causality="independent" variability="continuous" unit="s"/>
+    <Float64 name="event_indicator[1]" valueReference="48" description="event indicator 1 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[2]" valueReference="49" description="event indicator 2 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
+    <Float64 name="event_indicator[3]" valueReference="50" description="event indicator 3 (a continuous residual, see the documentation)" causality="local" variability="continuous" initial="calculated"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="26" dependencies="11" dependenciesKind="dependent"/>
@@ -129,8 +134,8 @@
     <InitialUnknown valueReference="38"/>
     <InitialUnknown valueReference="39"/>
     <InitialUnknown valueReference="40"/>
-    <EventIndicator valueReference="43"/>
-    <EventIndicator valueReference="44"/>
-    <EventIndicator valueReference="45"/>
+    <EventIndicator valueReference="48"/>
+    <EventIndicator valueReference="49"/>
+    <EventIndicator valueReference="50"/>
   </ModelStructure>
 </fmiModelDescription>

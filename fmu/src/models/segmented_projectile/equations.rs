@@ -4,14 +4,14 @@
 use std::sync::Arc;
 
 use gannet_core::chain::Chain;
-use gannet_core::law::{Water, WaterEntryLaw};
+use gannet_core::law::Water;
 use gannet_core::nose::Nose;
 use gannet_core::observe::Instant;
-use gannet_core::ode::Tolerances;
 use gannet_core::parameters::SPEED;
 use gannet_core::projectile::Projectile;
 use gannet_core::simulate::{Entry, Simulation};
 
+use super::design::{Design, co_simulation_tolerances};
 use super::variables::{self, Vars};
 use crate::model::{Model, ModelInfo, core_error, ignored};
 
@@ -33,8 +33,14 @@ struct Run {
 }
 
 impl SegmentedProjectile {
+    /// The default FMU of `n` segments ([`Design::prototype`]).
     pub fn new(n: usize) -> Self {
-        let (mut info, vars) = variables::declare(n);
+        Self::with_design(&Design::prototype(n))
+    }
+
+    /// The FMU whose parameters start as `design`.
+    pub fn with_design(design: &Design) -> Self {
+        let (mut info, vars) = variables::declare(design);
         super::derivatives::declare_dependencies(&mut info, &vars);
         SegmentedProjectile {
             info: Arc::new(info),
@@ -66,7 +72,7 @@ impl SegmentedProjectile {
             rho: values[x.density],
             g: values[x.gravity],
         };
-        let law = WaterEntryLaw::paper(nose, water).map_err(error)?;
+        let law = x.fit.law(&self.info, values, nose, water)?;
         let chain = Chain {
             masses: self.masses(values)?,
             stiffness: values[x.stiffness.clone()].to_vec(),
@@ -114,6 +120,10 @@ impl Model for SegmentedProjectile {
                 &why,
             );
         }
+        warnings.extend(
+            x.fit
+                .ignored(&self.info, values, values[x.beta], p.law().fits()),
+        );
         self.run = Run {
             projectile: Some(p),
             simulation: None,
@@ -166,12 +176,7 @@ impl Model for SegmentedProjectile {
             return Err("the model is not initialized".into());
         };
         if run.simulation.is_none() {
-            let d = Tolerances::default();
-            let tol = run.tolerance.map_or(d, |rtol| Tolerances {
-                rtol,
-                atol: rtol * 1e-3,
-                max_step: d.max_step,
-            });
+            let tol = co_simulation_tolerances(run.tolerance);
             let sim = Simulation::new(p.clone(), Entry::Speed(values[x.speed]), tol)
                 .map_err(|e| core_error(&self.info, &e))?;
             run.simulation = Some(sim);

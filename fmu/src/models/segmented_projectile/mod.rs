@@ -1,8 +1,10 @@
 //! `SegmentedProjectile`: the paper's N-segment projectile (SPEC 3) entering the water.
 
 mod derivatives;
+pub mod design;
 mod equations;
 mod variables;
 
+pub use design::Design;
 pub use equations::SegmentedProjectile;
 pub use variables::Vars;

@@ -3,16 +3,16 @@
 
 use std::ops::Range;
 
-use gannet_core::chain::Chain;
 use gannet_core::observe::{Column, law, projectile};
 use gannet_core::parameters::{
     BETA, BODY_LENGTH, DAMPING, DENSITY, DIAMETER, GRAVITY, MASS, SPEED, STIFFNESS,
     USE_PROTOTYPE_MASSES,
 };
-use gannet_core::presets::{self, NECK_SEGMENT_MASS, PAPER_DAMPING, Spring};
 use gannet_core::projectile::QUADRATURES;
 
+use super::design::{Design, RESOURCE};
 use crate::model::ModelInfo;
+use crate::models::fits::FitVars;
 use crate::variables::{Declaration, Variable};
 
 /// The value references of the variables the equations read or write.
@@ -25,6 +25,8 @@ pub struct Vars {
     pub density: usize,
     pub gravity: usize,
     pub use_prototype_masses: usize,
+    /// `use_paper_fit` and the four fit values.
+    pub fit: FitVars,
     pub masses: Range<usize>,
     pub stiffness: Range<usize>,
     pub damping: Range<usize>,
@@ -34,20 +36,6 @@ pub struct Vars {
     pub derivatives: Range<usize>,
     /// The outputs, each with its value reference.
     pub outputs: Vec<(usize, Column)>,
-}
-
-/// Start values: the paper's 60 deg firm prototype for N = 2 (rigid for N = 1). For N > 2 the
-/// rear body and the nose are the prototype's, with N - 2 neck segments of 10 g between them
-/// and the firm spring and damper shared out in series (each link N - 1 times stiffer).
-fn start_chain(n: usize) -> Chain {
-    let beta = BETA.default_value();
-    let chain = if n == 1 {
-        presets::prototype(beta, Spring::Rigid, PAPER_DAMPING)
-    } else {
-        let neck = NECK_SEGMENT_MASS * (n - 2) as f64;
-        presets::neck(beta, Spring::Firm, PAPER_DAMPING, n, neck)
-    };
-    chain.expect("the default cone has a prototype")
 }
 
 fn segment_role(i: usize, n: usize) -> &'static str {
@@ -60,21 +48,27 @@ fn segment_role(i: usize, n: usize) -> &'static str {
     }
 }
 
-pub fn declare(n: usize) -> (ModelInfo, Vars) {
-    let chain = start_chain(n);
+/// The variables of `design`'s projectile, every parameter starting at the design's value.
+pub fn declare(design: &Design) -> (ModelInfo, Vars) {
+    let n = design.segments();
+    let chain = &design.chain;
+    let origin = match &design.source {
+        Some(file) => format!("{file}'s"),
+        None => format!("the {} deg prototype's", design.nose.beta_deg),
+    };
     let mut d = Declaration::default();
-    let beta = d.add(Variable::parameter(&BETA));
-    let speed = d.add(Variable::parameter(&SPEED));
-    let diameter = d.add(Variable::parameter(&DIAMETER));
-    let body_length = d.add(Variable::parameter(&BODY_LENGTH));
-    let density = d.add(Variable::parameter(&DENSITY));
-    let gravity = d.add(Variable::parameter(&GRAVITY));
+    let beta = d.add(Variable::parameter(&BETA).start(design.nose.beta_deg));
+    let speed = d.add(Variable::parameter(&SPEED).start(design.speed));
+    let diameter = d.add(Variable::parameter(&DIAMETER).start(design.nose.diameter));
+    let body_length = d.add(Variable::parameter(&BODY_LENGTH).start(design.nose.body_length));
+    let density = d.add(Variable::parameter(&DENSITY).start(design.water.rho));
+    let gravity = d.add(Variable::parameter(&GRAVITY).start(design.water.g));
     let masses = d.add_each(n, |i| {
         Variable::parameter(&MASS)
             .element(i)
             .start(chain.masses[i])
             .describe(format!(
-                "mass of segment {}, {}; used when use_prototype_masses = false (starts as the 60 deg prototype's)",
+                "mass of segment {}, {}; used when use_prototype_masses = false (starts as {origin})",
                 i + 1,
                 segment_role(i, n)
             ))
@@ -147,19 +141,38 @@ pub fn declare(n: usize) -> (ModelInfo, Vars) {
     }
     // Declared last, so that the value references of the variables before it stay those of
     // the FMUs without it.
-    let use_prototype_masses = d.add(Variable::switch(&USE_PROTOTYPE_MASSES));
+    let use_prototype_masses = d
+        .add(Variable::switch(&USE_PROTOTYPE_MASSES).start(f64::from(design.use_prototype_masses)));
+    // The fits likewise after the variables of the FMUs without them.
+    let fit = FitVars::declare(&mut d, design.fits.is_none(), &design.fit_values());
+    let mut description = format!(
+        "A {n}-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose"
+    );
+    let mut documentation = String::new();
+    if let Some(file) = &design.source {
+        description += &format!("; start values from the scenario {file}");
+        documentation = format!(
+            "<p>Packaged by <code>gannet fmu --scenario</code> from the scenario <code>{}</code>: N = {n}, and every parameter starts \
+             as that design: beta_deg, d, h_body, rho, g, U0, the masses m[i] (<code>use_prototype_masses = {}</code>), the links' k[j] and c[j], \
+             the fits (<code>use_paper_fit = {}</code>), and the default experiment (stopTime its run.duration, tolerance its run.rtol, \
+             stepSize its run.output_interval). The binary reads the design from <code>resources/{RESOURCE}</code> when it is instantiated; \
+             a host sets any parameter over its start value.</p>",
+            crate::xml::esc(file),
+            design.use_prototype_masses,
+            design.fits.is_none()
+        );
+    }
     let info = ModelInfo {
         identifier: "SegmentedProjectile",
-        description: format!(
-            "A {n}-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose"
-        ),
+        description,
         states: states.clone().collect(),
         derivatives: derivatives.clone().collect(),
         variables: d.variables,
         event_indicators: 3,
-        experiment: super::super::DEFAULT_EXPERIMENT,
-        documentation: format!(
-            "<p>Segments are numbered from the rear: m[1] is the rear body, m[{n}] the nose, the only wetted segment. \
+        experiment: design.experiment,
+        documentation: documentation
+            + &format!(
+                "<p>Segments are numbered from the rear: m[1] is the rear body, m[{n}] the nose, the only wetted segment. \
              Impact is at the start time with every segment at x = 0 moving down at U0 and the springs unloaded.</p>\
              <p>The masses: with <code>use_prototype_masses = true</code> (the default) they are the paper's prototype's \
              for <code>beta_deg</code> (10 to 80 deg, the cone mass interpolated between the paper's angles) and the spring that \
@@ -171,7 +184,7 @@ pub fn declare(n: usize) -> (ModelInfo, Vars) {
              Event indicators: S - L_p, S - h, S - (h + h_body), where the law changes form. \
              Co-simulation steps with the core's error-controlled Dormand-Prince solver at the tolerance given to fmi2SetupExperiment, \
              stopping on those events inside a step.</p>"
-        ),
+            ),
     };
     let vars = Vars {
         segments: n,
@@ -182,6 +195,7 @@ pub fn declare(n: usize) -> (ModelInfo, Vars) {
         density,
         gravity,
         use_prototype_masses,
+        fit,
         masses,
         stiffness,
         damping,

@@ -2,12 +2,11 @@
 
 use std::sync::Arc;
 
-use gannet_core::fits::Fits;
 use gannet_core::law::{Water, WaterEntryLaw};
 use gannet_core::nose::Nose;
 
 use super::variables::{self, Vars};
-use crate::model::{Model, ModelInfo, core_error, ignored};
+use crate::model::{Model, ModelInfo};
 
 #[derive(Clone)]
 pub struct WaterEntryForce {
@@ -35,32 +34,13 @@ impl WaterEntryForce {
 
     /// The law for the current parameters (the paper's fits or the user's).
     fn law(&self, values: &[f64]) -> Result<WaterEntryLaw, String> {
-        let (x, info) = (&*self.vars, &*self.info);
-        let beta = values[x.beta];
-        let nose = Nose::new(beta, values[x.diameter], values[x.body_length]);
-        let paper_fit = values[x.use_paper_fit] != 0.0;
-        let fits = if paper_fit {
-            Fits::paper(beta)
-        } else {
-            Fits {
-                drag_coefficient: values[x.drag_coefficient],
-                peak_depth_ratio: values[x.peak_depth_ratio],
-                added_mass_coefficient: values[x.added_mass_coefficient],
-                decay: values[x.decay],
-            }
-        };
+        let x = &*self.vars;
+        let nose = Nose::new(values[x.beta], values[x.diameter], values[x.body_length]);
         let water = Water {
             rho: values[x.density],
             g: values[x.gravity],
         };
-        WaterEntryLaw::new(nose, fits, water).map_err(|e| {
-            let msg = core_error(info, &e);
-            if paper_fit && msg.contains("C_ds") {
-                format!("{msg}: the paper's fit at beta_deg = {beta} gives it; set use_paper_fit = false and your own values")
-            } else {
-                msg
-            }
-        })
+        x.fit.law(&self.info, values, nose, water)
     }
 }
 
@@ -78,29 +58,8 @@ impl Model for WaterEntryForce {
         let law = self.law(values)?;
         self.law = Some(law);
         let x = &*self.vars;
-        if values[x.use_paper_fit] == 0.0 {
-            return Ok(vec![]);
-        }
-        let fits = law.fits();
-        let paper = |vr: usize| {
-            Some(match vr {
-                v if v == x.drag_coefficient => fits.drag_coefficient,
-                v if v == x.peak_depth_ratio => fits.peak_depth_ratio,
-                v if v == x.added_mass_coefficient => fits.added_mass_coefficient,
-                _ => fits.decay,
-            })
-        };
-        let why = format!(
-            "use_paper_fit = true takes the paper's fits at beta_deg = {}; set use_paper_fit = false to use your own",
-            values[x.beta]
-        );
-        let fit = [
-            x.drag_coefficient,
-            x.peak_depth_ratio,
-            x.added_mass_coefficient,
-            x.decay,
-        ];
-        Ok(ignored(&self.info, values, fit, paper, &why))
+        Ok(x.fit
+            .ignored(&self.info, values, values[x.beta], law.fits()))
     }
 
     fn evaluate(&mut self, values: &mut [f64], _t: f64) {

@@ -4,11 +4,11 @@ use gannet_core::fits::Fits;
 use gannet_core::metrics::PEAK_DEPTH;
 use gannet_core::observe::{LawOutput, law};
 use gannet_core::parameters::{
-    ACCELERATION, ADDED_MASS_COEFFICIENT, BETA, BODY_LENGTH, DECAY, DENSITY, DEPTH, DIAMETER,
-    DRAG_COEFFICIENT, GRAVITY, PEAK_DEPTH_RATIO, USE_PAPER_FIT, VELOCITY,
+    ACCELERATION, BETA, BODY_LENGTH, DENSITY, DEPTH, DIAMETER, GRAVITY, VELOCITY,
 };
 
 use crate::model::ModelInfo;
+use crate::models::fits::FitVars;
 use crate::variables::{Declaration, Variable};
 
 /// The value references of the variables the equations read or write.
@@ -18,11 +18,8 @@ pub struct Vars {
     pub body_length: usize,
     pub density: usize,
     pub gravity: usize,
-    pub use_paper_fit: usize,
-    pub drag_coefficient: usize,
-    pub peak_depth_ratio: usize,
-    pub added_mass_coefficient: usize,
-    pub decay: usize,
+    /// `use_paper_fit` and the four fit values.
+    pub fit: FitVars,
     pub depth: usize,
     pub velocity: usize,
     pub acceleration: usize,
@@ -33,14 +30,6 @@ pub struct Vars {
     pub peak_depth: usize,
 }
 
-/// The fits' start values: the paper's at the default cone, used when `use_paper_fit = false`.
-fn own_fit(q: &'static gannet_core::quantity::Quantity, start: f64) -> Variable {
-    Variable::parameter(q).start(start).describe(format!(
-        "{} (used when use_paper_fit = false)",
-        q.description
-    ))
-}
-
 pub fn declare() -> (ModelInfo, Vars) {
     let f = Fits::paper(BETA.default_value());
     let mut d = Declaration::default();
@@ -49,11 +38,8 @@ pub fn declare() -> (ModelInfo, Vars) {
     let body_length = d.add(Variable::parameter(&BODY_LENGTH));
     let density = d.add(Variable::parameter(&DENSITY));
     let gravity = d.add(Variable::parameter(&GRAVITY));
-    let use_paper_fit = d.add(Variable::switch(&USE_PAPER_FIT));
-    let drag_coefficient = d.add(own_fit(&DRAG_COEFFICIENT, f.drag_coefficient));
-    let peak_depth_ratio = d.add(own_fit(&PEAK_DEPTH_RATIO, f.peak_depth_ratio));
-    let added_mass_coefficient = d.add(own_fit(&ADDED_MASS_COEFFICIENT, f.added_mass_coefficient));
-    let decay = d.add(own_fit(&DECAY, f.decay));
+    // The fits' start values: the paper's at the default cone, used when use_paper_fit = false.
+    let fit = FitVars::declare(&mut d, true, &f);
     let depth = d.add(Variable::input(&DEPTH, 0.0));
     let velocity = d.add(Variable::input(&VELOCITY, 0.0));
     let acceleration = d.add(Variable::input(&ACCELERATION, 0.0));
@@ -82,11 +68,7 @@ pub fn declare() -> (ModelInfo, Vars) {
         body_length,
         density,
         gravity,
-        use_paper_fit,
-        drag_coefficient,
-        peak_depth_ratio,
-        added_mass_coefficient,
-        decay,
+        fit,
         depth,
         velocity,
         acceleration,
