@@ -95,7 +95,16 @@ for n in 1 2 5; do
   "$gannet" fmu --fmi-version 3 --segments "$n" --out "$target_dir/fmu-test/fmi3/n$n" \
     --library "$portable" --require-portable >/dev/null
 done
-"$gannet" fmu --check "$target_dir"/fmu-test/n{1,2,5}/*.fmu "$target_dir"/fmu-test/fmi3/n{1,2,5}/*.fmu
+# SegmentedProjectile packaged from scenario files (tests/fmpy/test_scenario.py).
+scenarios=(neck neck_design)
+for s in "${scenarios[@]}"; do
+  "$gannet" fmu --scenario "examples/$s.toml" --out "$target_dir/fmu-test/scenario/$s" \
+    --library "$portable" --require-portable >/dev/null
+  "$gannet" fmu --fmi-version 3 --scenario "examples/$s.toml" \
+    --out "$target_dir/fmu-test/fmi3/scenario/$s" --library "$portable" --require-portable >/dev/null
+done
+"$gannet" fmu --check "$target_dir"/fmu-test/n{1,2,5}/*.fmu "$target_dir"/fmu-test/fmi3/n{1,2,5}/*.fmu \
+  "$target_dir"/fmu-test/scenario/*/*.fmu "$target_dir"/fmu-test/fmi3/scenario/*/*.fmu
 echo "portable FMU library: built, packaged and checked in $((SECONDS - portable_start)) s"
 GANNET_BIN="$gannet" GANNET_FMU_DIR="$target_dir/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider
