@@ -162,6 +162,11 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
             design.fits.is_none()
         );
     }
+    let default = if design.use_prototype_masses {
+        " (the default)"
+    } else {
+        ""
+    };
     let info = ModelInfo {
         identifier: "SegmentedProjectile",
         description,
@@ -174,7 +179,7 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
             + &format!(
                 "<p>Segments are numbered from the rear: m[1] is the rear body, m[{n}] the nose, the only wetted segment. \
              Impact is at the start time with every segment at x = 0 moving down at U0 and the springs unloaded.</p>\
-             <p>The masses: with <code>use_prototype_masses = true</code> (the default) they are the paper's prototype's \
+             <p>The masses: with <code>use_prototype_masses = true</code>{default} they are the paper's prototype's \
              for <code>beta_deg</code> (10 to 80 deg, the cone mass interpolated between the paper's angles) and the spring that \
              the stiffness names: k = 8160 N/m the firm spring (4.0 g, on the rear body), 1740 N/m the soft one (1.5 g), any other \
              a custom spring of 4.0 g; N = 1 is the rigid prototype; for N &gt; 2 the links in series give that stiffness and \
