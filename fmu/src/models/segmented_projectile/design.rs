@@ -1,5 +1,6 @@
-//! The start values of a `SegmentedProjectile`, in one place: a [`Design`], from which
-//! [`super::variables::declare`] takes every parameter's start value and the default experiment.
+//! The start values of a `SegmentedProjectile`, in one place: a [`Design`], from which the
+//! declaration (`variables::declare`) takes every parameter's start value and the default
+//! experiment.
 //!
 //! The packaged default is the paper's 60 deg firm prototype at 3.1 m/s ([`Design::prototype`]).
 //! `gannet fmu --scenario FILE` packages a scenario's ([`Design::from_scenario`], through the
