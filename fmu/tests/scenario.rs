@@ -159,8 +159,9 @@ fn fmu_c_max(f: &Fmu, tolerance: f64, stop: f64, h: f64) -> (f64, f64) {
         assert_eq!(fmi2DoStep(f.c, k as f64 * h, h, 0), fmi2OK, "{:?}", f.log());
         c.push(f.get("C_body"));
     }
+    // The core's rule: the first local maximum rising more than 1e-3 above the value at impact.
     let i = (1..c.len() - 1)
-        .find(|&i| c[i] > c[i - 1] && c[i] > c[i + 1])
+        .find(|&i| c[i] > c[0] + 1e-3 && c[i] > c[i - 1] && c[i] >= c[i + 1])
         .expect("a peak");
     (c[i], i as f64 * h)
 }
@@ -170,19 +171,20 @@ fn fmu_c_max(f: &Fmu, tolerance: f64, stop: f64, h: f64) -> (f64, f64) {
 /// smooth maximum (about (omega dt)^2 / 8 relative, below 1e-7 for modes up to 1000 rad/s) and
 /// the absolute tolerance (the co-simulation's is rtol / 1000, the core's run.atol): together
 /// a few 1e-6 (measured: +1.6e-7 for examples/neck.toml, -1.9e-6 for the 8-segment design).
-fn check_peak(name: &str, p: &Package, s: &Scenario) -> f64 {
+/// The run goes to `stop` (the run's duration by default); the peak must be within `tolerance`.
+fn check_peak(name: &str, p: &Package, s: &Scenario, stop: Option<f64>, tolerance: f64) {
     let dir = resources(name, p);
     let f = Fmu::try_at(p, CS, &uri(&dir)).unwrap();
-    let (c, t) = fmu_c_max(&f, s.run.tolerances.rtol, s.run.duration, 1e-6);
+    let stop = stop.unwrap_or(s.run.duration);
+    let (c, t) = fmu_c_max(&f, s.run.tolerances.rtol, stop, 1e-6);
     let m = simulate(&s.projectile, s.entry, &s.run).unwrap();
     let (core, core_t) = (m.c_max_body.unwrap(), m.t_max_body.unwrap());
     let rel = c / core - 1.0;
     println!(
         "{name}: FMU C_max body {c:.7} at {t:.6} s, core {core:.7} at {core_t:.6} s: {rel:+.2e}"
     );
-    assert!(rel.abs() < 1e-5, "{name}: {c} vs {core}");
+    assert!(rel.abs() < tolerance, "{name}: {c} vs {core}");
     assert!((t - core_t).abs() < 2e-6, "{name}: {t} vs {core_t}");
-    rel
 }
 
 #[test]
@@ -200,7 +202,7 @@ fn the_neck_example_packages_its_five_segments_and_peaks_as_the_core() {
     );
     let html = p.documentation();
     assert!(html.contains("<code>neck.toml</code>: N = 5"), "{html}");
-    check_peak("neck", &p, &s);
+    check_peak("neck", &p, &s, None, 1e-5);
 }
 
 #[test]
@@ -208,9 +210,10 @@ fn a_neck_design_packages_its_eight_segments_and_peaks_as_the_core() {
     let (p, notes) = package(DESIGN, "design.toml");
     let s = spec(DESIGN).build().unwrap();
     assert_eq!(p.segments, Some(8));
-    // The linear profile: the last link twice the first, the eight in series 8160 N/m.
+    // The linear profile: the last link twice the first, the seven in series 8160 N/m.
     let k = &s.projectile.chain().stiffness;
     assert!((k[6] / k[0] - 2.0).abs() < 1e-12);
+    assert!((1.0 / k.iter().map(|k| 1.0 / k).sum::<f64>() - 8160.0).abs() < 1e-9);
     check_starts(&p, &s, false);
     // The height is U0, the run's absolute tolerance not the co-simulation's: both said.
     assert!(
@@ -225,7 +228,7 @@ fn a_neck_design_packages_its_eight_segments_and_peaks_as_the_core() {
             .any(|n| n.contains("run.atol = 1e-10") && n.contains("1e-11")),
         "{notes:?}"
     );
-    check_peak("design", &p, &s);
+    check_peak("design", &p, &s, None, 1e-5);
 }
 
 #[test]
@@ -237,18 +240,7 @@ fn a_rigid_scenario_is_the_one_segment_fmu() {
     // The rigid peak sits on the added mass's kink at S = L_p, where C_body's slope jumps: a
     // grid reads it low by up to its slope times the step, about 700 /s x 1 us = 7e-4 of a
     // C_max near 3, 2.4e-4 relative (measured: -9.9e-5).
-    let dir = resources("rigid", &p);
-    let f = Fmu::try_at(&p, CS, &uri(&dir)).unwrap();
-    let (c, _) = fmu_c_max(&f, s.run.tolerances.rtol, 0.02, 1e-6);
-    let core = simulate(&s.projectile, s.entry, &s.run)
-        .unwrap()
-        .c_max_body
-        .unwrap();
-    println!(
-        "rigid: FMU C_max {c:.7}, core {core:.7}: {:+.2e}",
-        c / core - 1.0
-    );
-    assert!((c / core - 1.0).abs() < 3e-4, "{c} vs {core}");
+    check_peak("rigid", &p, &s, Some(0.02), 3e-4);
 }
 
 #[test]
