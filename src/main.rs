@@ -1,6 +1,5 @@
 //! `gannet`: the water-entry force law of the paper, reproduced and swept.
 
-use std::io::Write;
 use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
@@ -41,54 +40,6 @@ enum Command {
     Optimize(commands::optimize::OptimizeArgs),
 }
 
-/// An error as one line on stderr (a closed stderr is ignored: nothing else could report it).
-fn report(message: &str) -> ExitCode {
-    let mut line = String::new();
-    for l in message.lines().map(str::trim).filter(|l| !l.is_empty()) {
-        if !line.is_empty() {
-            line += if line.ends_with(':') { " " } else { "; " };
-        }
-        line += l;
-    }
-    let _ = writeln!(std::io::stderr(), "error: {line}");
-    ExitCode::from(2)
-}
-
-/// clap's usage errors in one line: its message, its tip, and where the help is.
-fn usage_error(e: clap::Error) -> ExitCode {
-    use clap::error::ErrorKind;
-    match e.kind() {
-        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
-            let _ = e.print();
-            return ExitCode::SUCCESS;
-        }
-        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
-            return report(
-                "a subcommand is needed: simulate, table, sweep, law, fmu or paper (see gannet --help)",
-            );
-        }
-        _ => {}
-    }
-    let text = e.render().to_string();
-    let mut parts = vec![];
-    for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
-        if !line.starts_with("Usage: ") && !line.starts_with("For more information") {
-            let line = line.strip_prefix("error: ").unwrap_or(line);
-            parts.push(line.strip_prefix("tip: ").unwrap_or(line).to_string());
-        }
-    }
-    // The help to read: the subcommand's, when the command line names one.
-    use clap::CommandFactory;
-    let sub = std::env::args()
-        .nth(1)
-        .filter(|a| Cli::command().get_subcommands().any(|c| c.get_name() == a));
-    let help = match sub {
-        Some(s) => format!("gannet {s} --help"),
-        None => "gannet --help".into(),
-    };
-    report(&format!("{} (see {help})", parts.join("\n")))
-}
-
 /// The commands print through [`stdout::print`], which ends quietly on a closed pipe; anything
 /// printed with `println!` elsewhere would panic there instead: end quietly too.
 fn quiet_on_a_closed_pipe() {
@@ -111,7 +62,10 @@ fn main() -> ExitCode {
     quiet_on_a_closed_pipe();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
-        Err(e) => return usage_error(e),
+        Err(e) => {
+            use clap::CommandFactory;
+            return gannet::report::usage_error(e, &Cli::command());
+        }
     };
     let r = match &cli.command {
         Command::Simulate(a) => commands::simulate::run(a),
@@ -126,6 +80,6 @@ fn main() -> ExitCode {
         Ok(()) => ExitCode::SUCCESS,
         // The reader went away (`gannet paper | head`): what it read was all it wanted.
         Err(e) if e.downcast_ref::<stdout::ClosedPipe>().is_some() => ExitCode::SUCCESS,
-        Err(e) => report(&format!("{e:#}")),
+        Err(e) => gannet::report::error(&format!("{e:#}")),
     }
 }

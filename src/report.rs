@@ -1,0 +1,66 @@
+//! Errors as the `gannet` CLI and the examples report them: one line on stderr, exit code 2.
+//! clap's usage errors are folded into that line too (its message, its tip and where the help
+//! is), so that every refusal of bad input reads the same.
+
+use std::io::Write;
+use std::process::ExitCode;
+
+/// An error as one line on stderr, exit code 2: the lines of `message` joined (a closed stderr
+/// is ignored: nothing else could report it).
+pub fn error(message: &str) -> ExitCode {
+    let mut line = String::new();
+    for l in message.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        if !line.is_empty() {
+            line += if line.ends_with(':') { " " } else { "; " };
+        }
+        line += l;
+    }
+    let _ = writeln!(std::io::stderr(), "error: {line}");
+    ExitCode::from(2)
+}
+
+/// clap's usage error `e` for the command `cmd` in one line (exit code 2): its message, its tip,
+/// and where the help is (the subcommand's, when the command line names one). Help and version
+/// are printed as clap prints them, exit code 0.
+pub fn usage_error(e: clap::Error, cmd: &clap::Command) -> ExitCode {
+    use clap::error::ErrorKind;
+    let name = cmd.get_name();
+    match e.kind() {
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+            let _ = e.print();
+            return ExitCode::SUCCESS;
+        }
+        ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
+            let subs: Vec<&str> = cmd
+                .get_subcommands()
+                .map(clap::Command::get_name)
+                .filter(|s| *s != "help")
+                .collect();
+            let list = match subs.split_last() {
+                Some((last, [])) => last.to_string(),
+                Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+                None => "one".to_string(),
+            };
+            return error(&format!(
+                "a subcommand is needed: {list} (see {name} --help)"
+            ));
+        }
+        _ => {}
+    }
+    let text = e.render().to_string();
+    let mut parts = vec![];
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        if !line.starts_with("Usage: ") && !line.starts_with("For more information") {
+            let line = line.strip_prefix("error: ").unwrap_or(line);
+            parts.push(line.strip_prefix("tip: ").unwrap_or(line).to_string());
+        }
+    }
+    let sub = std::env::args()
+        .nth(1)
+        .filter(|a| cmd.get_subcommands().any(|c| c.get_name() == a));
+    let help = match sub {
+        Some(s) => format!("{name} {s} --help"),
+        None => format!("{name} --help"),
+    };
+    error(&format!("{} (see {help})", parts.join("\n")))
+}
