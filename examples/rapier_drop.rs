@@ -9,28 +9,31 @@
 //! `--json` it prints the keys of `gannet simulate --json` that a rapier drop measures, the core's
 //! body peak and the relative differences.
 
-use clap::Parser;
+use clap::{CommandFactory, Parser};
 use gannet_core::presets::Spring;
 use gannet_rapier::compare;
 use gannet_rapier::prelude::Buoyancy;
 
 #[derive(Parser)]
-#[command(about = "Vertical water entry of the paper's prototype in rapier3d")]
+#[command(
+    name = "rapier_drop",
+    about = "Vertical water entry of the paper's prototype in rapier3d"
+)]
 struct Args {
     /// Cone half-angle, degrees (a paper prototype: 10..80).
-    #[arg(long, default_value_t = 60.0)]
+    #[arg(long, default_value_t = 60.0, allow_negative_numbers = true)]
     cone: f64,
     /// rigid, firm, soft or a stiffness in N/m.
-    #[arg(long, default_value = "firm")]
+    #[arg(long, default_value = "firm", allow_negative_numbers = true)]
     spring: String,
     /// Impact speed, m/s.
-    #[arg(long, default_value_t = 3.1)]
+    #[arg(long, default_value_t = 3.1, allow_negative_numbers = true)]
     speed: f64,
     /// Time step, s.
-    #[arg(long, default_value_t = 1e-5)]
+    #[arg(long, default_value_t = 1e-5, allow_negative_numbers = true)]
     dt: f64,
     /// Simulated time after impact, s.
-    #[arg(long, default_value_t = 0.1)]
+    #[arg(long, default_value_t = 0.1, allow_negative_numbers = true)]
     duration: f64,
     /// Buoyancy: per-segment (each segment floats by its own geometry) or paper (the law's
     /// buoyancy of cone and body on the nose, as the paper's 1-D model).
@@ -43,19 +46,45 @@ struct Args {
 
 /// An error as one line, exit code 2, as the `gannet` CLI does.
 fn main() -> std::process::ExitCode {
-    match run(Args::parse()) {
+    let a = match Args::try_parse() {
+        Ok(a) => a,
+        Err(e) => return gannet::report::usage_error(e, &Args::command()),
+    };
+    match run(a) {
         Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => {
-            eprintln!("error: {e:#}");
-            std::process::ExitCode::from(2)
+        Err(e) => gannet::report::error(&format!("{e:#}")),
+    }
+}
+
+/// The flag that sets a field of the drop: an error about the field names it.
+const FLAGS: [(&str, &str); 5] = [
+    ("nose.beta_deg", "--cone"),
+    ("projectile.spring", "--spring"),
+    ("entry.speed", "--speed"),
+    ("world.dt", "--dt"),
+    ("run.duration", "--duration"),
+];
+
+/// `e`, starting with the flag that set its field when one did.
+fn flagged(e: gannet_rapier::error::PluginError) -> anyhow::Error {
+    use gannet_rapier::error::PluginError;
+    let field = match &e {
+        PluginError::Invalid(gannet_core::Error::Invalid(p)) => {
+            p.field.split('[').next().unwrap_or("").to_string()
         }
+        _ => String::new(),
+    };
+    match FLAGS.iter().find(|(k, _)| *k == field) {
+        Some((_, flag)) => anyhow::anyhow!("{flag}: {e}"),
+        None => e.into(),
     }
 }
 
 fn run(a: Args) -> anyhow::Result<()> {
     let spring = Spring::parse("--spring", &a.spring)?;
     let buoyancy = Buoyancy::parse("--buoyancy", &a.buoyancy)?;
-    let c = compare::paper_prototype(a.cone, spring, a.speed, a.dt, a.duration, buoyancy)?;
+    let c = compare::paper_prototype(a.cone, spring, a.speed, a.dt, a.duration, buoyancy)
+        .map_err(flagged)?;
     let r = &c.scene;
     if a.json {
         let v = serde_json::json!({
