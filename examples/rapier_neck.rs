@@ -6,23 +6,50 @@
 
 use std::path::PathBuf;
 
-use clap::Parser;
+use clap::{CommandFactory, Parser};
 use gannet::plot::{self, Colour, Dash, Look, Panel, Rule, Series};
 use gannet_rapier::prelude::*;
 use rapier3d_f64::prelude::*;
 
 #[derive(Parser)]
+#[command(name = "rapier_neck")]
 struct Args {
-    #[arg(long, default_value = "out/rapier_neck")]
-    out: PathBuf,
+    /// Output folder (CSV and PNG), made in a folder that exists [default: out/rapier_neck, made
+    /// with its parents].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
     /// Bending stiffness of every link, N m/rad.
-    #[arg(long, default_value_t = 5.0)]
+    #[arg(long, default_value_t = 5.0, allow_negative_numbers = true)]
     bending: f64,
 }
 
-fn main() -> anyhow::Result<()> {
-    let a = Args::parse();
-    std::fs::create_dir_all(&a.out)?;
+/// An error as one line, exit code 2, as the `gannet` CLI does.
+fn main() -> std::process::ExitCode {
+    let a = match Args::try_parse() {
+        Ok(a) => a,
+        Err(e) => return gannet::report::usage_error(e, &Args::command()),
+    };
+    match run(a) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => gannet::report::error(&format!("{e:#}")),
+    }
+}
+
+fn run(a: Args) -> anyhow::Result<()> {
+    // A folder the user names is made in a folder that exists (its parents are not); the
+    // default is made with its parents.
+    let out = match &a.out {
+        Some(out) => {
+            gannet::paths::output_folder("--out", out)?;
+            out.clone()
+        }
+        None => {
+            let out = PathBuf::from("out/rapier_neck");
+            std::fs::create_dir_all(&out)
+                .map_err(|e| anyhow::anyhow!("creating {}: {e}", out.display()))?;
+            out
+        }
+    };
     let mut world = PhysicsWorld::default();
     world.integration_parameters.dt = 1e-5;
     let mut water = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
@@ -45,7 +72,7 @@ fn main() -> anyhow::Result<()> {
         .velocity(dir * 3.1 + Vector::new(0.5, 0.0, 0.0))
         .cross_flow_drag(1.0)
         .build(&mut world, &mut water)?;
-    let mut w = csv::Writer::from_path(a.out.join("rapier_neck.csv"))?;
+    let mut w = csv::Writer::from_path(out.join("rapier_neck.csv"))?;
     let mut head = vec!["t".to_string()];
     for i in 1..=p.segments.len() {
         head.extend([format!("x_{i}"), format!("y_{i}")]);
@@ -106,11 +133,11 @@ fn main() -> anyhow::Result<()> {
         series: vec![Series::new("", bend, Look::line(Colour::Palette(1)))],
         ..Default::default()
     };
-    let png = a.out.join("rapier_neck.png");
+    let png = out.join("rapier_neck.png");
     plot::draw(&png, &[traj, angle], 1, 2)?;
     println!(
         "wrote {} and {}",
-        a.out.join("rapier_neck.csv").display(),
+        out.join("rapier_neck.csv").display(),
         png.display()
     );
     Ok(())

@@ -6,7 +6,7 @@
 
 use std::path::PathBuf;
 
-use clap::Parser;
+use clap::{CommandFactory, Parser};
 use gannet::plot::{self, Colour, Dash, Look, Panel, Rule, Series};
 use gannet_core::presets::Spring;
 use gannet_rapier::prelude::*;
@@ -15,21 +15,47 @@ use rapier3d_f64::prelude::*;
 /// The paper's colour of the rigid projectile.
 const RIGID: Colour = Colour::Palette(0);
 #[derive(Parser)]
+#[command(name = "rapier_oblique")]
 struct Args {
-    /// Output folder (CSV and PNG).
-    #[arg(long, default_value = "out/rapier_oblique")]
-    out: PathBuf,
+    /// Output folder (CSV and PNG), made in a folder that exists [default: out/rapier_oblique, made
+    /// with its parents].
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
     /// Tilt of the nose from vertical, degrees.
-    #[arg(long, default_value_t = 20.0)]
+    #[arg(long, default_value_t = 20.0, allow_negative_numbers = true)]
     tilt: f64,
     /// Cross-flow drag coefficient (0: off; an extension beyond the paper).
-    #[arg(long, default_value_t = 1.0)]
+    #[arg(long, default_value_t = 1.0, allow_negative_numbers = true)]
     cross_flow: f64,
 }
 
-fn main() -> anyhow::Result<()> {
-    let a = Args::parse();
-    std::fs::create_dir_all(&a.out)?;
+/// An error as one line, exit code 2, as the `gannet` CLI does.
+fn main() -> std::process::ExitCode {
+    let a = match Args::try_parse() {
+        Ok(a) => a,
+        Err(e) => return gannet::report::usage_error(e, &Args::command()),
+    };
+    match run(a) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => gannet::report::error(&format!("{e:#}")),
+    }
+}
+
+fn run(a: Args) -> anyhow::Result<()> {
+    // A folder the user names is made in a folder that exists (its parents are not); the
+    // default is made with its parents.
+    let out = match &a.out {
+        Some(out) => {
+            gannet::paths::output_folder("--out", out)?;
+            out.clone()
+        }
+        None => {
+            let out = PathBuf::from("out/rapier_oblique");
+            std::fs::create_dir_all(&out)
+                .map_err(|e| anyhow::anyhow!("creating {}: {e}", out.display()))?;
+            out
+        }
+    };
     let mut world = PhysicsWorld::default();
     world.integration_parameters.dt = 1e-5;
     let mut water = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
@@ -42,7 +68,7 @@ fn main() -> anyhow::Result<()> {
         .velocity(v)
         .cross_flow_drag(a.cross_flow)
         .build(&mut world, &mut water)?;
-    let mut w = csv::Writer::from_path(a.out.join("rapier_oblique.csv"))?;
+    let mut w = csv::Writer::from_path(out.join("rapier_oblique.csv"))?;
     w.write_record([
         "t",
         "x_tip",
@@ -123,11 +149,11 @@ fn main() -> anyhow::Result<()> {
         ],
         ..Default::default()
     };
-    let png = a.out.join("rapier_oblique.png");
+    let png = out.join("rapier_oblique.png");
     plot::draw(&png, &[path, forces], 1, 2)?;
     println!(
         "wrote {} and {}",
-        a.out.join("rapier_oblique.csv").display(),
+        out.join("rapier_oblique.csv").display(),
         png.display()
     );
     Ok(())
