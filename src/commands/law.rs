@@ -5,7 +5,7 @@ use clap::Args;
 use gannet_core::law::{Water, WaterEntryLaw};
 use gannet_core::nose::Nose;
 use gannet_core::observe::law::ALL as OUTPUTS;
-use gannet_core::parameters::{BODY_LENGTH, DEPTH, DIAMETER, VELOCITY};
+use gannet_core::parameters::{BETA, BODY_LENGTH, DEPTH, DIAMETER, VELOCITY};
 use gannet_core::quantity::number;
 
 #[derive(Debug, Args)]
@@ -51,7 +51,25 @@ pub struct LawArgs {
 const MAX_POINTS: usize = 1_000_000;
 
 pub fn run(a: &LawArgs) -> Result<()> {
-    let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())?;
+    // An error about the nose starts with the flag that set the field.
+    let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())
+        .map_err(|e| {
+            let field = match &e {
+                gannet_core::Error::Invalid(p) => p.field.as_str(),
+                _ => "",
+            };
+            let flag = [
+                ("--cone", &BETA),
+                ("--diameter", &DIAMETER),
+                ("--h-body", &BODY_LENGTH),
+            ]
+            .into_iter()
+            .find(|(_, q)| q.key == field);
+            match flag {
+                Some((flag, _)) => anyhow!("{flag}: {e}"),
+                None => e.into(),
+            }
+        })?;
     for (flag, q, values) in [
         ("--depth", &DEPTH, &a.depth),
         ("--velocity", &VELOCITY, &a.velocity),
