@@ -170,9 +170,14 @@ impl Problem {
             for x in [v.lo, v.hi] {
                 let mut at = mid.clone();
                 at[i] = x;
+                // A field the scenario does not know is the flag's, not the file's.
                 self.scenario(&at, self.speeds.first().copied())
                     .and_then(|s| Ok(s.build()?))
-                    .with_context(|| format!("--vary {}={}..{}", v.field, v.lo, v.hi))?;
+                    .map_err(|e| {
+                        let e = format!("{e:#}");
+                        let e = e.strip_prefix("scenario file: ").unwrap_or(&e);
+                        anyhow::anyhow!("--vary {}={}..{}: {e}", v.field, v.lo, v.hi)
+                    })?;
             }
         }
         Ok(())
