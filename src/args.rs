@@ -79,8 +79,7 @@ impl DropArgs {
     pub fn spec(&self) -> Result<ScenarioSpec> {
         let mut spec = match &self.scenario {
             Some(f) => {
-                let text = std::fs::read_to_string(f)
-                    .with_context(|| format!("reading scenario {}", f.display()))?;
+                let text = gannet::paths::read_input("--scenario", f)?;
                 ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
             }
             None => ScenarioSpec::paper_default(),

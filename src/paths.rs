@@ -1,6 +1,6 @@
-//! The paths a user names for output, checked before anything runs: a file goes into a folder
-//! that exists (nothing is created for it), an output folder is created but not its parents.
-//! Every refusal is one line naming the flag, the path and what is allowed.
+//! The paths a user names, checked before anything runs: a file written goes into a folder that
+//! exists (nothing is created for it), an output folder is created but not its parents, a file
+//! read must exist. Every refusal is one line naming the flag, the path and what is allowed.
 
 use std::path::{Path, PathBuf};
 
@@ -64,6 +64,25 @@ pub fn output_folder(flag: &str, path: &Path) -> Result<()> {
     std::fs::create_dir(path).map_err(|e| anyhow::anyhow!("creating {shown}: {e}"))
 }
 
+/// Read the text file the user named with `flag` (a flag, or a positional argument's name such
+/// as `FILE`): a missing file, a folder or an unreadable file is one line naming both.
+pub fn read_input(flag: &str, path: &Path) -> Result<String> {
+    let shown = path.display();
+    if path.is_dir() {
+        bail!("invalid {flag}: {shown} (allowed: a file; this is a folder)");
+    }
+    std::fs::read_to_string(path).map_err(|e| match e.kind() {
+        std::io::ErrorKind::NotFound => {
+            anyhow::anyhow!("invalid {flag}: {shown} (allowed: an existing file; no such file)")
+        }
+        std::io::ErrorKind::InvalidData => {
+            anyhow::anyhow!("invalid {flag}: {shown} (allowed: a UTF-8 text file)")
+        }
+        // The kind, without the OS's error number.
+        kind => anyhow::anyhow!("invalid {flag}: {shown} (allowed: a readable file; {kind})"),
+    })
+}
+
 /// Create (or truncate) the file at `path` for writing, the error naming the path.
 pub fn create(path: &Path) -> Result<std::fs::File> {
     std::fs::File::create(path).map_err(|e| anyhow::anyhow!("writing {}: {e}", path.display()))
@@ -98,6 +117,24 @@ mod tests {
         let e = output_file("--csv", &d, None).unwrap_err();
         assert!(e.to_string().contains("this is a folder"), "{e}");
         assert!(output_file("--plot", Path::new("run.PNG"), Some("png")).is_ok());
+    }
+
+    #[test]
+    fn a_file_read_must_exist() {
+        let d = tmp("read");
+        let f = d.join("a.toml");
+        std::fs::write(&f, "x = 1\n").unwrap();
+        assert_eq!(read_input("--scenario", &f).unwrap(), "x = 1\n");
+        let e = read_input("--scenario", &d.join("no.toml"))
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("invalid --scenario: ") && e.contains("no.toml") && e.contains("no such"),
+            "{e}"
+        );
+        assert!(!e.contains("os error"), "{e}");
+        let e = read_input("FILE", &d).unwrap_err().to_string();
+        assert!(e.contains("FILE") && e.contains("this is a folder"), "{e}");
     }
 
     #[test]
