@@ -63,8 +63,7 @@ fn value(s: &str) -> toml::Value {
 pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
     let mut spec = match &a.file {
         Some(f) => {
-            let text = std::fs::read_to_string(f)
-                .with_context(|| format!("reading sweep {}", f.display()))?;
+            let text = gannet::paths::read_input("sweep FILE", f)?;
             SweepSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
         }
         None => SweepSpec {
