@@ -9,7 +9,7 @@
 use std::io::Write;
 use std::path::Path;
 
-use anyhow::{Context, Result, anyhow};
+use anyhow::{Result, anyhow};
 use gannet_core::metrics::Metrics;
 use gannet_core::observe::{self, Instant};
 use gannet_core::scenario::Scenario;
@@ -27,7 +27,17 @@ pub fn write_csv(sc: &Scenario, path: &Path) -> Result<Metrics> {
     let columns = observe::columns(p.segments());
     let file = gannet::paths::create(path)?;
     let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
-    let fail = |e: csv::Error| anyhow!("writing {}: {e}", path.display());
+    // A closed pipe (`--csv /dev/stdout | head`) ends the command quietly.
+    let io_fail = |e: std::io::Error| match e.kind() {
+        std::io::ErrorKind::BrokenPipe => anyhow!(crate::stdout::ClosedPipe),
+        _ => anyhow!("writing {}: {e}", path.display()),
+    };
+    let fail = |e: csv::Error| match e.kind() {
+        csv::ErrorKind::Io(io) if io.kind() == std::io::ErrorKind::BrokenPipe => {
+            anyhow!(crate::stdout::ClosedPipe)
+        }
+        _ => anyhow!("writing {}: {e}", path.display()),
+    };
     w.write_record(columns.iter().map(|c| c.header()))
         .map_err(fail)?;
     // The sink cannot stop the run: keep the first write error and write nothing after it.
@@ -53,14 +63,9 @@ pub fn write_csv(sc: &Scenario, path: &Path) -> Result<Metrics> {
     if let Some(e) = error {
         return Err(fail(e));
     }
-    w.flush()
-        .with_context(|| format!("writing {}", path.display()))?;
-    let mut inner = w
-        .into_inner()
-        .map_err(|e| anyhow!("writing {}: {}", path.display(), e.error()))?;
-    inner
-        .flush()
-        .with_context(|| format!("writing {}", path.display()))?;
+    w.flush().map_err(io_fail)?;
+    let mut inner = w.into_inner().map_err(|e| io_fail(e.into_error()))?;
+    inner.flush().map_err(io_fail)?;
     Ok(sim.metrics())
 }
 
