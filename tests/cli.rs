@@ -325,6 +325,8 @@ fn a_closed_pipe_ends_the_command_quietly() {
         vec!["paper", "--out", d.join("p").to_str().unwrap()],
         vec!["table"],
         vec!["fmu", "--out", d.join("f").to_str().unwrap()],
+        // The time series written to the pipe (`gannet simulate --csv /dev/stdout | head -2`).
+        vec!["simulate", "--csv", "/dev/stdout"],
     ] {
         let mut child = Command::new(env!("CARGO_BIN_EXE_gannet"))
             .args(&args)
@@ -415,6 +417,9 @@ fn bad_inputs_are_one_line_errors() {
         "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nsteps = 3\n",
     )
     .unwrap();
+    let base = d.join("base.toml");
+    std::fs::write(&base, "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n").unwrap();
+    let nofile = d.join("nofile.toml");
     let p = |f: &std::path::Path| f.to_str().unwrap().to_string();
     let case = |a: &[&str], n: &[&str]| -> (Vec<String>, Vec<String>) {
         (
@@ -528,6 +533,44 @@ fn bad_inputs_are_one_line_errors() {
             &["segments = 10001", "1..=10000"],
         ),
         case(&["table", "extra"], &["extra"]),
+        case(
+            &["law", "--cone", "95", "--depth", "0.01", "--velocity", "1"],
+            &["--cone", "nose.beta_deg", "95"],
+        ),
+        case(
+            &[
+                "law",
+                "--diameter",
+                "-1",
+                "--depth",
+                "0.01",
+                "--velocity",
+                "1",
+            ],
+            &["--diameter", "nose.diameter", "-1"],
+        ),
+        case(
+            &[
+                "optimize",
+                "--scenario",
+                &p(&base),
+                "--vary",
+                "projectile.stifness=1..2",
+                "--minimize",
+                "c_max_body",
+                "--out",
+                &p(&d.join("opt")),
+            ],
+            &["--vary", "projectile.stifness", "unknown field `stifness`"],
+        ),
+        case(
+            &["simulate", "--scenario", &p(&nofile)],
+            &["--scenario", "nofile.toml", "no such file"],
+        ),
+        case(
+            &["sweep", &p(&nofile), "--out", &dir],
+            &["sweep FILE", "nofile.toml", "no such file"],
+        ),
     ];
     for (args, needles) in &cases {
         let args: Vec<&str> = args.iter().map(String::as_str).collect();
@@ -535,7 +578,9 @@ fn bad_inputs_are_one_line_errors() {
         let lines: Vec<&str> = e.lines().collect();
         assert_eq!(lines.len(), 1, "{args:?}: {e}");
         assert!(lines[0].starts_with("error: "), "{args:?}: {e}");
-        for bad in ["panicked", "Some(", "Error(", "Error {", "Os {", "Usage:"] {
+        for bad in [
+            "panicked", "Some(", "Error(", "Error {", "Os {", "Usage:", "os error",
+        ] {
             assert!(!e.contains(bad), "{args:?}: {bad:?} in {e}");
         }
         for n in needles {
@@ -546,6 +591,18 @@ fn bad_inputs_are_one_line_errors() {
         !std::path::Path::new("/nonexistent").exists(),
         "no folder created"
     );
+    assert!(!d.join("opt").exists(), "nothing optimised");
+    // A field of --vary is the flag's: not blamed on the scenario file.
+    let e = fails(&[
+        "optimize",
+        "--scenario",
+        &p(&base),
+        "--vary",
+        "projectile.stifness=1..2",
+        "--minimize",
+        "c_max_body",
+    ]);
+    assert!(!e.contains("scenario file"), "{e}");
 }
 
 #[test]

@@ -52,11 +52,16 @@ fn rapier_drop_agrees_with_gannet_simulate() {
         .output()
         .unwrap();
     assert!(!o.status.success() && String::from_utf8_lossy(&o.stderr).contains("--spring"));
-    // A bad speed, step or duration: one line naming it, exit code 2, nothing run.
+    // A bad cone, speed, step or duration, or a misspelt flag: one line naming it, exit code 2,
+    // nothing run.
     for (args, field) in [
-        (["--speed=-1"], "entry.speed"),
-        (["--dt=0"], "world.dt"),
-        (["--duration=-1"], "run.duration"),
+        (&["--speed=-1"][..], "--speed: invalid entry.speed"),
+        (&["--speed", "-1"], "--speed: invalid entry.speed"),
+        (&["--dt=0"], "--dt: invalid world.dt"),
+        (&["--duration=-1"], "--duration: invalid run.duration"),
+        (&["--cone", "95"], "--cone: invalid nose.beta_deg: 95"),
+        (&["--spedd", "3"], "--spedd"),
+        (&["--cone", "abc"], "--cone"),
     ] {
         let o = Command::new(example("rapier_drop"))
             .args(args)
@@ -69,6 +74,7 @@ fn rapier_drop_agrees_with_gannet_simulate() {
             e.lines().count() == 1 && e.starts_with("error: ") && e.contains(field),
             "{args:?}: {e}"
         );
+        assert!(!e.contains("Usage:"), "{args:?}: {e}");
     }
 }
 
@@ -104,6 +110,33 @@ fn oblique_and_neck_examples_write_their_csv_and_plot() {
             .map(|r| r.split(',').nth(col).unwrap().parse::<f64>().unwrap())
             .fold(0.0, f64::max);
         assert!(max_ma > 1e-3, "{name}: added mass {max_ma}");
+        // Bad input: one line naming the flag, exit code 2, and no folder made for it.
+        let nodir = d.join("nodir");
+        let out = nodir.join("x");
+        for args in [
+            vec!["--out", out.to_str().unwrap()],
+            vec!["--bogus"],
+            vec!["--out"],
+        ] {
+            let o = Command::new(example(name)).args(&args).output().unwrap();
+            let e = String::from_utf8_lossy(&o.stderr);
+            assert_eq!(o.status.code(), Some(2), "{name} {args:?}: {e}");
+            assert!(
+                e.lines().count() == 1 && e.starts_with("error: ") && e.contains(args[0]),
+                "{name} {args:?}: {e}"
+            );
+            assert!(!e.contains("Usage:"), "{name} {args:?}: {e}");
+        }
+        assert!(
+            !nodir.exists(),
+            "{name}: no folder made for a missing parent"
+        );
+        let e = Command::new(example(name))
+            .args(["--out", out.to_str().unwrap()])
+            .output()
+            .unwrap();
+        let e = String::from_utf8_lossy(&e.stderr);
+        assert!(e.contains(out.to_str().unwrap()), "{name}: {e}");
     }
 }
 
