@@ -53,8 +53,7 @@ pub fn number(s: &str) -> Result<f64, String> {
 /// The scenario file `f`, parsed (not yet checked: [`ScenarioSpec::build`] does that); an error
 /// names the file.
 pub fn read_scenario(f: &Path) -> Result<ScenarioSpec> {
-    let text =
-        std::fs::read_to_string(f).with_context(|| format!("reading scenario {}", f.display()))?;
+    let text = gannet::paths::read_input("--scenario", f)?;
     ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))
 }
 
