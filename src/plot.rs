@@ -724,7 +724,12 @@ where
             }
         }
         if let Some(m) = s.look.marker {
-            let every = marked(pts.len());
+            // Markers alone are the data (a scatter): every point; on a line, a dozen.
+            let every = if s.look.line.is_none() {
+                1
+            } else {
+                marked(pts.len())
+            };
             for &(_, x, y) in pts.iter().step_by(every) {
                 if inside(x, y) {
                     draw_marker(&area, px(x, y), m, c)?;

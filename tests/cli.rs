@@ -751,3 +751,63 @@ fn optimize_finds_the_scans_minimum() {
     ]);
     assert!(e.contains("projectile.damping") && e.contains("-5"), "{e}");
 }
+
+/// An optimisation over --speeds of a base without [entry] writes a best.toml that simulate
+/// runs (at one of the speeds, a comment naming them); without --speeds, the base's missing
+/// entry is reported as the scenario file's, not a --vary's.
+#[test]
+fn optimize_over_speeds_writes_a_runnable_best_toml() {
+    let d = scratch("optimize_speeds");
+    let base = "[nose]\nbeta_deg = 80\n[projectile]\nmasses = [0.5268, 0.05998]\nstiffness = 8160\ndamping = 10\n";
+    let f = d.join("base.toml");
+    std::fs::write(&f, base).unwrap();
+    let out: serde_json::Value = serde_json::from_str(&ok(&[
+        "optimize",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--vary",
+        "projectile.damping=0..100",
+        "--minimize",
+        "c_global_max_body",
+        "--speeds",
+        "2.2,3.1,5.4",
+        "--max-evaluations",
+        "20",
+        "--out",
+        d.to_str().unwrap(),
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(out["designs"], 20);
+    assert_eq!(out["evaluations"], 60);
+    let best = d.join("best.toml");
+    let text = std::fs::read_to_string(&best).unwrap();
+    assert!(
+        text.contains("# Optimised over --speeds 2.2, 3.1, 5.4 m/s"),
+        "{text}"
+    );
+    let again: serde_json::Value = serde_json::from_str(&ok(&[
+        "simulate",
+        "--scenario",
+        best.to_str().unwrap(),
+        "--json",
+    ]))
+    .unwrap();
+    assert!([2.2, 3.1, 5.4].contains(&again["u0"].as_f64().unwrap()));
+    let e = fails(&[
+        "optimize",
+        "--scenario",
+        f.to_str().unwrap(),
+        "--vary",
+        "projectile.stiffness=100..1000",
+        "--minimize",
+        "c_global_max_body",
+        "--out",
+        d.to_str().unwrap(),
+    ]);
+    assert!(
+        e.contains("base.toml") && e.contains("[entry]") && e.contains("--speeds"),
+        "{e}"
+    );
+    assert!(!e.contains("--vary"), "{e}");
+}

@@ -13,7 +13,7 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
 use crate::series;
 use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
-use gannet::plot::{self, Colour, Dash, Look, Marker, Panel, Series};
+use gannet::plot::{self, Colour, Dash, Look, Marker, Panel, Series, Shape};
 
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
@@ -35,13 +35,16 @@ pub struct OptimizeArgs {
     /// How the speeds combine in the objective (constraints hold at every speed).
     #[arg(long, value_enum, default_value_t = Aggregate::Worst)]
     pub aggregate: Aggregate,
-    /// Designs to evaluate at most (each one drop per speed).
-    #[arg(long, value_name = "N", default_value_t = 200)]
+    /// Designs to try at most: this counts designs, not drops. Each design is one drop per speed
+    /// of --speeds, so the drops run (the JSON's `evaluations`) are up to N times the number of
+    /// speeds; the JSON's `designs` counts the designs tried.
+    #[arg(long, value_name = "DESIGNS", default_value_t = 200)]
     pub max_evaluations: usize,
     /// Folder for best.toml, history.csv and the plots.
     #[arg(long, value_name = "DIR", default_value = "optimize")]
     pub out: PathBuf,
-    /// Print one JSON object (best, metrics, evaluations, feasible) instead of text.
+    /// Print one JSON object instead of text: best, objective, metrics, evaluations (the drops
+    /// run), designs (the designs tried), feasible and scenario.
     #[arg(long)]
     pub json: bool,
 }
@@ -82,8 +85,78 @@ fn problem(a: &OptimizeArgs, bar: ProgressBar) -> Result<Problem> {
         max_evaluations: a.max_evaluations,
         on_evaluation: Box::new(move || bar.inc(1)),
     };
+    check_base(&p, &a.scenario)?;
     p.check()?;
     Ok(p)
+}
+
+/// The base design, its varied fields at their midpoints, must build before any bound is tried:
+/// its own problem (no entry, say) is reported as the scenario file's, not a `--vary`'s.
+fn check_base(p: &Problem, file: &Path) -> Result<()> {
+    let mid: Vec<f64> = p.variables.iter().map(|v| 0.5 * (v.lo + v.hi)).collect();
+    let spec = p
+        .scenario(&mid, p.speeds.first().copied())
+        .with_context(|| format!("{}: the base design", file.display()))?;
+    if spec.entry.speed.is_none() && spec.entry.height.is_none() {
+        bail!(
+            "{}: the base design has no impact speed: give one in the file (`[entry]` with \
+             `speed = 5.4`, m/s, or `height = ...`, m) or the speeds to optimise over \
+             (`--speeds 2.2,3.1,5.4`)",
+            file.display()
+        );
+    }
+    spec.build().with_context(|| {
+        format!(
+            "{}: the base design (its varied fields at their midpoints)",
+            file.display()
+        )
+    })?;
+    Ok(())
+}
+
+/// best.toml's text: the best design, with an entry that runs. When the base has none, the
+/// speed of `--speeds` where the objective is worst; a comment names the speeds optimised over.
+fn best_toml(p: &Problem, best: &Evaluation, spec: &mut ScenarioSpec) -> Result<String> {
+    if p.speeds.is_empty() {
+        return Ok(toml::to_string(spec)?);
+    }
+    let list = p
+        .speeds
+        .iter()
+        .map(|u| gannet_core::quantity::number(*u))
+        .collect::<Vec<_>>()
+        .join(", ");
+    let how = match p.aggregate {
+        Aggregate::Worst => "its worst case",
+        Aggregate::Mean => "their mean",
+    };
+    let mut comment = format!("# Optimised over --speeds {list} m/s ({how}).\n");
+    if spec.entry.speed.is_none() && spec.entry.height.is_none() {
+        let f =
+            |m: &gannet_core::metrics::Metrics| (p.objective.value)(m).unwrap_or(f64::NEG_INFINITY);
+        let worst = (0..best.metrics.len().min(p.speeds.len()))
+            .max_by(|&i, &j| f(&best.metrics[i]).total_cmp(&f(&best.metrics[j])))
+            .unwrap_or(0);
+        let u = p.speeds[worst];
+        spec.entry = gannet_core::scenario::EntrySpec {
+            speed: Some(u),
+            height: None,
+        };
+        comment.push_str(&format!(
+            "# The entry is the speed where the objective is worst, {} m/s; give another to run\n\
+             # the design at it.\n",
+            gannet_core::quantity::number(u)
+        ));
+    } else {
+        comment.push_str("# The entry is the base scenario's.\n");
+    }
+    let text = toml::to_string(spec)?;
+    Ok(match text.find("[entry]") {
+        Some(i) if i == 0 || text[..i].ends_with('\n') => {
+            format!("{}{comment}{}", &text[..i], &text[i..])
+        }
+        _ => format!("{comment}{text}"),
+    })
 }
 
 pub fn run(a: &OptimizeArgs) -> Result<()> {
@@ -103,8 +176,8 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     let best = p.best().context("no design could be evaluated")?;
     std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let best_file = a.out.join("best.toml");
-    let best_spec = p.scenario(&best.values, None)?;
-    std::fs::write(&best_file, toml::to_string(&best_spec)?)
+    let mut best_spec = p.scenario(&best.values, None)?;
+    std::fs::write(&best_file, best_toml(&p, &best, &mut best_spec)?)
         .with_context(|| format!("writing {}", best_file.display()))?;
     write_history(&p, &a.out.join("history.csv"))?;
     draw(&p, &best_spec, &a.out)?;
@@ -207,11 +280,17 @@ fn write_history(p: &Problem, path: &Path) -> Result<()> {
 fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
     let h = p.history.lock().unwrap_or_else(|e| e.into_inner());
     let mut so_far = f64::INFINITY;
-    let mut tried = vec![];
+    // Every design tried: the feasible ones filled, the others hollow.
+    let (mut feasible, mut infeasible) = (vec![], vec![]);
     let mut running = vec![];
     for (i, e) in h.iter().enumerate() {
         if let Some(f) = e.objective {
-            tried.push(((i + 1) as f64, f));
+            let x = (i + 1) as f64;
+            if e.feasible {
+                feasible.push((x, f));
+            } else {
+                infeasible.push((x, f));
+            }
             if e.feasible {
                 so_far = so_far.min(f);
             }
@@ -222,24 +301,56 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
     }
     drop(h);
     let q = &p.objective.quantity;
+    // A log axis when the designs' objectives span more than two decades (all positive).
+    let ys = || feasible.iter().chain(&infeasible).map(|&(_, y)| y);
+    let (lo, hi) = ys().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
+        (a.min(y), b.max(y))
+    });
+    let log_y = lo > 0.0 && hi / lo > 100.0;
+    // The figures write a pure number's unit `-`.
+    let unit = match q.unit {
+        "1" | "" => "-",
+        u => u,
+    };
+    let dot = |filled| Marker {
+        shape: Shape::Circle,
+        filled,
+    };
+    let mut series = vec![];
+    if !feasible.is_empty() {
+        series.push(Series::new(
+            "design tried, feasible",
+            feasible,
+            Look::points(Colour::Grey, dot(true)),
+        ));
+    }
+    if !infeasible.is_empty() {
+        series.push(Series::new(
+            "design tried, infeasible",
+            infeasible,
+            Look::points(Colour::Palette(3), dot(false)),
+        ));
+    }
+    series.push(Series::new(
+        "best feasible so far",
+        running,
+        Look::line(Colour::Black),
+    ));
     let history = Panel {
         title: format!("{} over the search", q.name),
-        x_label: "evaluation".into(),
-        y_label: format!("{} ({})", q.name, q.unit),
-        series: vec![
-            Series::new(
-                "design tried",
-                tried,
-                Look::points(Colour::Grey, Marker::nth(0)),
-            ),
-            Series::new("best feasible so far", running, Look::line(Colour::Black)),
-        ],
+        x_label: "design (evaluation)".into(),
+        y_label: format!("{} ({unit})", q.name),
+        series,
+        log_y,
         ..Default::default()
     };
     let beta = best.beta_deg()?;
     let speed = p.speeds.first().copied();
     let mut curves = Panel {
-        title: format!("C_body of the best design, beta = {beta} deg"),
+        title: match speed {
+            Some(u) => format!("C_body of the best design, beta = {beta} deg, U0 = {u} m/s"),
+            None => format!("C_body of the best design, beta = {beta} deg"),
+        },
         x_label: "t* = t U0 / h (-)".into(),
         y_label: "C_body (-)".into(),
         ..Default::default()
@@ -277,6 +388,17 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
         let (x, y) = (T_STAR.quantity.name, C_BODY.quantity.name);
         let ts = series::record(&sc, h / u0 / 100.0, &[x, y])?;
         curves.series.push(Series::new(label, ts.xy(x, y), look));
+    }
+    // The t* axis from its first value to a round one past the last.
+    let ts = curves
+        .series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|q| q.0));
+    let (t0, t1) = ts.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| {
+        (a.min(t), b.max(t))
+    });
+    if t0.is_finite() && t1 > t0 {
+        curves.x_range = Some((t0.min(0.0).floor(), t1.ceil()));
     }
     plot::draw(&out.join("optimize.png"), &[history, curves], 1, 2)
 }
