@@ -513,6 +513,17 @@ fn shared_x(panels: &mut [Panel]) {
     }
 }
 
+/// The runs' impact speeds (m/s), each once and in order: `2.2, 3.1, 5.4`.
+fn speeds(runs: &[&RunResult]) -> String {
+    let mut u: Vec<f64> = runs.iter().map(|r| r.metrics.u0).collect();
+    u.sort_by(f64::total_cmp);
+    u.dedup();
+    u.into_iter()
+        .map(gannet_core::quantity::number)
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
 /// Fig. 7: C_max and t*_max of the body (a, b) and the nose (c, d) against `omega0 h / U0`, the
 /// sprung runs as curves over U0 and the rigid ones as horizontal lines (the mean over U0).
 pub fn fig7(runs: &[&RunResult], path: &Path) -> Result<()> {
@@ -530,6 +541,14 @@ pub fn fig7(runs: &[&RunResult], path: &Path) -> Result<()> {
             m.t_star_max_nose
         }),
     ];
+    // The rigid lines are a mean over the rigid runs' speeds: the legend says which.
+    let mut legend = st.legend();
+    if let Some(r) = rigid.first() {
+        legend.push(LegendEntry::new(
+            format!("rigid (lines): mean over U0 = {} m/s", speeds(&rigid)),
+            st.look(r, false),
+        ));
+    }
     let mut panels: Vec<Panel> = quantities
         .iter()
         .map(|&(name, y, get)| {
@@ -540,7 +559,7 @@ pub fn fig7(runs: &[&RunResult], path: &Path) -> Result<()> {
                 series: curves(&sprung, &st, &|r| {
                     Some((r.metrics.omega0_h_over_u0, get(&r.metrics)?))
                 }),
-                legend: st.legend(),
+                legend: legend.clone(),
                 ..Default::default()
             };
             let mut seen: Vec<String> = vec![];
@@ -645,10 +664,11 @@ pub fn fig8(runs: &[&RunResult], depth_max: f64, path: &Path) -> Result<()> {
             });
         }
     }
+    let u0 = speeds(runs);
     let mut legend = st.legend();
     legend.extend(lp.iter().map(|l| LegendEntry::new(l.label.clone(), l.look)));
     let panel = |title: &str, y: &str, pick: fn(&EnergyTrace) -> &Vec<(f64, f64)>| Panel {
-        title: format!("{title} (Fig. 8)"),
+        title: format!("{title}, U0 = {u0} m/s (Fig. 8)"),
         x_label: "nose depth S (m)".into(),
         y_label: y.into(),
         series: runs

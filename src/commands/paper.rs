@@ -201,11 +201,19 @@ fn fig5(rows: &[Table3Result], path: &Path) -> Result<()> {
         format!("this model, rigid, {} m/s", paper::TABLE3_SPEED),
         Look::line(ours),
     )];
+    // Only the kinds some point is of, in words (the text and JSON keep the code names).
+    let in_words = |k: PeakKind| match k {
+        PeakKind::LocalMaximum => "first local maximum",
+        PeakKind::AtPeakDepth => "value at S = L_p",
+        PeakKind::NotReached => "not reached",
+    };
     for k in [PeakKind::LocalMaximum, PeakKind::AtPeakDepth] {
-        legend.push(LegendEntry::new(
-            format!("  {}", k.name()),
-            Look::points(ours, kind_marker(k)),
-        ));
+        if rows.iter().any(|r| r.peak_kind == k) {
+            legend.push(LegendEntry::new(
+                format!("  {}", in_words(k)),
+                Look::points(ours, kind_marker(k)),
+            ));
+        }
     }
     for v in [PaperValue::Peak, PaperValue::Transition] {
         legend.push(LegendEntry::new(
