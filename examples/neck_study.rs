@@ -27,13 +27,13 @@ use std::time::Instant;
 use anyhow::{Context, Result, bail};
 use clap::Parser;
 use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
+use gannet::plot::{self, Colour, Dash, LegendEntry, Look, Panel, Rule, Series};
 use gannet_core::metrics::Metrics;
 use gannet_core::presets::Spring;
 use gannet_core::scenario::{EntrySpec, ScenarioSpec};
 use gannet_core::simulate::{Sample, simulate, simulate_sampled};
 use gannet_rapier::drop::vertical_drop;
 use gannet_rapier::prelude::*;
-use plotters::prelude::*;
 use rapier3d_f64::prelude::*;
 use serde_json::json;
 
@@ -95,7 +95,7 @@ struct Design {
     spec: ScenarioSpec,
     /// At each of the study's speeds.
     metrics: Vec<Metrics>,
-    colour: RGBColor,
+    colour: Colour,
     /// Drawn in the plot (every design is in the table).
     drawn: bool,
 }
@@ -151,9 +151,10 @@ pub fn run(mut a: Args) -> Result<()> {
     ));
     let mut designs = vec![];
     for (label, spring, colour) in [
-        ("rigid", Spring::Rigid, RGBColor(90, 90, 90)),
-        ("firm N=2", Spring::Firm, RGBColor(31, 119, 180)),
-        ("soft N=2", Spring::Soft, RGBColor(44, 160, 44)),
+        // The project's colours for the paper's springs: rigid blue, firm orange, soft green.
+        ("rigid", Spring::Rigid, Colour::Palette(0)),
+        ("firm N=2", Spring::Firm, Colour::Palette(1)),
+        ("soft N=2", Spring::Soft, Colour::Palette(2)),
     ] {
         let spec = ScenarioSpec::prototype(beta, spring, speed);
         designs.push(Design {
@@ -168,7 +169,7 @@ pub fn run(mut a: Args) -> Result<()> {
         label: "uniform N=8",
         metrics: at_speeds(&base_spec, &a.speeds)?,
         spec: base_spec.clone(),
-        colour: RGBColor(255, 127, 14),
+        colour: Colour::Palette(3),
         drawn: true,
     });
     let firm_stroke = stroke_at(&designs[1], &a.speeds, fastest);
@@ -235,20 +236,15 @@ pub fn run(mut a: Args) -> Result<()> {
         (
             &searches[0],
             "uniform N=8, k only",
-            RGBColor(23, 190, 207),
+            Colour::Palette(8),
             false,
         ),
-        (
-            &searches[1],
-            "uniform N=8, k+c",
-            RGBColor(148, 103, 189),
-            true,
-        ),
-        (&searches[2], "optimised N=8", RGBColor(214, 39, 40), true),
+        (&searches[1], "uniform N=8, k+c", Colour::Palette(4), true),
+        (&searches[2], "optimised N=8", Colour::Black, true),
         (
             &searches[3],
             "N=2, heavy head, k+c",
-            RGBColor(140, 86, 75),
+            Colour::Palette(5),
             false,
         ),
     ] {
@@ -554,8 +550,9 @@ fn series_link(c: &gannet_core::chain::Chain) -> (f64, f64, f64) {
     (ks, cs, cs / (2.0 * (ks * m1 * mr / (m1 + mr)).sqrt()))
 }
 
-/// C_body(t*) at `speed` and the neck's shortening at `fastest`, with the limit; one colour per
-/// design, the legend below the panels.
+/// C_body(t*) at `speed` and the neck's shortening at `fastest`, with the limit, drawn with
+/// `gannet::plot`: one colour per design (the paper's rigid, firm and soft in the palette's first
+/// three), one legend beside the panels.
 fn plot(
     path: &Path,
     designs: &[&Design],
@@ -564,8 +561,6 @@ fn plot(
     fastest: f64,
     limit: f64,
 ) -> Result<()> {
-    fonts();
-    let err = |e: &dyn std::fmt::Debug| anyhow::anyhow!("drawing {}: {e:?}", path.display());
     // t* up to 2.5 times the latest peak at `speed` (6 for the 60 deg nose), twice that for
     // the stroke.
     let i = designs[0]
@@ -579,128 +574,46 @@ fn plot(
             .filter_map(|d| d.metrics[i].t_star_global_max_body)
             .fold(1.0, f64::max))
     .ceil();
-    let mut curves = vec![];
-    for d in designs {
-        let c = series(&d.spec, speed, t_end, |p, s, q| p.body_force(s.dy) / q)?;
-        let n = d.spec.build()?.projectile.segments();
-        let stroke = if n > 1 {
-            series(&d.spec, fastest, 2.0 * t_end, move |_, s, _| {
-                s.y[0] - s.y[n - 1]
-            })?
-            .into_iter()
-            .map(|(t, x)| (t, x * 1e3))
-            .collect()
-        } else {
-            vec![]
-        };
-        curves.push((d, c, stroke));
-    }
-    let root = BitMapBackend::new(path, (1280, 560)).into_drawing_area();
-    root.fill(&WHITE).map_err(|e| err(&e))?;
-    let (top, legend) = root.split_vertically(480);
-    let (left, right) = top.split_horizontally(640);
-    let ymax = |f: &dyn Fn(&(f64, f64)) -> f64, pick: usize| {
-        curves
-            .iter()
-            .flat_map(|(_, c, s)| if pick == 0 { c.iter() } else { s.iter() })
-            .map(f)
-            .fold(0.0, f64::max)
+    let mut load = Panel {
+        title: format!("Body load, {beta} deg nose at {speed} m/s"),
+        x_label: "t* = t U0 / h (-)".into(),
+        y_label: "C_body = m_1 f_1 / (0.5 rho A U0^2) (-)".into(),
+        x_range: Some((0.0, t_end)),
+        ..Default::default()
     };
-    let c_top = 1.08 * ymax(&|p| p.1, 0);
-    let c_bottom = -1.08 * ymax(&|p| -p.1, 0);
-    let mut ch = ChartBuilder::on(&left)
-        .caption(
-            format!("Body load, {beta} deg nose at {speed} m/s"),
-            ("sans-serif", 20),
-        )
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..t_end, c_bottom..c_top)
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .x_desc("t* = t U0 / h (-)")
-        .y_desc("C_body = m_1 f_1 / (0.5 rho A U0^2) (-)")
-        .light_line_style(WHITE)
-        .bold_line_style(RGBColor(225, 225, 225))
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 15))
-        .draw()
-        .map_err(|e| err(&e))?;
-    for (d, c, _) in &curves {
-        ch.draw_series(LineSeries::new(c.clone(), d.colour.stroke_width(2)))
-            .map_err(|e| err(&e))?;
-    }
-    let s_top = 1.08 * ymax(&|p| p.1, 1).max(limit * 1e3);
-    let s_bottom = -1.08 * ymax(&|p| -p.1, 1);
-    let mut ch = ChartBuilder::on(&right)
-        .caption(
-            format!("Neck stroke at {fastest} m/s (limit {:.2} mm)", limit * 1e3),
-            ("sans-serif", 20),
-        )
-        .margin(12)
-        .x_label_area_size(45)
-        .y_label_area_size(60)
-        .build_cartesian_2d(0.0..2.0 * t_end, s_bottom..s_top)
-        .map_err(|e| err(&e))?;
-    ch.configure_mesh()
-        .x_desc("t* = t U0 / h (-)")
-        .y_desc("shortening x_1 - x_N (mm), < 0: stretched")
-        .light_line_style(WHITE)
-        .bold_line_style(RGBColor(225, 225, 225))
-        .label_style(("sans-serif", 14))
-        .axis_desc_style(("sans-serif", 15))
-        .draw()
-        .map_err(|e| err(&e))?;
-    for (d, _, s) in &curves {
-        ch.draw_series(LineSeries::new(s.clone(), d.colour.stroke_width(2)))
-            .map_err(|e| err(&e))?;
-    }
-    ch.draw_series(DashedLineSeries::new(
-        vec![(0.0, limit * 1e3), (2.0 * t_end, limit * 1e3)],
-        8,
-        5,
-        BLACK.stroke_width(1),
-    ))
-    .map_err(|e| err(&e))?;
-    // The legend, below the data: one entry per design, and the limit.
-    let entries: Vec<(String, ShapeStyle, bool)> = designs
-        .iter()
-        .map(|d| (d.label.to_string(), d.colour.stroke_width(3), false))
-        .chain(std::iter::once((
-            "stroke limit".to_string(),
-            BLACK.stroke_width(1),
-            true,
-        )))
-        .collect();
-    let width = 1280 / entries.len() as i32;
-    for (j, (label, style, dashed)) in entries.iter().enumerate() {
-        let x = 20 + j as i32 * width;
-        let y = 35;
-        if *dashed {
-            for s in 0..3 {
-                legend
-                    .draw(&PathElement::new(
-                        vec![(x + 12 * s, y), (x + 12 * s + 7, y)],
-                        *style,
-                    ))
-                    .map_err(|e| err(&e))?;
-            }
-        } else {
-            legend
-                .draw(&PathElement::new(vec![(x, y), (x + 30, y)], *style))
-                .map_err(|e| err(&e))?;
+    let limit_rule = Rule {
+        label: "stroke limit".into(),
+        at: limit * 1e3,
+        look: Look::dashed(Colour::Black, Dash::Dashed),
+    };
+    let mut stroke = Panel {
+        title: format!("Neck stroke at {fastest} m/s (limit {:.2} mm)", limit * 1e3),
+        x_label: "t* = t U0 / h (-)".into(),
+        y_label: "shortening x_1 - x_N (mm), < 0: stretched".into(),
+        x_range: Some((0.0, 2.0 * t_end)),
+        hlines: vec![limit_rule.clone()],
+        ..Default::default()
+    };
+    let mut legend = vec![];
+    for d in designs {
+        let look = Look::line(d.colour);
+        legend.push(LegendEntry::new(d.label, look));
+        let c = series(&d.spec, speed, t_end, |p, s, q| p.body_force(s.dy) / q)?;
+        load.series.push(Series::new(d.label, c, look));
+        let n = d.spec.build()?.projectile.segments();
+        if n > 1 {
+            let s = series(&d.spec, fastest, 2.0 * t_end, move |_, s, _| {
+                s.y[0] - s.y[n - 1]
+            })?;
+            let s = s.into_iter().map(|(t, x)| (t, x * 1e3)).collect();
+            stroke.series.push(Series::new(d.label, s, look));
         }
-        legend
-            .draw(&Text::new(
-                label.clone(),
-                (x + 38, y - 8),
-                ("sans-serif", 15).into_font(),
-            ))
-            .map_err(|e| err(&e))?;
     }
-    root.present().map_err(|e| err(&e))?;
-    Ok(())
+    legend.push(LegendEntry::new(limit_rule.label, limit_rule.look));
+    // One legend, beside the panels: the same on both.
+    load.legend = legend.clone();
+    stroke.legend = legend;
+    plot::draw(path, &[load, stroke], 1, 2)
 }
 
 /// `(t*, value)` of a design at `u` up to `t_star_end`, sampled 200 times per h / U0.
@@ -924,16 +837,4 @@ fn oblique(
         "core_max_neck_compression": m.max_neck_compression,
         "csv": csv,
     }))
-}
-
-/// plotters draws text with ab_glyph: DejaVu Sans from the `dejavu` crate, registered once.
-fn fonts() {
-    static ONCE: std::sync::Once = std::sync::Once::new();
-    ONCE.call_once(|| {
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            dejavu::sans::regular(),
-        );
-    });
 }
