@@ -90,13 +90,14 @@ fn problem(a: &OptimizeArgs, bar: ProgressBar) -> Result<Problem> {
     Ok(p)
 }
 
-/// The base design, its varied fields at their midpoints, must build before any bound is tried:
-/// its own problem (no entry, say) is reported as the scenario file's, not a `--vary`'s.
+/// The base design, its varied fields at their midpoints, must have an entry (or `--speeds`
+/// give one) before any bound is tried: reported as the scenario file's, not a `--vary`'s.
 fn check_base(p: &Problem, file: &Path) -> Result<()> {
     let mid: Vec<f64> = p.variables.iter().map(|v| 0.5 * (v.lo + v.hi)).collect();
-    let spec = p
-        .scenario(&mid, p.speeds.first().copied())
-        .with_context(|| format!("{}: the base design", file.display()))?;
+    // A field that cannot be set is the --vary's, which p.check reports.
+    let Ok(spec) = p.scenario(&mid, p.speeds.first().copied()) else {
+        return Ok(());
+    };
     if spec.entry.speed.is_none() && spec.entry.height.is_none() {
         bail!(
             "{}: the base design has no impact speed: give one in the file (`[entry]` with \
@@ -105,12 +106,8 @@ fn check_base(p: &Problem, file: &Path) -> Result<()> {
             file.display()
         );
     }
-    spec.build().with_context(|| {
-        format!(
-            "{}: the base design (its varied fields at their midpoints)",
-            file.display()
-        )
-    })?;
+    // Its other problems are a varied field's (p.check names the --vary) or the file's, which
+    // the checked reader has already reported.
     Ok(())
 }
 
