@@ -36,7 +36,7 @@ pub struct OptimizeArgs {
     #[arg(long, value_enum, default_value_t = Aggregate::Worst)]
     pub aggregate: Aggregate,
     /// Designs to try at most: this counts designs, not drops. Each design is one drop per speed
-    /// of --speeds, so the drops run (the JSON's `evaluations`) are up to N times the number of
+    /// of --speeds, so the drops run (the JSON's `evaluations`) are up to DESIGNS times the number of
     /// speeds; the JSON's `designs` counts the designs tried.
     #[arg(long, value_name = "DESIGNS", default_value_t = 200)]
     pub max_evaluations: usize,
