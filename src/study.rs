@@ -377,7 +377,7 @@ pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
     Ok(())
 }
 
-/// The energy terms of a run against the nose depth, over `E0` (SPEC 4), up to `depth_max`.
+/// The energy terms of a run against the nose depth, over `E0` (docs/model.md section 5), up to `depth_max`.
 pub struct EnergyTrace {
     /// `(S, value)` of `(E_kinetic + E_spring) / E0`.
     pub total: Vec<(f64, f64)>,

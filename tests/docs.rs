@@ -149,3 +149,43 @@ fn fmu_documentation_cites_the_paper_and_the_repository_file_only() {
         }
     }
 }
+
+/// The repository stands alone: no source, script or document cites a section of a
+/// specification a clone does not have (the word SPEC and a section number); it cites the
+/// paper's equations or docs/model.md instead.
+#[test]
+fn nothing_cites_a_specification_outside_the_repository() {
+    fn walk(dir: &std::path::Path, found: &mut Vec<String>, files: &mut usize) {
+        for e in std::fs::read_dir(dir).unwrap() {
+            let p = e.unwrap().path();
+            let name = p.file_name().unwrap().to_string_lossy().into_owned();
+            if p.is_dir() {
+                if !name.starts_with('.') && name != "target" {
+                    walk(&p, found, files);
+                }
+                continue;
+            }
+            let ext = p.extension().map(|x| x.to_string_lossy().into_owned());
+            if !matches!(
+                ext.as_deref(),
+                Some("rs" | "md" | "py" | "sh" | "toml" | "html")
+            ) {
+                continue;
+            }
+            *files += 1;
+            let text = std::fs::read_to_string(&p).unwrap_or_default();
+            for (i, line) in text.lines().enumerate() {
+                let cites = line
+                    .match_indices("SPEC ")
+                    .any(|(at, _)| line[at + 5..].starts_with(|c: char| c.is_ascii_digit()));
+                if cites {
+                    found.push(format!("{}:{}: {}", p.display(), i + 1, line.trim()));
+                }
+            }
+        }
+    }
+    let (mut found, mut files) = (vec![], 0);
+    walk(&root(), &mut found, &mut files);
+    assert!(files > 100, "only {files} files read");
+    assert!(found.is_empty(), "cites SPEC:\n{}", found.join("\n"));
+}

@@ -72,7 +72,7 @@ impl Chain {
         self.masses.iter().sum()
     }
 
-    /// `M^-1/2 K M^-1/2` of the free-free chain, symmetric tridiagonal (SPEC 10): its
+    /// `M^-1/2 K M^-1/2` of the free-free chain, symmetric tridiagonal (docs/model.md section 4): its
     /// eigenvalues are those of `M^-1 K`, the squares of the natural frequencies.
     pub fn scaled_stiffness(&self) -> SymTridiagonal {
         let n = self.len();

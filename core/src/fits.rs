@@ -38,13 +38,13 @@ impl Fits {
         let b = beta_deg.to_radians();
         let d = beta_deg;
         Fits {
-            // SPEC 3: C_ds = 3.4e-2 b^3 - 2.7e-1 b^2 + 8.5e-1 b - 3.8e-2 (radians)
+            // (A 1): C_ds = 3.4e-2 b^3 - 2.7e-1 b^2 + 8.5e-1 b - 3.8e-2 (radians)
             drag_coefficient: ((3.4e-2 * b - 2.7e-1) * b + 8.5e-1) * b - 3.8e-2,
-            // SPEC 3: L_p/h = 7.80e-5 B^2 - 3.77e-3 B + 8.63e-1 (degrees)
+            // (A 2): L_p/h = 7.80e-5 B^2 - 3.77e-3 B + 8.63e-1 (degrees)
             peak_depth_ratio: (7.80e-5 * d - 3.77e-3) * d + 8.63e-1,
-            // SPEC 3: k = 8.17e-5 B^2 + 8.38e-3 B + 1.21e-1 (degrees)
+            // (A 3): k = 8.17e-5 B^2 + 8.38e-3 B + 1.21e-1 (degrees)
             added_mass_coefficient: (8.17e-5 * d + 8.38e-3) * d + 1.21e-1,
-            // SPEC 3: tau = 3.67e-4 B^2 - 5.19e-3 B + 8.92e-1 (degrees)
+            // (A 4): tau = 3.67e-4 B^2 - 5.19e-3 B + 8.92e-1 (degrees)
             decay: (3.67e-4 * d - 5.19e-3) * d + 8.92e-1,
         }
     }

@@ -164,11 +164,11 @@ impl WaterEntryLaw {
         if depth <= 0.0 {
             (0.0, 0.0)
         } else if depth < self.peak_depth {
-            // SPEC 3, S < L_p: m_a = rho kappa S^3
+            // (3.8), (3.9), S < L_p: m_a = rho kappa S^3
             let s2 = depth * depth;
             (rho * self.kappa * s2 * depth, 3.0 * rho * self.kappa * s2)
         } else {
-            // SPEC 3, S >= L_p: u = sqrt(S/L_p - 1), dm/dS = 3 rho kappa L_p^2 exp(-tau u),
+            // (3.10), (3.11), S >= L_p: u = sqrt(S/L_p - 1), dm/dS = 3 rho kappa L_p^2 exp(-tau u),
             // m_a = rho kappa L_p^3 [1 + (6/tau^2)(1 - exp(-tau u)(tau u + 1))]
             // max(0): S * (1/L_p) can round below 1 at S = L_p.
             let tu = self.fits.decay * (depth * self.inv_peak_depth - 1.0).max(0.0).sqrt();
@@ -219,15 +219,15 @@ impl WaterEntryLaw {
         let rho = self.water.rho;
         let area = self.wetted_area(depth);
         let volume = self.submerged_volume(depth);
-        // SPEC 3: F_u = dm/dS v max(v, 0), zero while the nose moves up.
+        // (3.1), (3.3): F_u = dm/dS v max(v, 0), zero while the nose moves up.
         let unsteady = if velocity > 0.0 {
             dm_ds * velocity * velocity
         } else {
             0.0
         };
-        // SPEC 3: F_d = 0.5 rho C_ds A_b v |v|
+        // (3.3): F_d = 0.5 rho C_ds A_b v |v|
         let drag = 0.5 * rho * self.fits.drag_coefficient * area * velocity * velocity.abs();
-        // SPEC 3: F_b = rho g V_s
+        // (3.3), (3.5): F_b = rho g V_s
         let buoyancy = rho * self.water.g * volume;
         // Paper eq. 2.4: C_d = 2 dm/dS / (rho A_b) + C_ds. For S < min(h, L_p) the ratio
         // dm/dS / A_b is the constant 3 kappa / (pi tan^2 beta): use it so S -> 0 is exact.
@@ -302,7 +302,7 @@ impl WaterEntryLaw {
         let d_volume = self.waterline_area(depth);
         let v = velocity;
         let ahead = v.max(0.0);
-        // F_u = dm/dS v max(v, 0); F_d = 0.5 rho C_ds A_b v |v|; F_b = rho g V_s (SPEC 3).
+        // F_u = dm/dS v max(v, 0); F_d = 0.5 rho C_ds A_b v |v|; F_b = rho g V_s ((3.1), (3.3), (3.5)).
         let (du_ds, du_dv) = (d2m * v * ahead, 2.0 * dm * ahead);
         let (dd_ds, dd_dv) = (
             0.5 * rho * cds * d_area * v * v.abs(),

@@ -1,6 +1,6 @@
 //! A neck described as a designer varies it (`[projectile.neck]` in a scenario): the number of
 //! segments, the rear body's and the head's masses, the neck's total mass and how it is spread,
-//! and its stiffness and damping as the whole neck's (its links in series, SPEC 10) with a
+//! and its stiffness and damping as the whole neck's (its links in series, docs/model.md section 4) with a
 //! profile along it, or per link.
 //!
 //! ```toml

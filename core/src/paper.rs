@@ -15,7 +15,7 @@ use crate::simulate::{Entry, RunOptions, simulate};
 #[serde(rename_all = "snake_case")]
 pub enum PaperValue {
     /// The value at the transition `S = L_p` of the added mass, not a slamming peak: the sharp
-    /// cones, 10 to 30 deg (SPEC 6; the experiments show no slam below 30 deg).
+    /// cones, 10 to 30 deg (docs/model.md section 8; the experiments show no slam below 30 deg).
     Transition,
     /// The slamming peak, measured too.
     Peak,
@@ -118,7 +118,7 @@ const fn row(
 /// paper's model column gives the value at the transition `S = L_p`, not a peak.
 pub const TABLE3_CHECKED: [f64; 5] = [45.0, 50.0, 60.0, 70.0, 80.0];
 
-/// The cone angles whose Table 3 model value is the transition value at `S = L_p` (SPEC 6);
+/// The cone angles whose Table 3 model value is the transition value at `S = L_p` (docs/model.md section 8);
 /// the paper's value for the others is a slamming peak.
 pub const TABLE3_TRANSITION: [f64; 4] = [10.0, 12.0, 25.0, 30.0];
 

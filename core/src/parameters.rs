@@ -217,7 +217,7 @@ pub static MAX_STEP: Quantity = Quantity {
     default: Some(1e-2),
 };
 
-/// The integrator of a drop (SPEC 10): `explicit` (Dormand-Prince 5(4)), `implicit` (RODAS4,
+/// The integrator of a drop (docs/model.md section 4): `explicit` (Dormand-Prince 5(4)), `implicit` (RODAS4,
 /// L-stable, for stiff chains) or `auto` (the implicit one when the chain's stiffness ratio is
 /// above [`crate::solver::STIFFNESS_RATIO_THRESHOLD`]; the paper's prototypes stay explicit).
 pub static SOLVER: Choice = Choice {

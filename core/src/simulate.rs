@@ -1,5 +1,5 @@
 //! Running a drop: the solver driven across the law's events, with the paper's peaks located on
-//! the dense solution (SPEC 4).
+//! the dense solution (docs/model.md section 5).
 
 use serde::Serialize;
 
@@ -17,7 +17,7 @@ pub enum Entry {
     /// Impact at t = 0 with every segment moving down at this speed (m/s).
     Speed(f64),
     /// Released at rest with the nose this high above the surface (m); impact speed
-    /// `sqrt(2 g H)` (air drag neglected, SPEC 1).
+    /// `sqrt(2 g H)` (air drag neglected, docs/model.md section 1).
     Height(f64),
 }
 
@@ -68,7 +68,7 @@ impl RunOptions {
     }
 }
 
-/// The impulse window of SPEC 4 (s).
+/// The impulse window of docs/model.md section 5 (s).
 pub const IMPULSE_WINDOW: f64 = 0.1;
 
 /// An event located on the solution.
@@ -665,7 +665,7 @@ impl Simulation {
         }
     }
 
-    /// `I = int m_1 f_1 dt = m_1 (g t - (v_1(t) - v_1(0)))` since impact (SPEC 4).
+    /// `I = int m_1 f_1 dt = m_1 (g t - (v_1(t) - v_1(0)))` since impact (docs/model.md section 5).
     fn impulse_now(&self) -> f64 {
         let n = self.p.segments();
         let g = self.p.law().water().g;

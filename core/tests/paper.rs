@@ -30,7 +30,7 @@ fn table3_model_columns_within_two_percent() {
 
 #[test]
 fn sharp_cones_peak_at_the_peak_depth() {
-    // SPEC 4: for 10 to 25 deg the first maximum falls on the kink S = L_p.
+    // docs/model.md section 5: for 10 to 25 deg the first maximum falls on the kink S = L_p.
     for beta in [10.0, 12.0, 25.0] {
         let p = paper::prototype(beta, Spring::Rigid).unwrap();
         let mut sim = Simulation::new(p, Entry::Speed(2.2), Tolerances::default()).unwrap();

@@ -1,5 +1,5 @@
 //! The implicit (RODAS4) solver against the explicit one, its energy ledger, its events, its
-//! snapshots, and how `run.solver` chooses between them (SPEC 10).
+//! snapshots, and how `run.solver` chooses between them (docs/model.md section 4).
 
 use gannet_core::ode::Tolerances;
 use gannet_core::prelude::*;
@@ -7,7 +7,7 @@ use gannet_core::scenario::ScenarioSpec;
 use gannet_core::solver::SolverChoice;
 
 /// The target configuration: 60 deg nose, the firm spring and the paper's damper shared in
-/// series over the N - 1 links, 40 g of neck (SPEC 10).
+/// series over the N - 1 links, 40 g of neck (docs/model.md section 4).
 fn neck(n: usize) -> Projectile {
     let law = WaterEntryLaw::paper(Nose::paper(60.0), Water::default()).unwrap();
     Projectile::new(

@@ -455,7 +455,7 @@ impl WaterEntryHook {
             let (force, torque, d, approach) =
                 water_forces(t, body, colliders, &water, g, clip_all);
 
-            // SPEC 9: the added mass at the centre of mass, without rotational inertia; rapier
+            // The added mass at the centre of mass, without rotational inertia; rapier
             // holds it within `tolerance` of the law's (see `set_added_mass_tolerance`).
             let added = d.added_mass;
             let lag = (added - t.held_added_mass).abs();
@@ -520,7 +520,7 @@ impl WaterEntryHook {
                     t.own_equivalent.map_or(point, |own| own + point),
                     false,
                 );
-                // SPEC 9's gravity compensation: gravity pulls the body's own mass only.
+                // The gravity compensation: gravity pulls the body's own mass only.
                 body.set_gravity_scale(
                     t.own_gravity_scale * t.base_mass / (t.base_mass + added),
                     false,

@@ -50,8 +50,7 @@ pub struct OptimizeArgs {
 }
 
 fn problem(a: &OptimizeArgs, bar: ProgressBar) -> Result<Problem> {
-    let text = std::fs::read_to_string(&a.scenario)
-        .with_context(|| format!("reading scenario {}", a.scenario.display()))?;
+    let text = gannet::paths::read_input("--scenario", &a.scenario)?;
     // Parsed once through the checked reader, so that its errors name the file.
     ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.scenario.display()))?;
     let base: toml::Table = toml::from_str(&text)?;
@@ -168,10 +167,11 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
         bar.set_draw_target(ProgressDrawTarget::hidden());
     }
     let p = problem(a, bar.clone())?;
+    // The output folder is checked (and made) before the search, not after it.
+    gannet::paths::output_folder("--out", &a.out)?;
     minimise(&p)?;
     bar.finish_and_clear();
     let best = p.best().context("no design could be evaluated")?;
-    std::fs::create_dir_all(&a.out).with_context(|| format!("creating {}", a.out.display()))?;
     let best_file = a.out.join("best.toml");
     let mut best_spec = p.scenario(&best.values, None)?;
     std::fs::write(&best_file, best_toml(&p, &best, &mut best_spec)?)

@@ -20,7 +20,7 @@ ROOT = Path(__file__).resolve().parents[2]
 BIN = os.environ["GANNET_BIN"]
 FMUS = Path(os.environ["GANNET_FMU_DIR"])
 
-# SPEC 5 springs.
+# The paper's springs (docs/model.md section 6).
 SPRINGS = {"firm": (8160.0, 0.0040), "soft": (1740.0, 0.0015)}
 
 

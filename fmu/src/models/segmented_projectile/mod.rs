@@ -1,4 +1,4 @@
-//! `SegmentedProjectile`: the paper's N-segment projectile (SPEC 3) entering the water.
+//! `SegmentedProjectile`: the paper's N-segment projectile (appendix B) entering the water.
 
 mod derivatives;
 pub mod design;
