@@ -209,6 +209,9 @@ const EXPLICIT_ACCURACY_SHARE: f64 = 0.5;
 /// 1000 (where the explicit suffers from the cache more than the line says): the implicit step
 /// costs 1.2 to 4.3 times the explicit one, the lines' ratio tends to 3.3.
 const EXPLICIT_STEP_COST: (f64, f64) = (0.35, 0.03);
+/// The tolerances the accuracy steps were measured at: `rtol` from 1e-9 to 1e-5 (the
+/// implicit's steps went as `rtol^-0.23`, the explicit's accuracy steps as `rtol^-0.18`).
+const RTOL_MEASURED: (f64, f64) = (1e-9, 1e-5);
 const IMPLICIT_STEP_COST: (f64, f64) = (0.4, 0.1);
 
 /// The steps and time each solver is expected to take over `run`.
@@ -220,9 +223,10 @@ const IMPLICIT_STEP_COST: (f64, f64) = (0.4, 0.1);
 /// - **Implicit**: accuracy-limited (L-stable, so not by the stiff modes): the slam's steps, a
 ///   function of `t* = t U0 / h`, and from `t*` = 0.5 on the steps that follow the chain's
 ///   ringing, `omega0` and the links' damping (`RING_*`), times `(rtol / 1e-7)^(-1/4)` (the
-///   order-3 error estimate; `^(-1/5)` for the explicit's accuracy steps). Both are at least
-///   `t / max_step`, and a free fall before impact adds `t_fall / max_step` to both (a chain
-///   falling freely is unstrained and neither solver's step is limited by it).
+///   order-3 error estimate; `^(-1/5)` for the explicit's accuracy steps; `rtol` within the
+///   measured 1e-9 to 1e-5). Both are at least `t / max_step`, and a free fall before
+///   impact adds `t_fall / max_step` to both (a chain falling freely is unstrained: neither
+///   solver's step is limited by it).
 /// - **Time**: steps times a cost per step linear in N (`*_STEP_COST`).
 ///
 /// Fitted on 454 runs of both solvers: the paper's 30 prototypes at 3 speeds and 3 durations
@@ -264,7 +268,9 @@ pub fn estimate_cost(p: &Projectile, run: &RunSpan) -> CostEstimate {
     } else {
         0.0
     };
-    let rtol = tol.rtol / crate::parameters::RTOL.default_value();
+    // Measured from rtol 1e-9 to 1e-5: not extrapolated beyond.
+    let rtol =
+        tol.rtol.clamp(RTOL_MEASURED.0, RTOL_MEASURED.1) / crate::parameters::RTOL.default_value();
     let accuracy = slam + ringing;
     let floor = t / tol.max_step;
     let fall = run.before_impact.max(0.0) / tol.max_step;
@@ -498,6 +504,14 @@ mod tests {
         assert_eq!(loose.explicit_steps, tight.explicit_steps);
         let ratio = tight.implicit_steps / loose.implicit_steps;
         assert!((ratio - 100f64.powf(0.25)).abs() < 1e-9, "{ratio}");
+        // Not extrapolated beyond what was measured: the paper's prototypes stay explicit at
+        // any tolerance.
+        let p = projectile(presets::prototype(60.0, Spring::Firm, 10.0).unwrap());
+        for rtol in [1e-12, 1e-3, 0.5] {
+            r.tolerances.rtol = rtol;
+            r.after_impact = 0.1;
+            assert!(!SolverChoice::Auto.implicit_for(&p, &r), "rtol {rtol}");
+        }
     }
 
     /// Every `|lambda|` of `lambda^2 M + lambda C + K = 0` for the chain of `p`, through the
