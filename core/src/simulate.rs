@@ -250,6 +250,17 @@ impl Simulation {
         Self::with_solver_until(p, entry, tol, solver, DURATION.default_value())
     }
 
+    /// The drop `opts` describes, set up to run for `opts.duration` after impact.
+    pub fn for_run(p: &Projectile, entry: Entry, opts: &RunOptions) -> Result<Self> {
+        Self::with_solver_until(
+            p.clone(),
+            entry,
+            opts.tolerances,
+            opts.solver,
+            opts.duration,
+        )
+    }
+
     /// [`Self::with_solver`] for a run to `t_end` (s, impact at 0): `auto` weighs the solvers'
     /// costs over that run ([`SolverChoice::implicit_for`]).
     pub fn with_solver_until(
@@ -711,13 +722,7 @@ impl Simulation {
 /// Run a drop for `opts.duration` after impact and return its metrics.
 pub fn simulate(p: &Projectile, entry: Entry, opts: &RunOptions) -> Result<Metrics> {
     opts.validate()?;
-    let mut sim = Simulation::with_solver_until(
-        p.clone(),
-        entry,
-        opts.tolerances,
-        opts.solver,
-        opts.duration,
-    )?;
+    let mut sim = Simulation::for_run(p, entry, opts)?;
     sim.advance_to(opts.duration, None)?;
     Ok(sim.metrics())
 }
@@ -732,13 +737,7 @@ pub fn simulate_sampled(
 ) -> Result<Simulation> {
     opts.validate()?;
     OUTPUT_INTERVAL.check(every)?;
-    let mut sim = Simulation::with_solver_until(
-        p.clone(),
-        entry,
-        opts.tolerances,
-        opts.solver,
-        opts.duration,
-    )?;
+    let mut sim = Simulation::for_run(p, entry, opts)?;
     let t0 = sim.time();
     {
         let y = sim.state().to_vec();
