@@ -844,25 +844,41 @@ pub(crate) mod tests {
         }
     }
 
-    #[test]
-    fn harmonic_oscillator_to_tolerance() {
+    /// Integrate `y'' = -y` from `(1, 0)` (the system `sys`) to t = 10 at `rtol = atol = tol`,
+    /// checking the dense output of every step at the fractions `at` of it: the stepper, the
+    /// error at t = 10 and the dense output's worst error. The two integrators' tests both run
+    /// it.
+    pub(crate) fn oscillator_to_ten<S: OdeSystem + ?Sized, M: Method<S>>(
+        sys: &S,
+        tol: f64,
+        at: &[f64],
+    ) -> (Stepper<M>, f64, f64) {
         let tol = Tolerances {
-            rtol: 1e-10,
-            atol: 1e-10,
+            rtol: tol,
+            atol: tol,
             max_step: 1.0,
         };
-        let mut s = Dopri5::new(&Oscillator, tol, 0.0, &[1.0, 0.0]).unwrap();
+        let mut s = Stepper::<M>::new(sys, tol, 0.0, &[1.0, 0.0]).unwrap();
         let mut mid = [0.0; 2];
         let mut worst: f64 = 0.0;
         while s.t() < 10.0 {
-            s.step(&Oscillator, 10.0).unwrap();
+            s.step(sys, 10.0).unwrap();
             let st = s.last_step().unwrap();
-            let tm = st.t0 + 0.37 * st.h;
-            st.eval(tm, &mut mid);
-            worst = worst.max((mid[0] - tm.cos()).abs());
+            for th in at {
+                let tm = st.t0 + th * st.h;
+                st.eval(tm, &mut mid);
+                worst = worst.max((mid[0] - tm.cos()).abs());
+            }
         }
         assert!((s.t() - 10.0).abs() < 1e-15);
-        assert!((s.y()[0] - 10f64.cos()).abs() < 1e-8, "{}", s.y()[0]);
+        let end = (s.y()[0] - 10f64.cos()).abs();
+        (s, end, worst)
+    }
+
+    #[test]
+    fn harmonic_oscillator_to_tolerance() {
+        let (_, end, worst) = oscillator_to_ten::<_, DormandPrince>(&Oscillator, 1e-10, &[0.37]);
+        assert!(end < 1e-8, "{end}");
         assert!(worst < 1e-8, "dense output error {worst}");
     }
 

@@ -336,26 +336,10 @@ mod tests {
     #[test]
     fn an_oscillator_to_tolerance_with_its_dense_output() {
         let sys = Damped { w2: 1.0, c: 0.0 };
-        let tol = Tolerances {
-            rtol: 1e-9,
-            atol: 1e-9,
-            max_step: 1.0,
-        };
-        let mut s = Rodas4::new(&sys, tol, 0.0, &[1.0, 0.0]).unwrap();
-        let mut mid = [0.0; 2];
-        let mut worst: f64 = 0.0;
-        while s.t() < 10.0 {
-            s.step(&sys, 10.0).unwrap();
-            let st = s.last_step().unwrap();
-            for th in [0.2, 0.5, 0.9] {
-                let tm = st.t0 + th * st.h;
-                st.eval(tm, &mut mid);
-                worst = worst.max((mid[0] - tm.cos()).abs());
-            }
-        }
-        assert!((s.t() - 10.0).abs() < 1e-15);
+        let (s, end, worst): (Rodas4<Dense2>, _, _) =
+            crate::ode::tests::oscillator_to_ten(&sys, 1e-9, &[0.2, 0.5, 0.9]);
         // Global error of a 4th-order method at rtol 1e-9 over 1.6 periods: ~1e-8.
-        assert!((s.y()[0] - 10f64.cos()).abs() < 3e-8, "{}", s.y()[0]);
+        assert!(end < 3e-8, "{end}");
         // The dense output is of order 3: its error is a step's (h ~ 0.05), ~1e-7 at most.
         assert!(worst < 3e-7, "dense output error {worst}");
         // ~400 steps of 0.025 (a 4th-order method at 1e-9): no wasted work.
