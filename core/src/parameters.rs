@@ -217,13 +217,14 @@ pub static MAX_STEP: Quantity = Quantity {
     default: Some(1e-2),
 };
 
-/// The integrator of a drop (docs/model.md section 4): `explicit` (Dormand-Prince 5(4)), `implicit` (RODAS4,
-/// L-stable, for stiff chains) or `auto` (the implicit one when the chain's stiffness ratio is
-/// above [`crate::solver::STIFFNESS_RATIO_THRESHOLD`]; the paper's prototypes stay explicit).
+/// The integrator of a drop (docs/model.md section 4): `explicit` (Dormand-Prince 5(4)),
+/// `implicit` (RODAS4, L-stable, for stiff chains) or `auto` (the one
+/// [`crate::solver::estimate_cost`] finds cheaper over the run; the paper's prototypes stay
+/// explicit).
 pub static SOLVER: Choice = Choice {
     key: "run.solver",
     name: "solver",
-    description: "integrator: explicit (Dormand-Prince 5(4)), implicit (RODAS4, L-stable) or auto (implicit for a stiff chain)",
+    description: "integrator: explicit (Dormand-Prince 5(4)), implicit (RODAS4, L-stable) or auto (the one estimated cheaper over the run)",
     values: &["auto", "explicit", "implicit"],
     default: "auto",
 };
