@@ -738,7 +738,7 @@ fn fmu_packages_a_scenarios_projectile() {
     for (file, needles) in [
         (
             &missing,
-            &["reading scenario", "missing.toml", "No such file"][..],
+            &["--scenario", "missing.toml", "no such file"][..],
         ),
         (&still, &["still.toml", "entry.height", "water.g = 0"]),
         (&colour, &["colour.toml", "colour"]),
