@@ -9,7 +9,7 @@
 //! `--json` it prints the keys of `gannet simulate --json` that a rapier drop measures, the core's
 //! body peak and the relative differences.
 
-use clap::{CommandFactory, Parser};
+use clap::Parser;
 use gannet_core::presets::Spring;
 use gannet_rapier::compare;
 use gannet_rapier::prelude::Buoyancy;
@@ -46,14 +46,7 @@ struct Args {
 
 /// An error as one line, exit code 2, as the `gannet` CLI does.
 fn main() -> std::process::ExitCode {
-    let a = match Args::try_parse() {
-        Ok(a) => a,
-        Err(e) => return gannet::report::usage_error(e, &Args::command()),
-    };
-    match run(a) {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => gannet::report::error(&format!("{e:#}")),
-    }
+    gannet::report::main(run)
 }
 
 /// The flag that sets a field of the drop: an error about the field names it.

@@ -6,7 +6,7 @@
 
 use std::path::PathBuf;
 
-use clap::{CommandFactory, Parser};
+use clap::Parser;
 use gannet::plot::{self, Colour, Dash, Look, Panel, Rule, Series};
 use gannet_core::presets::Spring;
 use gannet_rapier::prelude::*;
@@ -31,31 +31,11 @@ struct Args {
 
 /// An error as one line, exit code 2, as the `gannet` CLI does.
 fn main() -> std::process::ExitCode {
-    let a = match Args::try_parse() {
-        Ok(a) => a,
-        Err(e) => return gannet::report::usage_error(e, &Args::command()),
-    };
-    match run(a) {
-        Ok(()) => std::process::ExitCode::SUCCESS,
-        Err(e) => gannet::report::error(&format!("{e:#}")),
-    }
+    gannet::report::main(run)
 }
 
 fn run(a: Args) -> anyhow::Result<()> {
-    // A folder the user names is made in a folder that exists (its parents are not); the
-    // default is made with its parents.
-    let out = match &a.out {
-        Some(out) => {
-            gannet::paths::output_folder("--out", out)?;
-            out.clone()
-        }
-        None => {
-            let out = PathBuf::from("out/rapier_oblique");
-            std::fs::create_dir_all(&out)
-                .map_err(|e| anyhow::anyhow!("creating {}: {e}", out.display()))?;
-            out
-        }
-    };
+    let out = gannet::paths::output_folder_or("--out", a.out.as_deref(), "out/rapier_oblique")?;
     let mut world = PhysicsWorld::default();
     world.integration_parameters.dt = 1e-5;
     let mut water = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));

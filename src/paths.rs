@@ -64,6 +64,24 @@ pub fn output_folder(flag: &str, path: &Path) -> Result<()> {
     std::fs::create_dir(path).map_err(|e| anyhow::anyhow!("creating {shown}: {e}"))
 }
 
+/// The output folder of a program with a default: the one the user named with `flag`, made in a
+/// folder that exists ([`output_folder`]), else `default`, made with its parents (a program run
+/// without flags in a fresh checkout just works).
+pub fn output_folder_or(flag: &str, given: Option<&Path>, default: &str) -> Result<PathBuf> {
+    match given {
+        Some(out) => {
+            output_folder(flag, out)?;
+            Ok(out.to_path_buf())
+        }
+        None => {
+            let out = PathBuf::from(default);
+            std::fs::create_dir_all(&out)
+                .map_err(|e| anyhow::anyhow!("creating {}: {e}", out.display()))?;
+            Ok(out)
+        }
+    }
+}
+
 /// Read the text file the user named with `flag` (a flag, or a positional argument's name such
 /// as `FILE`): a missing file, a folder or an unreadable file is one line naming both.
 pub fn read_input(flag: &str, path: &Path) -> Result<String> {

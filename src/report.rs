@@ -64,3 +64,17 @@ pub fn usage_error(e: clap::Error, cmd: &clap::Command) -> ExitCode {
     };
     error(&format!("{} (see {help})", parts.join("\n")))
 }
+
+/// A command-line program's `main`: parse `A` (a usage error in one line), run it (an error in
+/// one line), exit code 0, or 2 on either error. The examples share it with the same rules as the
+/// `gannet` binary.
+pub fn main<A: clap::Parser>(run: impl FnOnce(A) -> anyhow::Result<()>) -> ExitCode {
+    let a = match A::try_parse() {
+        Ok(a) => a,
+        Err(e) => return usage_error(e, &A::command()),
+    };
+    match run(a) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => error(&format!("{e:#}")),
+    }
+}
