@@ -286,28 +286,7 @@ mod tests {
     fn the_tridiagonal_frequencies_are_the_dense_ones() {
         // Uneven chains: the paper's necks (a heavy body, light segments, a nose) and a chain
         // with random-looking masses, stiffnesses and an unsprung link.
-        let mut chains = vec![];
-        for n in [3usize, 7, 40] {
-            chains.push(
-                crate::presets::neck(60.0, crate::presets::Spring::Firm, 10.0, n, 0.04).unwrap(),
-            );
-        }
-        let n = 30;
-        chains.push(Chain {
-            masses: (0..n)
-                .map(|i| 0.01 + 0.2 * ((i * 37 % 11) as f64 / 11.0))
-                .collect(),
-            stiffness: (0..n - 1)
-                .map(|j| {
-                    if j == 12 {
-                        0.0
-                    } else {
-                        500.0 + 97.0 * (j % 7) as f64
-                    }
-                })
-                .collect(),
-            damping: vec![0.0; n - 1],
-        });
+        let chains = test_chains(&[3, 7, 40]);
         for c in &chains {
             let dense = dense_frequencies(c);
             let all = c.eigenfrequencies();
@@ -374,9 +353,9 @@ mod tests {
     }
 
     /// The chains the mode tests use: the paper's necks and an uneven one with an unsprung link.
-    fn test_chains() -> Vec<Chain> {
+    fn test_chains(necks: &[usize]) -> Vec<Chain> {
         let mut chains = vec![];
-        for n in [2usize, 3, 8, 40] {
+        for &n in necks {
             chains.push(
                 crate::presets::neck(60.0, crate::presets::Spring::Firm, 10.0, n, 0.04).unwrap(),
             );
@@ -402,7 +381,7 @@ mod tests {
 
     #[test]
     fn modes_solve_k_u_equals_omega_squared_m_u() {
-        for c in test_chains() {
+        for c in test_chains(&[2, 3, 8, 40]) {
             let (k, m) = dense_k_m(&c);
             let modes = c.lowest_modes(REPORTED_MODES);
             let freqs = c.lowest_eigenfrequencies(REPORTED_MODES);
@@ -461,7 +440,7 @@ mod tests {
 
     #[test]
     fn modes_are_the_dense_eigenvectors() {
-        for c in test_chains()
+        for c in test_chains(&[2, 3, 8, 40])
             .into_iter()
             .filter(|c| c.stiffness.iter().all(|&k| k > 0.0))
         {
