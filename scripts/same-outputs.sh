@@ -66,9 +66,31 @@ run_all() {
 echo "same-outputs: running both" >&2
 run_all "$base_bin" "$work/out-base"
 run_all "$new_bin" "$work/out-new"
-# The outputs name their own folder in places (paths printed, the report's links): compare with
-# the folder's name made the same.
-normalise() { sed "s|$work/out-base|OUT|g; s|$work/out-new|OUT|g" "$1"; }
+# What may differ, and how it is made the same before comparing:
+# - the outputs name their own folder in places (paths printed, the report's links);
+# - the printed logs give wall-clock times ("in 0.006 s", "Total 0.93 s") and the path of the
+#   FMU library shipped;
+# - an FMU's binaries/ hold the library built from each tree's code, which a move of code changes
+#   byte for byte: an FMU is compared by its list of entries and every entry but the binaries.
+normalise() {
+  case $1 in
+    *.fmu) fmu_text "$1" ;;
+    *.txt | *.err)
+      sed -E "s|$work/out-base|OUT|g; s|$work/out-new|OUT|g; s/ in [0-9.]+ (s|ms)\b/ in TIME/g;
+        s/^Total [0-9.]+ s\./Total TIME./; s|^warning: [^ ]*libgannet_fmu[^ ]* |warning: LIBRARY |" "$1" ;;
+    *) sed "s|$work/out-base|OUT|g; s|$work/out-new|OUT|g" "$1" ;;
+  esac
+}
+fmu_text() {
+  python3 - "$1" <<'PY'
+import sys, zipfile
+with zipfile.ZipFile(sys.argv[1]) as z:
+    for i in sorted(z.infolist(), key=lambda i: i.filename):
+        print(i.filename)
+        if not i.filename.startswith("binaries/"):
+            sys.stdout.buffer.write(z.read(i))
+PY
+}
 differ=()
 while IFS= read -r f; do
   rel=${f#"$work/out-base/"}
