@@ -27,40 +27,56 @@
 //! assert!((m.c_max_body.unwrap() - 14.919).abs() < 0.02 * 14.919);
 //! ```
 
-pub mod chain;
-pub mod eigen;
-pub mod error;
-pub mod fits;
-pub mod jacobian;
-pub mod law;
-pub mod metrics;
-pub mod neck;
-pub mod nose;
-pub mod observe;
-pub mod ode;
+//!
+//! The crate is in wings, each a folder whose module doc says what lives there: [`declare`] (the
+//! one declaration of every input and output), [`model`] (the nose, the law, the chain, the
+//! projectile and its Jacobian), [`solve`] (the solvers, apart from the problem), [`simulate`]
+//! (a drop run across the law's events, its peaks and metrics), [`paper`] (the paper's
+//! prototypes and numbers) and [`scenario`] (scenario and sweep files). The arrows point one
+//! way: `declare` at the bottom, then `solve`, `model`, `simulate`, `paper` and `scenario`.
+//! Every module keeps its earlier path at the crate root (`gannet_core::law`,
+//! `gannet_core::simulate::simulate`, ...).
+
+pub mod declare;
+pub mod model;
 pub mod paper;
-pub mod parameters;
-pub mod peaks;
-pub mod presets;
-pub mod projectile;
-pub mod quantity;
 pub mod scenario;
 pub mod simulate;
-pub mod solver;
-pub mod stiff;
+pub mod solve;
 
+pub use declare::{error, metrics, observe, parameters, quantity};
 pub use error::{Error, InvalidParameter, Result};
+pub use model::{chain, fits, jacobian, law, nose, projectile};
+pub use paper::presets;
+pub use scenario::neck;
+pub use simulate::{peaks, solver};
+pub use solve::eigen;
+
+/// The explicit integrator and what it shares with the implicit one, at their earlier path:
+/// now in [`crate::solve`].
+pub mod ode {
+    pub use crate::solve::dense::DenseStep;
+    pub use crate::solve::dormand_prince::{Dopri5, DormandPrince};
+    pub use crate::solve::root::{brent_max, brent_root};
+    pub use crate::solve::stepper::{MAX_SHRINK, Method, SAFETY, Stats, StepState, Stepper, Trial};
+    pub use crate::solve::system::{OdeSystem, Tolerances};
+}
+
+/// The implicit integrator at its earlier path: now [`crate::solve::rosenbrock`].
+pub mod stiff {
+    pub use crate::solve::rosenbrock::{Rodas4, Rosenbrock, ShiftedSolve, StiffSystem};
+}
 
 /// The names most users need.
 pub mod prelude {
-    pub use crate::chain::Chain;
-    pub use crate::error::{Error, Result};
-    pub use crate::fits::{FitOverrides, Fits};
-    pub use crate::law::{HydroForces, Water, WaterEntryLaw};
-    pub use crate::metrics::Metrics;
-    pub use crate::nose::Nose;
-    pub use crate::ode::Tolerances;
-    pub use crate::presets::{self, Spring};
-    pub use crate::projectile::{Energy, Projectile};
+    pub use crate::declare::error::{Error, Result};
+    pub use crate::declare::metrics::Metrics;
+    pub use crate::model::chain::Chain;
+    pub use crate::model::fits::{FitOverrides, Fits};
+    pub use crate::model::law::{HydroForces, Water, WaterEntryLaw};
+    pub use crate::model::nose::Nose;
+    pub use crate::model::projectile::{Energy, Projectile};
+    pub use crate::paper::presets::{self, Spring};
     pub use crate::simulate::{Entry, RunOptions, Simulation, simulate};
+    pub use crate::solve::system::Tolerances;
 }

@@ -1,0 +1,435 @@
+//! Every input of the model, declared once: the nose, its fits, the water, the projectile, the
+//! entry and the run. A scenario file sets each by its `key`; an FMU names it by its `name`.
+
+use crate::declare::quantity::{Bound, Choice, Quantity, Range, Switch};
+
+/// Cone half-angle `beta` (degrees at every interface).
+pub static BETA: Quantity = Quantity {
+    key: "nose.beta_deg",
+    name: "beta_deg",
+    symbol: "beta",
+    unit: "deg",
+    description: "cone half-angle",
+    range: Range::between(Bound::Open(0.0), Bound::Open(90.0)),
+    default: Some(60.0),
+};
+
+/// Base diameter `d`, the paper's 52 mm.
+pub static DIAMETER: Quantity = Quantity {
+    key: "nose.diameter",
+    name: "d",
+    symbol: "d",
+    unit: "m",
+    description: "base diameter",
+    range: Range::POSITIVE,
+    default: Some(0.052),
+};
+
+/// Length of the cylindrical body behind the cone: not given by the paper, 0.25 m by default.
+pub static BODY_LENGTH: Quantity = Quantity {
+    key: "nose.h_body",
+    name: "h_body",
+    symbol: "h_body",
+    unit: "m",
+    description: "length of the cylindrical body behind the cone",
+    range: Range::NON_NEGATIVE,
+    default: Some(0.25),
+};
+
+/// Steady drag coefficient `C_ds` (paper Table 4; the polynomial takes beta in radians).
+pub static DRAG_COEFFICIENT: Quantity = Quantity {
+    key: "nose.fit.drag_coefficient",
+    name: "C_ds",
+    symbol: "C_ds",
+    unit: "1",
+    description: "steady drag coefficient",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Peak depth over cone height `L_p / h`.
+pub static PEAK_DEPTH_RATIO: Quantity = Quantity {
+    key: "nose.fit.peak_depth_ratio",
+    name: "Lp_over_h",
+    symbol: "L_p/h",
+    unit: "1",
+    description: "peak depth over cone height",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// Added-mass coefficient `k`, with `kappa = k tan^3(beta)` (Errata E1).
+pub static ADDED_MASS_COEFFICIENT: Quantity = Quantity {
+    key: "nose.fit.added_mass_coefficient",
+    name: "k_added_mass",
+    symbol: "k",
+    unit: "1",
+    description: "added-mass coefficient k, kappa = k tan^3(beta)",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Decay rate `tau` of `dm/dS` past the peak depth.
+pub static DECAY: Quantity = Quantity {
+    key: "nose.fit.decay",
+    name: "tau",
+    symbol: "tau",
+    unit: "1",
+    description: "decay rate of dm/dS past the peak",
+    range: Range::above(Bound::Open(1e-6)),
+    default: None,
+};
+
+/// Water density `rho`.
+pub static DENSITY: Quantity = Quantity {
+    key: "water.rho",
+    name: "rho",
+    symbol: "rho",
+    unit: "kg/m3",
+    description: "water density",
+    range: Range::POSITIVE,
+    default: Some(1000.0),
+};
+
+/// Gravity `g`, positive downward.
+pub static GRAVITY: Quantity = Quantity {
+    key: "water.g",
+    name: "g",
+    symbol: "g",
+    unit: "m/s2",
+    description: "gravity",
+    range: Range::NON_NEGATIVE,
+    default: Some(9.81),
+};
+
+/// Segment mass `m_i`, rear body first, nose last.
+pub static MASS: Quantity = Quantity {
+    key: "projectile.masses",
+    name: "m",
+    symbol: "m_i",
+    unit: "kg",
+    description: "mass of a segment",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// The most segments a projectile may have. A run's memory grows linearly with N (the state,
+/// the solver's stages and the chain's tridiagonal Jacobian: a few hundred bytes a segment), so
+/// the bound only keeps a typo (an extra zero or three) from taking the machine's memory.
+pub const MAX_SEGMENTS: usize = 1_000_000;
+
+/// The number of segments `N` of a projectile: the length of `projectile.masses`.
+pub static SEGMENTS: Quantity = Quantity {
+    key: "projectile.segments",
+    name: "segments",
+    symbol: "N",
+    unit: "1",
+    description: "number of segments (1 = rigid), at most 10^6 (memory grows linearly with N)",
+    range: Range::between(Bound::Closed(1.0), Bound::Closed(MAX_SEGMENTS as f64)),
+    default: None,
+};
+
+/// Link stiffness `k_j` (link j joins segments j and j + 1).
+pub static STIFFNESS: Quantity = Quantity {
+    key: "projectile.stiffness",
+    name: "k",
+    symbol: "k_j",
+    unit: "N/m",
+    description: "stiffness of a link",
+    range: Range::NON_NEGATIVE,
+    default: None,
+};
+
+/// Link damping `c_j`; the paper's damper is 10 N s/m (damping ratio about 0.2).
+pub static DAMPING: Quantity = Quantity {
+    key: "projectile.damping",
+    name: "c",
+    symbol: "c_j",
+    unit: "N.s/m",
+    description: "damping of a link",
+    range: Range::NON_NEGATIVE,
+    default: Some(crate::paper::prototypes::PAPER_DAMPING),
+};
+
+/// Impact speed `U0`; the paper's are 2.2, 3.1 and 5.4 m/s.
+pub static SPEED: Quantity = Quantity {
+    key: "entry.speed",
+    name: "U0",
+    symbol: "U0",
+    unit: "m/s",
+    description: "impact speed; every segment at x = 0 moving down at U0 at the start time",
+    range: Range::POSITIVE,
+    default: Some(3.1),
+};
+
+/// Drop height `H` of the nose tip above the surface, `U0 = sqrt(2 g H)`.
+pub static HEIGHT: Quantity = Quantity {
+    key: "entry.height",
+    name: "H",
+    symbol: "H",
+    unit: "m",
+    description: "drop height of the nose tip above the surface, released at rest (U0 = sqrt(2 g H))",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// Simulated time after impact; the paper's impulse window is 0.1 s.
+pub static DURATION: Quantity = Quantity {
+    key: "run.duration",
+    name: "duration",
+    symbol: "t_end",
+    unit: "s",
+    description: "time simulated after impact",
+    range: Range::POSITIVE,
+    default: Some(0.1),
+};
+
+/// Relative tolerance of the solver's error control.
+pub static RTOL: Quantity = Quantity {
+    key: "run.rtol",
+    name: "rtol",
+    symbol: "rtol",
+    unit: "1",
+    description: "relative tolerance of the solver (1e-7 converges C_max to 1e-4)",
+    range: Range::between(Bound::Open(0.0), Bound::Open(1.0)),
+    default: Some(1e-7),
+};
+
+/// Absolute tolerance of the solver's error control, on positions (m) and velocities (m/s).
+pub static ATOL: Quantity = Quantity {
+    key: "run.atol",
+    name: "atol",
+    symbol: "atol",
+    unit: "1",
+    description: "absolute tolerance of the solver, on positions (m) and velocities (m/s)",
+    range: Range::POSITIVE,
+    default: Some(1e-10),
+};
+
+/// Largest solver step.
+pub static MAX_STEP: Quantity = Quantity {
+    key: "run.max_step",
+    name: "max_step",
+    symbol: "h_max",
+    unit: "s",
+    description: "largest solver step",
+    range: Range::POSITIVE,
+    default: Some(1e-2),
+};
+
+/// The integrator of a drop (docs/model.md section 4): `explicit` (Dormand-Prince 5(4)),
+/// `implicit` (RODAS4, L-stable, for stiff chains) or `auto` (the one
+/// [`crate::simulate::solver::estimate_cost`] finds cheaper over the run; the paper's prototypes stay
+/// explicit).
+pub static SOLVER: Choice = Choice {
+    key: "run.solver",
+    name: "solver",
+    description: "integrator: explicit (Dormand-Prince 5(4)), implicit (RODAS4, L-stable) or auto (the one estimated cheaper over the run)",
+    values: &["auto", "explicit", "implicit"],
+    default: "auto",
+};
+
+/// Every option that takes a word.
+pub static CHOICES: [&Choice; 1] = [&SOLVER];
+
+/// Interval of a sampled time series (CSV, plots).
+pub static OUTPUT_INTERVAL: Quantity = Quantity {
+    key: "run.output_interval",
+    name: "output_interval",
+    symbol: "dt_out",
+    unit: "s",
+    description: "interval of the sampled time series (CSV, plots)",
+    range: Range::POSITIVE,
+    default: Some(1e-4),
+};
+
+/// Segments of a neck design, the rear body and the head with them.
+pub static NECK_SEGMENTS: Quantity = Quantity {
+    key: "projectile.neck.segments",
+    name: "N",
+    symbol: "N",
+    unit: "1",
+    description: "segments of a neck design: the rear body, N - 2 neck segments, the head (nose)",
+    range: Range::between(Bound::Closed(2.0), Bound::Closed(MAX_SEGMENTS as f64)),
+    default: None,
+};
+
+/// A neck design's rear body (the accelerometer's).
+pub static REAR_MASS: Quantity = Quantity {
+    key: "projectile.neck.body_mass",
+    name: "m_body",
+    symbol: "m_1",
+    unit: "kg",
+    description: "mass of the rear body of a neck design (the paper's body and firm spring by default)",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// A neck design's head, the wetted nose.
+pub static HEAD_MASS: Quantity = Quantity {
+    key: "projectile.neck.head_mass",
+    name: "m_head",
+    symbol: "m_N",
+    unit: "kg",
+    description: "mass of the head (the nose) of a neck design (the paper's cone and bearing by default)",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// The neck's own mass, its N - 2 segments together.
+pub static NECK_MASS: Quantity = Quantity {
+    key: "projectile.neck.mass",
+    name: "m_neck",
+    symbol: "m_neck",
+    unit: "kg",
+    description: "mass of the N - 2 neck segments together",
+    range: Range::NON_NEGATIVE,
+    default: Some(0.0),
+};
+
+/// The whole neck's stiffness, its links in series (links in series).
+pub static NECK_STIFFNESS: Quantity = Quantity {
+    key: "projectile.neck.stiffness",
+    name: "k_neck",
+    symbol: "k_neck",
+    unit: "N/m",
+    description: "stiffness of the whole neck, its links in series (or one value per link)",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// The whole neck's damping, its links in series.
+pub static NECK_DAMPING: Quantity = Quantity {
+    key: "projectile.neck.damping",
+    name: "c_neck",
+    symbol: "c_neck",
+    unit: "N.s/m",
+    description: "damping of the whole neck, its links in series (or one value per link)",
+    range: Range::NON_NEGATIVE,
+    default: Some(0.0),
+};
+
+/// A ratio or weight of a neck's profile.
+pub static PROFILE_RATIO: Quantity = Quantity {
+    key: "projectile.neck.profile",
+    name: "profile_ratio",
+    symbol: "r",
+    unit: "1",
+    description: "ratio of a linear or geometric profile along the neck, or a weight of a listed one",
+    range: Range::POSITIVE,
+    default: None,
+};
+
+/// The most samples a time series may hold: a CSV (one row per sample, some 30 columns of 20
+/// bytes for N = 2: 6 GB at the limit) or a plot. A request for more is refused before the run.
+pub static MAX_SAMPLES: Quantity = Quantity {
+    key: "run.max_samples",
+    name: "max_samples",
+    symbol: "n_max",
+    unit: "1",
+    description: "most samples of a time series (CSV rows), (start to end) / output_interval; more is refused before the run",
+    range: Range::above(Bound::Closed(1.0)),
+    default: Some(1e7),
+};
+
+/// Depth `S` of the nose tip below the undisturbed surface, an input of the law (down positive).
+pub static DEPTH: Quantity = Quantity {
+    key: "depth",
+    name: "depth",
+    symbol: "S",
+    unit: "m",
+    description: "depth S of the nose tip below the free surface, down positive",
+    range: Range::FINITE,
+    default: Some(0.0),
+};
+
+/// Velocity `dS/dt` of the nose, an input of the law.
+pub static VELOCITY: Quantity = Quantity {
+    key: "velocity",
+    name: "velocity",
+    symbol: "dS/dt",
+    unit: "m/s",
+    description: "dS/dt, down positive",
+    range: Range::FINITE,
+    default: Some(0.0),
+};
+
+/// Acceleration `d2S/dt2` of the nose, an input of the law's added-mass inertia.
+pub static ACCELERATION: Quantity = Quantity {
+    key: "acceleration",
+    name: "acceleration",
+    symbol: "d2S/dt2",
+    unit: "m/s2",
+    description: "d2S/dt2, down positive (for F_added_inertia only)",
+    range: Range::FINITE,
+    default: Some(0.0),
+};
+
+/// Whether the law takes the paper's fits at `beta_deg` or the four fit values given
+/// ([`DRAG_COEFFICIENT`], [`PEAK_DEPTH_RATIO`], [`ADDED_MASS_COEFFICIENT`], [`DECAY`]).
+pub static USE_PAPER_FIT: Switch = Switch {
+    name: "use_paper_fit",
+    description: "true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given",
+    default: true,
+};
+
+/// Whether a projectile's masses are the paper's prototype's for `beta_deg` and its springs
+/// ([`crate::paper::presets::prototype_masses`]) or the masses given ([`MASS`]).
+pub static USE_PROTOTYPE_MASSES: Switch = Switch {
+    name: "use_prototype_masses",
+    description: "true: the masses of the paper's prototype for beta_deg (10 to 80 deg) and the spring its stiffness k names (8160 N/m firm, 1740 N/m soft, any other a custom 4 g spring; N = 1 rigid; N > 2 a neck of 10 g segments between the prototype's body and nose, k being the links' in series); false: the masses m as given",
+    default: true,
+};
+
+/// Every switch, in the order the documentation lists them.
+pub static SWITCHES: [&Switch; 2] = [&USE_PAPER_FIT, &USE_PROTOTYPE_MASSES];
+
+/// Every input, in the order the documentation lists them.
+pub static ALL: [&Quantity; 31] = [
+    &BETA,
+    &DIAMETER,
+    &BODY_LENGTH,
+    &DRAG_COEFFICIENT,
+    &PEAK_DEPTH_RATIO,
+    &ADDED_MASS_COEFFICIENT,
+    &DECAY,
+    &DENSITY,
+    &GRAVITY,
+    &MASS,
+    &SEGMENTS,
+    &STIFFNESS,
+    &DAMPING,
+    &NECK_SEGMENTS,
+    &REAR_MASS,
+    &HEAD_MASS,
+    &NECK_MASS,
+    &NECK_STIFFNESS,
+    &NECK_DAMPING,
+    &PROFILE_RATIO,
+    &SPEED,
+    &HEIGHT,
+    &DURATION,
+    &RTOL,
+    &ATOL,
+    &MAX_STEP,
+    &OUTPUT_INTERVAL,
+    &MAX_SAMPLES,
+    &DEPTH,
+    &VELOCITY,
+    &ACCELERATION,
+];
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn defaults_are_allowed_and_names_unique() {
+        let p = crate::declare::quantity::declaration_problems(ALL);
+        assert!(p.is_empty(), "{p:?}");
+        for c in CHOICES {
+            assert!(c.values.contains(&c.default), "{}", c.key);
+            assert!(ALL.iter().all(|q| q.key != c.key && q.name != c.name));
+        }
+    }
+}

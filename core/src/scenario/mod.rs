@@ -1,0 +1,23 @@
+//! Scenario and sweep files (TOML): what to drop, into what, how, and for how long.
+//!
+//! - [`spec`]: the file as written ([`ScenarioSpec`] and its sections);
+//! - [`build`]: the scenario checked and built ([`Scenario`]); every field is checked, and an
+//!   error names the field, the value and the allowed range;
+//! - [`neck`]: a neck described as a designer varies it (`[projectile.neck]`);
+//! - [`per_link`]: a value for every link or one per link;
+//! - [`sweep`]: sweep files, varying any field by its dotted path (`nose.beta_deg`,
+//!   `projectile.spring`, `entry.speed`).
+
+pub mod build;
+pub mod neck;
+pub mod per_link;
+pub mod spec;
+pub mod sweep;
+
+pub use build::Scenario;
+pub use per_link::PerLink;
+pub use spec::{EntrySpec, NoseSpec, ProjectileSpec, RunSpec, SPRING_KEY, ScenarioSpec, WaterSpec};
+pub use sweep::{MAX_SWEEP_RUNS, SweepRun, SweepSpec, set_path};
+
+#[cfg(test)]
+mod tests;

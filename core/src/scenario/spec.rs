@@ -1,0 +1,245 @@
+//! Scenario files (TOML): what to drop, into what, how, and for how long, as the file says it
+//! ([`ScenarioSpec`] and its sections). Every field is checked when the scenario is built
+//! ([`super::build`]); an error names the field, the value and the allowed range.
+
+use serde::{Deserialize, Serialize};
+
+use crate::declare::error::{Error, Result};
+use crate::declare::parameters::{
+    ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, DURATION, GRAVITY, MAX_SAMPLES, MAX_STEP,
+    OUTPUT_INTERVAL, RTOL, SOLVER, SPEED,
+};
+use crate::model::fits::FitOverrides;
+use crate::paper::presets::Spring;
+use crate::scenario::neck::NeckSpec;
+use crate::scenario::per_link::PerLink;
+
+/// `[projectile]`: a paper prototype (`spring`) or a custom chain (`masses`, rear first).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ProjectileSpec {
+    /// `rigid`, `firm`, `soft` or a stiffness in N/m: the paper's prototype for `nose.beta_deg`.
+    pub spring: Option<String>,
+    /// Segment masses (kg), rear body first, nose last: a custom projectile.
+    pub masses: Option<Vec<f64>>,
+    /// Link stiffness (N/m), one value or one per link (custom projectiles).
+    pub stiffness: Option<PerLink>,
+    /// Link damping (N s/m), one value or one per link; the paper's 10 N s/m for a prototype,
+    /// 0 for a custom projectile.
+    pub damping: Option<PerLink>,
+    /// A neck described as a design (segments, masses, stiffness and damping profiles).
+    pub neck: Option<NeckSpec>,
+}
+
+/// `[nose]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct NoseSpec {
+    /// Cone half-angle (degrees), in (0, 90): required.
+    pub beta_deg: Option<f64>,
+    /// Base diameter (m); the paper's 0.052 by default.
+    #[serde(default = "default_diameter")]
+    pub diameter: f64,
+    /// Cylindrical body length behind the cone (m); 0.25 by default.
+    #[serde(default = "default_body_length")]
+    pub h_body: f64,
+    /// Your own fit values, replacing the paper's polynomials.
+    #[serde(default)]
+    pub fit: FitOverrides,
+}
+
+impl Default for NoseSpec {
+    fn default() -> Self {
+        NoseSpec {
+            beta_deg: None,
+            diameter: default_diameter(),
+            h_body: default_body_length(),
+            fit: FitOverrides::default(),
+        }
+    }
+}
+
+fn default_diameter() -> f64 {
+    DIAMETER.default_value()
+}
+fn default_body_length() -> f64 {
+    BODY_LENGTH.default_value()
+}
+
+/// `[water]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct WaterSpec {
+    #[serde(default = "default_rho")]
+    pub rho: f64,
+    #[serde(default = "default_g")]
+    pub g: f64,
+}
+
+impl Default for WaterSpec {
+    fn default() -> Self {
+        WaterSpec {
+            rho: default_rho(),
+            g: default_g(),
+        }
+    }
+}
+fn default_rho() -> f64 {
+    DENSITY.default_value()
+}
+fn default_g() -> f64 {
+    GRAVITY.default_value()
+}
+
+/// `[entry]`: exactly one of `speed` (m/s) and `height` (m).
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EntrySpec {
+    pub speed: Option<f64>,
+    pub height: Option<f64>,
+}
+
+/// `[run]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSpec {
+    /// Time simulated after impact (s); 0.1 by default.
+    #[serde(default = "default_duration")]
+    pub duration: f64,
+    #[serde(default = "default_rtol")]
+    pub rtol: f64,
+    #[serde(default = "default_atol")]
+    pub atol: f64,
+    #[serde(default = "default_max_step")]
+    pub max_step: f64,
+    /// Interval of the CSV time series (s).
+    #[serde(default = "default_output_interval")]
+    pub output_interval: f64,
+    /// The integrator: `auto`, `explicit` or `implicit` (`run.solver`).
+    #[serde(default = "default_solver")]
+    pub solver: String,
+    /// Most samples a time series may hold ([`MAX_SAMPLES`]).
+    #[serde(default = "default_max_samples")]
+    pub max_samples: f64,
+}
+
+impl Default for RunSpec {
+    fn default() -> Self {
+        RunSpec {
+            duration: default_duration(),
+            rtol: default_rtol(),
+            atol: default_atol(),
+            max_step: default_max_step(),
+            output_interval: default_output_interval(),
+            solver: default_solver(),
+            max_samples: default_max_samples(),
+        }
+    }
+}
+fn default_duration() -> f64 {
+    DURATION.default_value()
+}
+fn default_rtol() -> f64 {
+    RTOL.default_value()
+}
+fn default_atol() -> f64 {
+    ATOL.default_value()
+}
+fn default_max_step() -> f64 {
+    MAX_STEP.default_value()
+}
+fn default_solver() -> String {
+    SOLVER.default.to_string()
+}
+fn default_output_interval() -> f64 {
+    OUTPUT_INTERVAL.default_value()
+}
+fn default_max_samples() -> f64 {
+    MAX_SAMPLES.default_value()
+}
+
+/// A whole scenario file. Every section may be left out and filled in later (by the CLI's
+/// flags, say); [`ScenarioSpec::build`] asks for `nose.beta_deg` and the entry.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioSpec {
+    #[serde(default)]
+    pub projectile: ProjectileSpec,
+    #[serde(default)]
+    pub nose: NoseSpec,
+    #[serde(default)]
+    pub water: WaterSpec,
+    #[serde(default)]
+    pub entry: EntrySpec,
+    #[serde(default)]
+    pub run: RunSpec,
+}
+
+/// Where a scenario names the paper's spring (`rigid`, `firm`, `soft` or N/m).
+pub const SPRING_KEY: &str = "projectile.spring";
+
+/// A TOML error in one line: where it is in `text` and what is wrong.
+pub(super) fn toml_error(text: &str, e: toml::de::Error) -> Error {
+    let message = e.message().trim().replace('\n', "; ");
+    match e.span() {
+        Some(span) => {
+            let before = &text[..span.start.min(text.len())];
+            let line = before.matches('\n').count() + 1;
+            let column = before.len() - before.rfind('\n').map_or(0, |i| i + 1) + 1;
+            Error::Parse(format!("line {line}, column {column}: {message}"))
+        }
+        None => Error::Parse(message),
+    }
+}
+
+impl ScenarioSpec {
+    /// Parse TOML text.
+    pub fn from_toml(text: &str) -> Result<Self> {
+        toml::from_str(text).map_err(|e| toml_error(text, e))
+    }
+
+    /// Parse a TOML table (after a sweep set some of its fields).
+    pub fn from_table(t: toml::Table) -> Result<Self> {
+        // The error's text names the field (`in projectile.neck...`): kept, on one line.
+        Self::deserialize(toml::Value::Table(t)).map_err(|e| {
+            let lines: Vec<String> = e
+                .to_string()
+                .lines()
+                .map(|l| l.trim().to_string())
+                .collect();
+            Error::Parse(
+                lines
+                    .into_iter()
+                    .filter(|l| !l.is_empty())
+                    .collect::<Vec<_>>()
+                    .join("; "),
+            )
+        })
+    }
+
+    /// The paper's prototype of cone `beta_deg` with `spring`, hitting the water at `speed`.
+    pub fn prototype(beta_deg: f64, spring: Spring, speed: f64) -> Self {
+        let mut s = Self::default();
+        s.nose.beta_deg = Some(beta_deg);
+        s.projectile.spring = Some(spring.label());
+        s.entry.speed = Some(speed);
+        s
+    }
+
+    /// The paper's 60 deg nose with the firm spring at 3.1 m/s (its Fig. 5): what the CLI
+    /// runs when neither a file nor a flag says otherwise.
+    pub fn paper_default() -> Self {
+        Self::prototype(BETA.default_value(), Spring::Firm, SPEED.default_value())
+    }
+
+    /// The cone half-angle, which every scenario must give.
+    pub fn beta_deg(&self) -> Result<f64> {
+        self.nose.beta_deg.ok_or_else(|| {
+            BETA.invalid(
+                None,
+                "missing",
+                format!("{} (give it in [nose])", BETA.allowed()),
+            )
+        })
+    }
+}

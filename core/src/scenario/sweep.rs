@@ -1,0 +1,210 @@
+//! Sweep files (TOML): a base scenario and the fields to vary, each by its dotted path
+//! (`nose.beta_deg`, `projectile.spring`, `entry.speed`), expanded into checked scenarios.
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::declare::error::{Error, Result, invalid};
+use crate::scenario::build::Scenario;
+use crate::scenario::spec::{ScenarioSpec, toml_error};
+
+/// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
+///
+/// A number in the path indexes a list the table already holds (from 0): with
+/// `stiffness_profile = [1, 1, 1]` in `[projectile.neck]`, `projectile.neck.stiffness_profile.2`
+/// is its last weight.
+pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Result<()> {
+    let parts: Vec<&str> = path.split('.').collect();
+    if parts.iter().any(|p| p.is_empty()) {
+        return Err(invalid(
+            "sweep key",
+            format!("{path:?}"),
+            "a dotted path such as nose.beta_deg",
+        ));
+    }
+    let (last, parents) = parts.split_last().expect("split gives one part at least");
+    // `at` is where the walk is, `done` the parts of the path it has walked.
+    let mut at = table;
+    for (i, p) in parents.iter().enumerate() {
+        let done = parts[..=i].join(".");
+        if parts[i + 1].parse::<usize>().is_ok() && !at.contains_key(*p) {
+            return Err(invalid(
+                "sweep key",
+                format!("{path:?}"),
+                format!("an index into a list the base gives: {done} = [..] in the base"),
+            ));
+        }
+        let entry = at
+            .entry(p.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        if let toml::Value::Array(list) = entry {
+            // The next part indexes the list; it must be the last.
+            return set_element(list, &parts[i + 1..], &done, path, value);
+        }
+        at = match entry {
+            toml::Value::Table(t) => t,
+            other => {
+                return Err(invalid(
+                    "sweep key",
+                    format!("{path:?}"),
+                    format!(
+                        "a path through tables or lists, but {done} is {other}: leave it out of the base or give it as a table"
+                    ),
+                ));
+            }
+        };
+    }
+    at.insert(last.to_string(), value);
+    Ok(())
+}
+
+/// Set the element of `list` (at `done` in the path `path`) that `rest`, the rest of the path,
+/// indexes: one index into the list, nothing after it.
+fn set_element(
+    list: &mut [toml::Value],
+    rest: &[&str],
+    done: &str,
+    path: &str,
+    value: toml::Value,
+) -> Result<()> {
+    let len = list.len();
+    let slot = rest[0]
+        .parse::<usize>()
+        .ok()
+        .filter(|_| rest.len() == 1)
+        .and_then(|j| list.get_mut(j))
+        .ok_or_else(|| {
+            let allowed = match len {
+                0 => format!("{done} is an empty list: give its elements in the base"),
+                _ => format!("{done} is a list of {len}: {done}.0 .. {done}.{}", len - 1),
+            };
+            invalid("sweep key", format!("{path:?}"), allowed)
+        })?;
+    *slot = value;
+    Ok(())
+}
+
+/// A sweep file: a base scenario and the fields to vary.
+///
+/// ```toml
+/// [base]                      # a scenario, as in a scenario file
+/// nose = { beta_deg = 60 }
+/// entry = { speed = 3.1 }
+///
+/// [grid]                      # every combination
+/// "nose.beta_deg" = [45, 60, 80]
+/// "projectile.spring" = ["rigid", "firm", "soft"]
+///
+/// [[cases]]                   # and/or a list of single runs, each over the grid's base
+/// "entry.speed" = 5.4
+/// ```
+#[derive(Debug, Clone, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    #[serde(default)]
+    pub base: toml::Table,
+    #[serde(default)]
+    pub grid: BTreeMap<String, Vec<toml::Value>>,
+    #[serde(default)]
+    pub cases: Vec<BTreeMap<String, toml::Value>>,
+}
+
+/// The fields one run of a sweep sets, by path, with their values.
+type Settings = Vec<(String, toml::Value)>;
+
+/// One run of a sweep: the values it set, and its scenario.
+#[derive(Debug, Clone)]
+pub struct SweepRun {
+    pub settings: Vec<(String, toml::Value)>,
+    pub scenario: Scenario,
+}
+
+/// The most runs a sweep may expand to: every run holds its scenario and metrics (a few kB)
+/// until the sweep's CSV is written.
+pub const MAX_SWEEP_RUNS: usize = 100_000;
+
+impl SweepSpec {
+    pub fn from_toml(text: &str) -> Result<Self> {
+        toml::from_str(text).map_err(|e| toml_error(text, e))
+    }
+
+    /// How many runs [`Self::expand`] makes: the product of the grid's lengths, times the cases.
+    pub fn run_count(&self) -> f64 {
+        let grid: f64 = self.grid.values().map(|v| v.len() as f64).product();
+        grid * self.cases.len().max(1) as f64
+    }
+
+    /// Every run: the grid's combinations (the base alone if there is no grid) followed by
+    /// each case applied over them. Fails on the first invalid run, naming it.
+    pub fn expand(&self) -> Result<Vec<SweepRun>> {
+        let n = self.run_count();
+        if n > MAX_SWEEP_RUNS as f64 {
+            return Err(invalid(
+                "sweep",
+                format!("{n} runs"),
+                format!("at most {MAX_SWEEP_RUNS} runs; split the grid into several sweeps"),
+            ));
+        }
+        self.settings()?
+            .into_iter()
+            .map(|settings| self.run(settings))
+            .collect()
+    }
+
+    /// The values each run sets: every combination of the grid's, each with every case's.
+    fn settings(&self) -> Result<Vec<Settings>> {
+        let mut combos: Vec<Settings> = vec![vec![]];
+        for (key, values) in &self.grid {
+            if values.is_empty() {
+                return Err(invalid(format!("grid.{key}"), "[]", "at least one value"));
+            }
+            combos = combos
+                .into_iter()
+                .flat_map(|c| {
+                    values.iter().map(move |v| {
+                        let mut c = c.clone();
+                        c.push((key.clone(), v.clone()));
+                        c
+                    })
+                })
+                .collect();
+        }
+        if !self.cases.is_empty() {
+            combos = combos
+                .into_iter()
+                .flat_map(|c| {
+                    self.cases.iter().map(move |case| {
+                        let mut c = c.clone();
+                        c.extend(case.iter().map(|(k, v)| (k.clone(), v.clone())));
+                        c
+                    })
+                })
+                .collect();
+        }
+        Ok(combos)
+    }
+
+    /// The run of the base with `settings` set, checked; its error names the run.
+    fn run(&self, settings: Settings) -> Result<SweepRun> {
+        let mut t = self.base.clone();
+        for (k, v) in &settings {
+            set_path(&mut t, k, v.clone())?;
+        }
+        let label = settings
+            .iter()
+            .map(|(k, v)| format!("{k}={v}"))
+            .collect::<Vec<_>>()
+            .join(", ");
+        let scenario = ScenarioSpec::from_table(t)
+            .and_then(|s| s.build())
+            .map_err(|e| {
+                let why = match e {
+                    Error::Parse(m) => m,
+                    other => other.to_string(),
+                };
+                Error::Parse(format!("run [{label}]: {why}"))
+            })?;
+        Ok(SweepRun { settings, scenario })
+    }
+}

@@ -1,0 +1,284 @@
+//! The scenario wing's tests: files read, checked and built, errors named, sweeps expanded.
+
+use super::*;
+use crate::declare::error::Result;
+use crate::paper::presets::{self, Spring};
+use crate::simulate::entry::Entry;
+
+const BASE: &str = "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3.1\n";
+
+fn err(text: &str) -> String {
+    match ScenarioSpec::from_toml(text).and_then(|s| s.build()) {
+        Ok(_) => panic!("accepted:\n{text}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn a_minimal_scenario_is_the_rigid_prototype() {
+    let s = ScenarioSpec::from_toml(BASE).unwrap().build().unwrap();
+    assert_eq!(s.projectile.segments(), 1);
+    assert_eq!(s.entry, Entry::Speed(3.1));
+    assert_eq!(s.run.duration, 0.1);
+}
+
+#[test]
+fn a_custom_chain_broadcasts_its_links() {
+    let s = ScenarioSpec::from_toml(&format!(
+        "{BASE}[projectile]\nmasses = [0.5, 0.1, 0.1, 0.05]\nstiffness = 5000\ndamping = [1, 2, 3]\n"
+    ))
+    .unwrap()
+    .build()
+    .unwrap();
+    let c = s.projectile.chain();
+    assert_eq!(c.stiffness, vec![5000.0; 3]);
+    assert_eq!(c.damping, vec![1.0, 2.0, 3.0]);
+}
+
+#[test]
+fn a_neck_design_builds_its_chain() {
+    let s = ScenarioSpec::from_toml(&format!(
+        "{BASE}[projectile.neck]\nsegments = 6\nmass = 0.04\nstiffness = 8160\ndamping = 10\n"
+    ))
+    .unwrap()
+    .build()
+    .unwrap();
+    let want = presets::neck(60.0, Spring::Firm, 10.0, 6, 0.04).unwrap();
+    assert_eq!(s.projectile.chain(), &want);
+    let e = ScenarioSpec::from_toml(&format!(
+        "{BASE}[projectile]\nspring = \"firm\"\n[projectile.neck]\nsegments = 3\nstiffness = 1\n"
+    ))
+    .unwrap()
+    .build()
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("projectile.spring") && e.contains("neck"), "{e}");
+}
+
+#[test]
+fn every_bad_field_is_named() {
+    let cases = [
+        (
+            "[nose]\nbeta_deg = 95\n[entry]\nspeed = 3\n",
+            &["nose.beta_deg", "95", "(0, 90)"][..],
+        ),
+        (
+            "[nose]\nbeta_deg = 0\n[entry]\nspeed = 3\n",
+            &["nose.beta_deg", "(0, 90)"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\ndiameter = -0.05\n[entry]\nspeed = 3\n",
+            &["nose.diameter", "-0.05", "> 0"],
+        ),
+        (
+            "[nose]\nbeta_deg = nan\n[entry]\nspeed = 3\n",
+            &["nose.beta_deg", "NaN"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = inf\n",
+            &["entry.speed", "inf"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\nheight = 1\n",
+            &["entry", "exactly one"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\n",
+            &["entry", "exactly one"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = 0\n",
+            &["run.duration", "0", "> 0"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = -1\n",
+            &["run.duration", "-1"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = []\n",
+            &["N >= 1"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, -2]\nstiffness = 1\n",
+            &["projectile.masses[1]", "-2", "> 0"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = -1\n",
+            &["projectile.stiffness[0]", "-1", ">= 0"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = 1\ndamping = -3\n",
+            &["projectile.damping[0]", "-3"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"squishy\"\n",
+            &["projectile.spring", "squishy"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"firm\"\ndamping = -1\n",
+            &["projectile.damping", "-1"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\ncolour = 1\n[entry]\nspeed = 3\n",
+            &["unknown field", "colour"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[nose.fit]\ndecay = -1\n",
+            &["nose.fit.decay", "-1"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[water]\nrho = 0\n[entry]\nspeed = 3\n",
+            &["water.rho", "0"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nheight = -1\n",
+            &["entry.height", "-1"],
+        ),
+    ];
+    for (text, needles) in cases {
+        let e = err(text);
+        for n in needles {
+            assert!(
+                e.contains(n),
+                "error for\n{text}\nshould contain {n:?}: {e}"
+            );
+        }
+    }
+}
+
+#[test]
+fn a_toml_error_is_one_line_with_its_place() {
+    let e = err("[nose]\nbeta_deg = 60\nangle = 3\n[entry]\nspeed = 3\n");
+    assert!(!e.contains('\n'), "{e}");
+    assert!(e.contains("line 3, column 1") && e.contains("angle"), "{e}");
+    let e = err("[nose\n");
+    assert!(!e.contains('\n') && e.contains("line 1"), "{e}");
+}
+
+#[test]
+fn a_time_series_beyond_the_sample_limit_is_refused_with_the_way_out() {
+    let s = ScenarioSpec::from_toml(&format!("{BASE}[run]\noutput_interval = 1e-9\n"))
+        .unwrap()
+        .build()
+        .expect("the interval alone is fine: nothing is sampled until asked");
+    let e = s.sample_count(s.output_interval).unwrap_err().to_string();
+    for needle in [
+        "run.output_interval",
+        "1e-9",
+        "run.max_samples = 1e7",
+        "raise run.max_samples",
+        "100000001 samples",
+    ] {
+        assert!(e.contains(needle), "{needle}: {e}");
+    }
+    assert_eq!(s.sample_count(1e-4).unwrap(), 1001);
+    // From a height, the fall is sampled too.
+    let s = ScenarioSpec::from_toml(
+        "[nose]\nbeta_deg = 60\n[entry]\nheight = 0.5\n[run]\nmax_samples = 2000\n",
+    )
+    .unwrap()
+    .build()
+    .unwrap();
+    let fall = (2.0 * 0.5 / 9.81f64).sqrt();
+    assert!((s.span() - (fall + 0.1)).abs() < 1e-15);
+    assert!(
+        s.sample_count(1e-4)
+            .unwrap_err()
+            .to_string()
+            .contains("= 2000")
+    );
+    assert!(err(&format!("{BASE}[run]\nmax_samples = 0\n")).contains("run.max_samples"));
+}
+
+#[test]
+fn set_path_reaches_the_neck_profiles_and_names_a_wrong_field() {
+    let base = format!(
+        "{BASE}[projectile.neck]\nsegments = 4\nmass = 0.03\nstiffness = 3000\ndamping = 10\ndamping_profile = [1, 1, 1]\n"
+    );
+    let set = |path: &str, v: f64| -> Result<Scenario> {
+        let mut t: toml::Table = toml::from_str(&base).unwrap();
+        set_path(&mut t, path, v.into())?;
+        ScenarioSpec::from_table(t)?.build()
+    };
+    // A profile's ratio: the table is created.
+    let s = set("projectile.neck.stiffness_profile.geometric", 2.0).unwrap();
+    let k = &s.projectile.chain().stiffness;
+    assert!((k[1] / k[0] - 2.0).abs() < 1e-12 && (k[2] / k[1] - 2.0).abs() < 1e-12);
+    // One weight of a listed profile.
+    let s = set("projectile.neck.damping_profile.2", 3.0).unwrap();
+    let c = &s.projectile.chain().damping;
+    assert!((c[2] / c[0] - 3.0).abs() < 1e-12 && c[0] == c[1], "{c:?}");
+    // Wrong fields are named, with what is allowed.
+    for (path, needles) in [
+        (
+            "projectile.neck.stiffness_profile.geometrc",
+            &[
+                "geometrc",
+                "projectile.neck.stiffness_profile",
+                "{ geometric = r }",
+            ][..],
+        ),
+        (
+            "projectile.neck.damping_profile.3",
+            &[
+                "projectile.neck.damping_profile is a list of 3",
+                "damping_profile.2",
+            ],
+        ),
+        (
+            "projectile.neck.damping_profile.first",
+            &["projectile.neck.damping_profile.0"],
+        ),
+        (
+            "projectile.neck.stiffness.ratio",
+            &["projectile.neck.stiffness is 3000", "table"],
+        ),
+        (
+            "projectile.neck.stifness",
+            &["stifness", "stiffness_profile"],
+        ),
+        (
+            "projectile.neck.stiffness_profile.1",
+            &["projectile.neck.stiffness_profile = [..] in the base"],
+        ),
+    ] {
+        let e = set(path, 1.5).unwrap_err().to_string();
+        for n in needles {
+            assert!(e.contains(n), "{path}: {e} should contain {n:?}");
+        }
+    }
+    let mut t: toml::Table = toml::from_str("[projectile.neck]\nmass_profile = []\n").unwrap();
+    let e = set_path(&mut t, "projectile.neck.mass_profile.0", 1.0.into())
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("mass_profile is an empty list"), "{e}");
+}
+
+#[test]
+fn a_sweep_expands_its_grid_and_cases() {
+    let s = SweepSpec::from_toml(
+        "[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 80]\n\"projectile.spring\" = [\"rigid\", \"firm\", \"soft\"]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n",
+    )
+    .unwrap();
+    let runs = s.expand().unwrap();
+    assert_eq!(runs.len(), 2 * 3 * 2);
+    assert!(runs.iter().any(
+        |r| r.scenario.entry == Entry::Speed(5.4) && r.scenario.projectile.segments() == 2
+    ));
+    let bad = SweepSpec::from_toml("[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 120]\n").unwrap();
+    let e = bad.expand().unwrap_err().to_string();
+    assert!(
+        e.contains("nose.beta_deg=120") && e.contains("(0, 90)"),
+        "{e}"
+    );
+    let mut huge = SweepSpec::default();
+    for k in ["nose.beta_deg", "entry.speed", "nose.h_body"] {
+        huge.grid
+            .insert(k.into(), vec![toml::Value::from(1.0); 100]);
+    }
+    let e = huge.expand().unwrap_err().to_string();
+    assert!(
+        e.contains("1000000 runs") && e.contains("at most 100000"),
+        "{e}"
+    );
+}
