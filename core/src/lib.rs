@@ -32,8 +32,12 @@
 //! one declaration of every input and output), [`model`] (the nose, the law, the chain, the
 //! projectile and its Jacobian), [`solve`] (the solvers, apart from the problem), [`simulate`]
 //! (a drop run across the law's events, its peaks and metrics), [`paper`] (the paper's
-//! prototypes and numbers) and [`scenario`] (scenario and sweep files). The arrows point one
-//! way: `declare` at the bottom, then `solve`, `model`, `simulate`, `paper` and `scenario`.
+//! prototypes and numbers) and [`scenario`] (scenario and sweep files). No module imports one
+//! that imports it back. Between wings the arrows point down, from `scenario` through `paper`,
+//! `simulate` and `model` to `solve` and `declare`, with two exceptions that stay file to file:
+//! the output tables of `declare::observe` read the model's forces and projectile to say how
+//! each output is computed, and the damper's default in `declare::parameters` is the paper's,
+//! from `paper::prototypes` (numbers only, importing nothing).
 //! Every module keeps its earlier path at the crate root (`gannet_core::law`,
 //! `gannet_core::simulate::simulate`, ...).
 

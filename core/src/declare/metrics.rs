@@ -358,8 +358,8 @@ pub static ALL: [&Metric; 29] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::paper::numbers as paper;
     use crate::paper::presets::Spring;
-    use crate::paper::table3 as paper;
 
     #[test]
     fn the_table_names_every_number_of_the_json_once() {

@@ -193,16 +193,28 @@ impl ChainJacobian {
     }
 }
 
+/// The law at the nose's depth and velocity: its forces `f` and their partials by depth `ds`
+/// and by velocity `dv` ([`crate::model::law::WaterEntryLaw::partials`]).
+struct LawAt {
+    f: HydroForces,
+    ds: HydroForces,
+    dv: HydroForces,
+}
+
 impl Projectile {
     /// The exact Jacobian of [`Projectile::derivatives`] at state `y`, into `j` (made by
     /// [`ChainJacobian::new`] for this projectile's segment count). Linear in N, no allocation.
     pub fn jacobian(&self, y: &[f64], j: &mut ChainJacobian) {
         self.chain_jacobian(j);
         let (s, v) = (self.depth(y), self.nose_velocity(y));
-        let f = self.law().evaluate(s, v);
-        let (ds, dv) = self.law().partials(s, v);
-        self.nose_jacobian(y, &f, &ds, &dv, j);
-        self.work_jacobian(y, &f, &ds, &dv, j);
+        let (by_depth, by_velocity) = self.law().partials(s, v);
+        let law = LawAt {
+            f: self.law().evaluate(s, v),
+            ds: by_depth,
+            dv: by_velocity,
+        };
+        self.nose_jacobian(y, &law, j);
+        self.work_jacobian(y, &law, j);
     }
 
     /// The springs' and dampers' rows: segment i, `m_i a_i = m_i g + L_i - L_(i-1)`,
@@ -232,26 +244,19 @@ impl Projectile {
         }
     }
 
-    /// The nose's row, with the law's forces `f` at state `y` and their partials by depth `ds`
-    /// and velocity `dv`: `(m_N + m_a) a_N = m_N g - F_h(S, v_N) - L_(N-1)`, so besides its
+    /// The nose's row at state `y`: `(m_N + m_a) a_N = m_N g - F_h(S, v_N) - L_(N-1)`, so besides its
     /// link's terms (now over `m_N + m_a`) `d a_N/dS = -(dF_h/dS + a_N dm_a/dS) / (m_N + m_a)`
     /// and `d a_N/dv_N = -dF_h/dv / (m_N + m_a)`.
-    fn nose_jacobian(
-        &self,
-        y: &[f64],
-        f: &HydroForces,
-        ds: &HydroForces,
-        dv: &HydroForces,
-        j: &mut ChainJacobian,
-    ) {
+    fn nose_jacobian(&self, y: &[f64], law: &LawAt, j: &mut ChainJacobian) {
+        let LawAt { f, ds, dv } = law;
         let n = self.segments();
-        let c = self.chain();
-        let (m, k, damping) = (&c.masses, &c.stiffness, &c.damping);
+        let m = &self.chain().masses;
         let nose = n - 1;
         let total = m[nose] + f.added_mass;
         let scale = m[nose] / total;
+        // L_(N-1), the nose's link: k (x_N - x_(N-1)) + c (v_N - v_(N-1)).
         let link = if n > 1 {
-            k[n - 2] * (y[nose] - y[nose - 1]) + damping[n - 2] * (y[2 * n - 1] - y[2 * n - 2])
+            self.link_force(y, n - 2)
         } else {
             0.0
         };
@@ -266,14 +271,8 @@ impl Projectile {
 
     /// The work integrals' rates (the energy ledger, docs/model.md section 5): `F_d v_N`,
     /// `F_b v_N`, `sum c_j (de_j/dt)^2` and `0.5 dm/dS v_N^2 |v_N|`.
-    fn work_jacobian(
-        &self,
-        y: &[f64],
-        f: &HydroForces,
-        ds: &HydroForces,
-        dv: &HydroForces,
-        j: &mut ChainJacobian,
-    ) {
+    fn work_jacobian(&self, y: &[f64], law: &LawAt, j: &mut ChainJacobian) {
+        let LawAt { f, ds, dv } = law;
         let n = self.segments();
         let v = self.nose_velocity(y);
         let damping = &self.chain().damping;

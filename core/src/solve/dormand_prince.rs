@@ -4,46 +4,9 @@
 
 use super::stepper::{Method, SAFETY, StepState, Stepper, Trial};
 use super::system::OdeSystem;
+// The coefficients, read from the tableau: `T.a[i][j]` is Hairer's `a_(i+1)(j+1)` (rows and
+// columns from 0). The indices are constants, so each entry compiles to the number itself.
 use super::tableau::DORMAND_PRINCE_5 as T;
-
-// The coefficients the stages below use, read from the tableau at compile time (named as in
-// Hairer's DOPRI5, so that the loops read as the book's formulas).
-const C2: f64 = T.c[1];
-const C3: f64 = T.c[2];
-const C4: f64 = T.c[3];
-const C5: f64 = T.c[4];
-const A21: f64 = T.a[1][0];
-const A31: f64 = T.a[2][0];
-const A32: f64 = T.a[2][1];
-const A41: f64 = T.a[3][0];
-const A42: f64 = T.a[3][1];
-const A43: f64 = T.a[3][2];
-const A51: f64 = T.a[4][0];
-const A52: f64 = T.a[4][1];
-const A53: f64 = T.a[4][2];
-const A54: f64 = T.a[4][3];
-const A61: f64 = T.a[5][0];
-const A62: f64 = T.a[5][1];
-const A63: f64 = T.a[5][2];
-const A64: f64 = T.a[5][3];
-const A65: f64 = T.a[5][4];
-const A71: f64 = T.a[6][0];
-const A73: f64 = T.a[6][2];
-const A74: f64 = T.a[6][3];
-const A75: f64 = T.a[6][4];
-const A76: f64 = T.a[6][5];
-const E1: f64 = T.e[0];
-const E3: f64 = T.e[2];
-const E4: f64 = T.e[3];
-const E5: f64 = T.e[4];
-const E6: f64 = T.e[5];
-const E7: f64 = T.e[6];
-const D1: f64 = T.d[0];
-const D3: f64 = T.d[2];
-const D4: f64 = T.d[3];
-const D5: f64 = T.d[4];
-const D6: f64 = T.d[5];
-const D7: f64 = T.d[6];
 
 /// Dormand-Prince 5(4) (Hairer's DOPRI5) as a [`Method`]: its stages, and the PI step-size
 /// controller's memory.
@@ -109,58 +72,15 @@ impl<S: OdeSystem + ?Sized> Method<S> for DormandPrince {
     fn attempt(&mut self, sys: &S, st: &mut StepState, h: f64) -> Option<f64> {
         let n = st.y.len();
         let t = st.t;
-        let DormandPrince {
-            k2,
-            k3,
-            k4,
-            k5,
-            k6,
-            ytmp,
-            ..
-        } = self;
         let (y, k1, ynew, dynew) = st.trial();
         // Re-slicing everything to n lets the compiler drop the bounds checks in the loops.
         let (y, k1) = (&y[..n], &k1[..n]);
-        let (k2, k3, k4, k5, k6) = (
-            &mut k2[..n],
-            &mut k3[..n],
-            &mut k4[..n],
-            &mut k5[..n],
-            &mut k6[..n],
-        );
-        let (ytmp, ynew, dynew) = (&mut ytmp[..n], &mut ynew[..n], &mut dynew[..n]);
-        for i in 0..n {
-            ytmp[i] = y[i] + h * A21 * k1[i];
-        }
-        sys.rhs(t + C2 * h, ytmp, k2);
-        for i in 0..n {
-            ytmp[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i]);
-        }
-        sys.rhs(t + C3 * h, ytmp, k3);
-        for i in 0..n {
-            ytmp[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i]);
-        }
-        sys.rhs(t + C4 * h, ytmp, k4);
-        for i in 0..n {
-            ytmp[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i]);
-        }
-        sys.rhs(t + C5 * h, ytmp, k5);
-        for i in 0..n {
-            ytmp[i] =
-                y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i]);
-        }
-        sys.rhs(t + h, ytmp, k6);
-        for i in 0..n {
-            ynew[i] =
-                y[i] + h * (A71 * k1[i] + A73 * k3[i] + A74 * k4[i] + A75 * k5[i] + A76 * k6[i]);
-        }
+        let (ynew, dynew) = (&mut ynew[..n], &mut dynew[..n]);
+        self.stages(sys, t, h, y, k1);
+        self.solution(h, y, k1, ynew);
         sys.rhs(t + h, ynew, dynew);
-        // The error estimate, into the stage workspace (free now).
         let nc = sys.controlled_dim().min(n);
-        for i in 0..nc {
-            ytmp[i] = h
-                * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * dynew[i]);
-        }
+        self.error_estimate(h, k1, dynew, nc);
         st.stats.rhs_evals += 6;
         Some(st.error_norm(&self.ytmp, nc))
     }
@@ -183,7 +103,12 @@ impl<S: OdeSystem + ?Sized> Method<S> for DormandPrince {
             r[2 * n + i] = bspl;
             r[3 * n + i] = ydiff - h * dynew[i] - bspl;
             r[4 * n + i] = h
-                * (D1 * k1[i] + D3 * k3[i] + D4 * k4[i] + D5 * k5[i] + D6 * k6[i] + D7 * dynew[i]);
+                * (T.d[0] * k1[i]
+                    + T.d[2] * k3[i]
+                    + T.d[3] * k4[i]
+                    + T.d[4] * k5[i]
+                    + T.d[5] * k6[i]
+                    + T.d[6] * dynew[i]);
         }
     }
 
@@ -197,6 +122,93 @@ impl<S: OdeSystem + ?Sized> Method<S> for DormandPrince {
 
     fn reset(&mut self) {
         self.facold = 1e-4;
+    }
+}
+
+impl DormandPrince {
+    /// Stages 2 to 6 of a step of size `h` from `(t, y)`, where `k1 = f(t, y)`, into `k2`..`k6`.
+    #[inline]
+    fn stages<S: OdeSystem + ?Sized>(&mut self, sys: &S, t: f64, h: f64, y: &[f64], k1: &[f64]) {
+        let n = y.len();
+        let DormandPrince {
+            k2,
+            k3,
+            k4,
+            k5,
+            k6,
+            ytmp,
+            ..
+        } = self;
+        let (k2, k3, k4, k5, k6) = (
+            &mut k2[..n],
+            &mut k3[..n],
+            &mut k4[..n],
+            &mut k5[..n],
+            &mut k6[..n],
+        );
+        let ytmp = &mut ytmp[..n];
+        for i in 0..n {
+            ytmp[i] = y[i] + h * T.a[1][0] * k1[i];
+        }
+        sys.rhs(t + T.c[1] * h, ytmp, k2);
+        for i in 0..n {
+            ytmp[i] = y[i] + h * (T.a[2][0] * k1[i] + T.a[2][1] * k2[i]);
+        }
+        sys.rhs(t + T.c[2] * h, ytmp, k3);
+        for i in 0..n {
+            ytmp[i] = y[i] + h * (T.a[3][0] * k1[i] + T.a[3][1] * k2[i] + T.a[3][2] * k3[i]);
+        }
+        sys.rhs(t + T.c[3] * h, ytmp, k4);
+        for i in 0..n {
+            ytmp[i] = y[i]
+                + h * (T.a[4][0] * k1[i]
+                    + T.a[4][1] * k2[i]
+                    + T.a[4][2] * k3[i]
+                    + T.a[4][3] * k4[i]);
+        }
+        sys.rhs(t + T.c[4] * h, ytmp, k5);
+        for i in 0..n {
+            ytmp[i] = y[i]
+                + h * (T.a[5][0] * k1[i]
+                    + T.a[5][1] * k2[i]
+                    + T.a[5][2] * k3[i]
+                    + T.a[5][3] * k4[i]
+                    + T.a[5][4] * k5[i]);
+        }
+        sys.rhs(t + h, ytmp, k6);
+    }
+
+    /// The step's 5th-order solution `ynew` from its stages.
+    #[inline]
+    fn solution(&self, h: f64, y: &[f64], k1: &[f64], ynew: &mut [f64]) {
+        let n = y.len();
+        let (k3, k4, k5, k6) = (&self.k3[..n], &self.k4[..n], &self.k5[..n], &self.k6[..n]);
+        for i in 0..n {
+            ynew[i] = y[i]
+                + h * (T.a[6][0] * k1[i]
+                    + T.a[6][2] * k3[i]
+                    + T.a[6][3] * k4[i]
+                    + T.a[6][4] * k5[i]
+                    + T.a[6][5] * k6[i]);
+        }
+    }
+
+    /// The error estimate of the step, for its first `nc` components (the controlled ones),
+    /// into the stage workspace `ytmp` (free now); `dynew = f(ynew)` is the seventh stage.
+    #[inline]
+    fn error_estimate(&mut self, h: f64, k1: &[f64], dynew: &[f64], nc: usize) {
+        let n = k1.len();
+        let (k3, k4, k5, k6) = (&self.k3[..n], &self.k4[..n], &self.k5[..n], &self.k6[..n]);
+        let ytmp = &mut self.ytmp[..n];
+        for i in 0..nc {
+            ytmp[i] = h
+                * (T.e[0] * k1[i]
+                    + T.e[2] * k3[i]
+                    + T.e[3] * k4[i]
+                    + T.e[4] * k5[i]
+                    + T.e[5] * k6[i]
+                    + T.e[6] * dynew[i]);
+        }
     }
 }
 

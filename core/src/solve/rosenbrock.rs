@@ -31,6 +31,9 @@ use serde::{Deserialize, Serialize};
 
 use super::stepper::{MAX_SHRINK, Method, SAFETY, StepState, Stepper, Trial};
 use super::system::OdeSystem;
+// The coefficients, read from the tableau: `T.a[i][j]` is Hairer's `a_(i+1)(j+1)` (rows and
+// columns from 0), `T.h[k]` his `H_(k+2)j`. The indices are constants, so each entry compiles to
+// the number itself.
 use super::tableau::RODAS4 as T;
 
 /// The shifted matrix `I - a J` is singular (a pivot vanished): the step is too long.
@@ -55,46 +58,6 @@ pub trait StiffSystem: OdeSystem {
     /// Whether `j` was made for this system (a deserialized solver comes without one).
     fn fits(&self, j: &Self::Jacobian) -> bool;
 }
-
-// The coefficients the stages below use, read from the tableau at compile time (named as in
-// Hairer's RODAS).
-const GAMMA: f64 = T.gamma;
-const A21: f64 = T.a[1][0];
-const A31: f64 = T.a[2][0];
-const A32: f64 = T.a[2][1];
-const A41: f64 = T.a[3][0];
-const A42: f64 = T.a[3][1];
-const A43: f64 = T.a[3][2];
-const A51: f64 = T.a[4][0];
-const A52: f64 = T.a[4][1];
-const A53: f64 = T.a[4][2];
-const A54: f64 = T.a[4][3];
-const C21: f64 = T.c[1][0];
-const C31: f64 = T.c[2][0];
-const C32: f64 = T.c[2][1];
-const C41: f64 = T.c[3][0];
-const C42: f64 = T.c[3][1];
-const C43: f64 = T.c[3][2];
-const C51: f64 = T.c[4][0];
-const C52: f64 = T.c[4][1];
-const C53: f64 = T.c[4][2];
-const C54: f64 = T.c[4][3];
-const C61: f64 = T.c[5][0];
-const C62: f64 = T.c[5][1];
-const C63: f64 = T.c[5][2];
-const C64: f64 = T.c[5][3];
-const C65: f64 = T.c[5][4];
-// Dense output: y(t0 + th h) = (1 - th) y0 + th (y1 + (1 - th) (d1 + th d2)), d = H u.
-const H21: f64 = T.h[0][0];
-const H22: f64 = T.h[0][1];
-const H23: f64 = T.h[0][2];
-const H24: f64 = T.h[0][3];
-const H25: f64 = T.h[0][4];
-const H31: f64 = T.h[1][0];
-const H32: f64 = T.h[1][1];
-const H33: f64 = T.h[1][2];
-const H34: f64 = T.h[1][3];
-const H35: f64 = T.h[1][4];
 
 /// Step-size factors: at most 6 times longer, at least 5 times shorter ([`MAX_SHRINK`]), safety
 /// 0.9 ([`SAFETY`]) (RODAS's).
@@ -154,7 +117,7 @@ impl<J: ShiftedSolve, S: StiffSystem<Jacobian = J> + ?Sized> Method<S> for Rosen
         }
         sys.jacobian(st.y(), &mut self.jac);
         st.count(0, 1);
-        let hg = h * GAMMA;
+        let hg = h * T.gamma;
         self.jac.factor(hg).ok()?;
         let (y, f0, ynew, dynew) = st.trial();
         let (y, f0) = (&y[..n], &f0[..n]);
@@ -180,8 +143,16 @@ impl<J: ShiftedSolve, S: StiffSystem<Jacobian = J> + ?Sized> Method<S> for Rosen
         for i in 0..n {
             r[i] = y[i];
             r[n + i] = ynew[i] - y[i];
-            r[2 * n + i] = H21 * u1[i] + H22 * u2[i] + H23 * u3[i] + H24 * u4[i] + H25 * u5[i];
-            r[3 * n + i] = H31 * u1[i] + H32 * u2[i] + H33 * u3[i] + H34 * u4[i] + H35 * u5[i];
+            r[2 * n + i] = T.h[0][0] * u1[i]
+                + T.h[0][1] * u2[i]
+                + T.h[0][2] * u3[i]
+                + T.h[0][3] * u4[i]
+                + T.h[0][4] * u5[i];
+            r[3 * n + i] = T.h[1][0] * u1[i]
+                + T.h[1][1] * u2[i]
+                + T.h[1][2] * u3[i]
+                + T.h[1][3] * u4[i]
+                + T.h[1][4] * u5[i];
             r[4 * n + i] = 0.0;
         }
     }
@@ -231,20 +202,20 @@ impl<J: ShiftedSolve> Rosenbrock<J> {
         jac.solve(rtmp, u1);
         // Stage 2.
         for i in 0..n {
-            ytmp[i] = y[i] + A21 * u1[i];
+            ytmp[i] = y[i] + T.a[1][0] * u1[i];
         }
         sys.rhs(t, ytmp, rtmp);
         for i in 0..n {
-            rtmp[i] = hg * rtmp[i] + GAMMA * (C21 * u1[i]);
+            rtmp[i] = hg * rtmp[i] + T.gamma * (T.c[1][0] * u1[i]);
         }
         jac.solve(rtmp, u2);
         // Stage 3.
         for i in 0..n {
-            ytmp[i] = y[i] + A31 * u1[i] + A32 * u2[i];
+            ytmp[i] = y[i] + T.a[2][0] * u1[i] + T.a[2][1] * u2[i];
         }
         sys.rhs(t, ytmp, rtmp);
         for i in 0..n {
-            rtmp[i] = hg * rtmp[i] + GAMMA * (C31 * u1[i] + C32 * u2[i]);
+            rtmp[i] = hg * rtmp[i] + T.gamma * (T.c[2][0] * u1[i] + T.c[2][1] * u2[i]);
         }
         jac.solve(rtmp, u3);
     }
@@ -261,21 +232,30 @@ impl<J: ShiftedSolve> Rosenbrock<J> {
         let [u1, u2, u3, u4, u5, u6] = u;
         // Stage 4.
         for i in 0..n {
-            ytmp[i] = y[i] + A41 * u1[i] + A42 * u2[i] + A43 * u3[i];
+            ytmp[i] = y[i] + T.a[3][0] * u1[i] + T.a[3][1] * u2[i] + T.a[3][2] * u3[i];
         }
         sys.rhs(t, ytmp, rtmp);
         for i in 0..n {
-            rtmp[i] = hg * rtmp[i] + GAMMA * (C41 * u1[i] + C42 * u2[i] + C43 * u3[i]);
+            rtmp[i] = hg * rtmp[i]
+                + T.gamma * (T.c[3][0] * u1[i] + T.c[3][1] * u2[i] + T.c[3][2] * u3[i]);
         }
         jac.solve(rtmp, u4);
         // Stage 5.
         for i in 0..n {
-            ytmp[i] = y[i] + A51 * u1[i] + A52 * u2[i] + A53 * u3[i] + A54 * u4[i];
+            ytmp[i] = y[i]
+                + T.a[4][0] * u1[i]
+                + T.a[4][1] * u2[i]
+                + T.a[4][2] * u3[i]
+                + T.a[4][3] * u4[i];
         }
         sys.rhs(t, ytmp, rtmp);
         for i in 0..n {
-            rtmp[i] =
-                hg * rtmp[i] + GAMMA * (C51 * u1[i] + C52 * u2[i] + C53 * u3[i] + C54 * u4[i]);
+            rtmp[i] = hg * rtmp[i]
+                + T.gamma
+                    * (T.c[4][0] * u1[i]
+                        + T.c[4][1] * u2[i]
+                        + T.c[4][2] * u3[i]
+                        + T.c[4][3] * u4[i]);
         }
         jac.solve(rtmp, u5);
         // Stage 6, from the embedded (order 3) solution y0 + ... + u5.
@@ -285,7 +265,12 @@ impl<J: ShiftedSolve> Rosenbrock<J> {
         sys.rhs(t, ytmp, rtmp);
         for i in 0..n {
             rtmp[i] = hg * rtmp[i]
-                + GAMMA * (C61 * u1[i] + C62 * u2[i] + C63 * u3[i] + C64 * u4[i] + C65 * u5[i]);
+                + T.gamma
+                    * (T.c[5][0] * u1[i]
+                        + T.c[5][1] * u2[i]
+                        + T.c[5][2] * u3[i]
+                        + T.c[5][3] * u4[i]
+                        + T.c[5][4] * u5[i]);
         }
         jac.solve(rtmp, u6);
     }
