@@ -4,21 +4,44 @@
 //! segmented projectile (`SegmentedProjectile`), model exchange and co-simulation, from one shared
 //! library.
 //!
-//! The FMI glue is written once: the state machine, logging and FMU states in [`instance`], the
-//! 44 exported FMI 2.0 functions in [`exports`], the FMI 3.0 ones in [`exports::fmi3`],
-//! directional derivatives in [`directional`]. Each model lives in two small files under [`models`]
-//! (its variables, its equations) and implements [`model::Model`]; its modelDescription.xml is
-//! generated from its declaration by [`description`]. The physics is the core's; the model,
-//! its conventions and errata are written up in the repository's `docs/model.md`.
+//! The wings, from the bottom up (each imports only those below it):
+//!
+//! - [`model`]: what a model is: its declaration of variables ([`model::variables`]) and the
+//!   [`Model`](model::Model) trait of its equations.
+//! - [`description`]: modelDescription.xml (one writer, FMI 2.0 or 3.0) and
+//!   documentation/index.html, generated from the declaration.
+//! - [`models`]: the models this binary carries, each in two small files (its variables, its
+//!   equations), found by GUID; what goes into a .fmu archive.
+//! - [`instance`]: the version-neutral FMU core: the state machine, logging, FMU states,
+//!   stepping, events, directional and adjoint derivatives, written once.
+//! - [`fmi2`], [`fmi3`]: the thin shells, the C types and exported functions of each version,
+//!   which only translate the C signatures and status codes.
+//!
+//! The physics is the core's; the model, its conventions and errata are written up in the
+//! repository's `docs/model.md`.
 
 pub mod description;
-pub mod description3;
-pub mod directional;
-pub mod exports;
 pub mod fmi2;
 pub mod fmi3;
 pub mod instance;
 pub mod model;
 pub mod models;
-pub mod variables;
-pub mod xml;
+
+/// The earlier path of the FMI 2.0 exports ([`fmi2::functions`]) and, in [`exports::fmi3`], of
+/// the FMI 3.0 ones.
+pub mod exports {
+    pub use crate::fmi2::functions::*;
+
+    /// The earlier path of the FMI 3.0 exports ([`crate::fmi3::functions`]).
+    pub mod fmi3 {
+        pub use crate::fmi3::functions::*;
+    }
+}
+
+/// The earlier path of the FMI 3.0 description ([`description::fmi3`]).
+pub mod description3 {
+    pub use crate::description::fmi3::{Extra, extra, indicator_vr, model_description, time_vr};
+}
+
+pub use description::xml;
+pub use model::variables;

@@ -9,8 +9,8 @@ use gannet_core::parameters::{
     ADDED_MASS_COEFFICIENT, DECAY, DRAG_COEFFICIENT, PEAK_DEPTH_RATIO, USE_PAPER_FIT,
 };
 
+use crate::model::variables::{Declaration, Variable};
 use crate::model::{ModelInfo, core_error, ignored};
-use crate::variables::{Declaration, Variable};
 
 /// The value references of the switch and the fit values.
 #[derive(Debug, Clone)]

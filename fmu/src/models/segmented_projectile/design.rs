@@ -28,7 +28,7 @@ use gannet_core::simulate::Entry;
 use serde::{Deserialize, Serialize};
 
 use crate::model::DefaultExperiment;
-use crate::models::DEFAULT_EXPERIMENT;
+use crate::models::experiment::DEFAULT_EXPERIMENT;
 
 /// The file of the FMU's `resources/` folder that holds a packaged design.
 pub const RESOURCE: &str = "design.json";

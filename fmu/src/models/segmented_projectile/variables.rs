@@ -12,8 +12,8 @@ use gannet_core::projectile::QUADRATURES;
 
 use super::design::{Design, RESOURCE};
 use crate::model::ModelInfo;
+use crate::model::variables::{Declaration, Variable};
 use crate::models::fits::FitVars;
-use crate::variables::{Declaration, Variable};
 
 /// The value references of the variables the equations read or write.
 pub struct Vars {
@@ -157,7 +157,7 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
              the fits (<code>use_paper_fit = {}</code>), and the default experiment (stopTime its run.duration, tolerance its run.rtol, \
              stepSize its run.output_interval). The binary reads the design from <code>resources/{RESOURCE}</code> when it is instantiated; \
              a host sets any parameter over its start value.</p>",
-            crate::xml::esc(file),
+            crate::description::xml::esc(file),
             design.use_prototype_masses,
             design.fits.is_none()
         );

@@ -8,8 +8,8 @@ use gannet_core::parameters::{
 };
 
 use crate::model::ModelInfo;
+use crate::model::variables::{Declaration, Variable};
 use crate::models::fits::FitVars;
-use crate::variables::{Declaration, Variable};
 
 /// The value references of the variables the equations read or write.
 pub struct Vars {

@@ -7,8 +7,9 @@
 //!
 //! [`Model::tangent`]: crate::model::Model::tangent
 
-use crate::instance::{Instance, ModelState};
-use crate::variables::{Causality, Kind};
+use super::instance::Instance;
+use super::state::ModelState;
+use crate::model::variables::{Causality, Kind};
 
 impl Instance {
     /// The name of value reference `vr`, checked to exist.
@@ -75,7 +76,14 @@ impl Instance {
         Ok(out)
     }
 
-    fn check_seeds(&self, seeds: &[f64]) -> Result<(), String> {
+    /// Refuses knowns, unknowns or seeds that are not what a derivative is asked of.
+    fn check_request(&self, unknowns: &[u32], knowns: &[u32], seeds: &[f64]) -> Result<(), String> {
+        for &k in knowns {
+            self.check_known(k)?;
+        }
+        for &u in unknowns {
+            self.check_unknown(u)?;
+        }
         match seeds.iter().position(|s| !s.is_finite()) {
             Some(i) => Err(format!("seed {i} = {} is not finite", seeds[i])),
             None => Ok(()),
@@ -91,13 +99,7 @@ impl Instance {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> Result<(), String> {
-        for &k in knowns {
-            self.check_known(k)?;
-        }
-        for &u in unknowns {
-            self.check_unknown(u)?;
-        }
-        self.check_seeds(seed)?;
+        self.check_request(unknowns, knowns, seed)?;
         let mut full = vec![0.0; self.values.len()];
         for (&k, &s) in knowns.iter().zip(seed) {
             full[k as usize] += s;
@@ -118,13 +120,7 @@ impl Instance {
         seed: &[f64],
         sensitivity: &mut [f64],
     ) -> Result<(), String> {
-        for &k in knowns {
-            self.check_known(k)?;
-        }
-        for &u in unknowns {
-            self.check_unknown(u)?;
-        }
-        self.check_seeds(seed)?;
+        self.check_request(unknowns, knowns, seed)?;
         let mut unit = vec![0.0; self.values.len()];
         for (o, &k) in sensitivity.iter_mut().zip(knowns) {
             unit[k as usize] = 1.0;

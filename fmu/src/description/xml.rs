@@ -1,13 +1,12 @@
-//! What the FMI 2.0 ([`crate::description`]) and FMI 3.0 ([`crate::description3`])
-//! modelDescription.xml write alike: escaping and numbers, the unit definitions, the log
-//! categories, the default experiment, and the attributes every variable and every real
-//! variable carries.
+//! What the FMI 2.0 and FMI 3.0 modelDescription.xml write alike: escaping and numbers, the
+//! unit definitions, the log categories, the default experiment, and the attributes every
+//! variable and every real variable carries.
 
 use std::fmt::Write;
 
-use crate::instance::LOG_CATEGORIES;
-use crate::model::ModelInfo;
-use crate::variables::{Causality, Initial, UNITS, Variability, Variable};
+use crate::model::units::UNITS;
+use crate::model::variables::{Causality, Initial, Variability, Variable};
+use crate::model::{LOG_CATEGORIES, ModelInfo};
 
 /// `s` as XML attribute text.
 pub fn esc(s: &str) -> String {

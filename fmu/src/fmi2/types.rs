@@ -3,6 +3,8 @@
 
 use std::ffi::{c_char, c_int, c_uint, c_void};
 
+use crate::instance::Status;
+
 pub type fmi2Component = *mut c_void;
 pub type fmi2ComponentEnvironment = *mut c_void;
 pub type fmi2FMUstate = *mut c_void;
@@ -26,6 +28,19 @@ pub enum fmi2Status {
     fmi2Error = 3,
     fmi2Fatal = 4,
     fmi2Pending = 5,
+}
+
+impl From<Status> for fmi2Status {
+    /// The core's status: the same five values.
+    fn from(s: Status) -> Self {
+        match s {
+            Status::Ok => fmi2Status::fmi2OK,
+            Status::Warning => fmi2Status::fmi2Warning,
+            Status::Discard => fmi2Status::fmi2Discard,
+            Status::Error => fmi2Status::fmi2Error,
+            Status::Fatal => fmi2Status::fmi2Fatal,
+        }
+    }
 }
 
 #[repr(C)]

@@ -6,6 +6,8 @@
 
 use std::ffi::{c_char, c_void};
 
+use crate::instance::Status;
+
 pub type fmi3Instance = *mut c_void;
 pub type fmi3InstanceEnvironment = *mut c_void;
 pub type fmi3FMUState = *mut c_void;
@@ -42,16 +44,15 @@ pub enum fmi3Status {
     fmi3Fatal = 4,
 }
 
-impl From<crate::fmi2::fmi2Status> for fmi3Status {
-    /// The glue's statuses are FMI 2.0's, whose first five values are FMI 3.0's.
-    fn from(s: crate::fmi2::fmi2Status) -> Self {
-        use crate::fmi2::fmi2Status::*;
+impl From<Status> for fmi3Status {
+    /// The core's status: the same five values.
+    fn from(s: Status) -> Self {
         match s {
-            fmi2OK => fmi3Status::fmi3OK,
-            fmi2Warning => fmi3Status::fmi3Warning,
-            fmi2Discard => fmi3Status::fmi3Discard,
-            fmi2Error | fmi2Pending => fmi3Status::fmi3Error,
-            fmi2Fatal => fmi3Status::fmi3Fatal,
+            Status::Ok => fmi3Status::fmi3OK,
+            Status::Warning => fmi3Status::fmi3Warning,
+            Status::Discard => fmi3Status::fmi3Discard,
+            Status::Error => fmi3Status::fmi3Error,
+            Status::Fatal => fmi3Status::fmi3Fatal,
         }
     }
 }

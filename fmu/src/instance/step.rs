@@ -1,0 +1,58 @@
+//! Co-simulation, the same in both versions: one communication step, checked before and
+//! evaluated after, and FMI 3.0's step mode.
+
+use super::events::only_for;
+use super::handles::{Checked, Fail, fail};
+use super::instance::Instance;
+use super::state::{Interface, ModelState};
+use super::status::Status;
+
+/// Checks a step from `t` by `h` before taking it: a co-simulation instance, a positive finite
+/// step from the time the FMU is at, and outputs that can be handed out.
+pub fn check_step(inst: &mut Instance, function: &str, t: f64, h: f64) -> Checked<()> {
+    only_for(inst, Interface::CoSimulation, function)?;
+    if !(h.is_finite() && h > 0.0) {
+        return fail(format!(
+            "communicationStepSize = {h} is out of range: allowed > 0"
+        ));
+    }
+    if !t.is_finite() || (t - inst.time).abs() > 1e-9 * inst.time.abs().max(1.0) {
+        let now = inst.time;
+        return fail(format!(
+            "currentCommunicationPoint = {t} but the FMU is at t = {now}"
+        ));
+    }
+    inst.refresh().map_err(Fail::Why)
+}
+
+/// Takes the step checked by [`check_step`]: the model advances its states, the outputs are
+/// evaluated at `t + h`; a failure leaves the instance in StepFailed.
+pub fn advance(inst: &mut Instance, function: &str, t: f64, h: f64) -> Checked<Status> {
+    let Instance { model, values, .. } = inst;
+    if let Err(e) = model.do_step(values, t, h) {
+        inst.state = ModelState::StepFailed;
+        return Err(Fail::Logged(
+            inst.error(&format!("{function} from t = {t} by {h}: {e}")),
+        ));
+    }
+    inst.time = t + h;
+    inst.dirty = true;
+    if let Err(e) = inst.refresh() {
+        inst.state = ModelState::StepFailed;
+        return fail(e);
+    }
+    Ok(Status::Ok)
+}
+
+/// fmiDoStep: [`check_step`], then [`advance`].
+pub fn do_step(inst: &mut Instance, function: &str, t: f64, h: f64) -> Checked<Status> {
+    check_step(inst, function, t, h)?;
+    advance(inst, function, t, h)
+}
+
+/// fmi3EnterStepMode.
+pub fn enter_step_mode(inst: &mut Instance, function: &str) -> Checked<Status> {
+    only_for(inst, Interface::CoSimulation, function)?;
+    inst.state = ModelState::StepComplete;
+    Ok(Status::Ok)
+}
