@@ -130,8 +130,8 @@ fn dependencies(d: Option<&Vec<usize>>) -> String {
     )
 }
 
-/// modelDescription.xml for FMI 3.0 (the earlier path of
-/// [`super::write`]`(FmiVersion::Fmi3, ..)`).
+/// modelDescription.xml for FMI 3.0 (the earlier path of [`super::write()`] for
+/// [`super::FmiVersion::Fmi3`]).
 pub fn model_description(info: &ModelInfo, segments: Option<usize>) -> String {
     super::write(super::FmiVersion::Fmi3, info, segments)
 }

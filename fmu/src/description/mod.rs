@@ -2,10 +2,10 @@
 //! ([`crate::model`]) for either FMI version.
 //!
 //! Written by hand: `fmi-schema` 0.8 writes FMI 2.0 XML out of the XSD's element order and
-//! drops unit/min/max, and the format is small. One writer ([`writer`]) lays out what both
+//! drops unit/min/max, and the format is small. One writer (`writer.rs`) lays out what both
 //! versions share; [`fmi2`] and [`fmi3`] hold what each writes its own way, [`xml`] the pieces
 //! both write alike, [`token`] the GUID that ties a description to this binary,
-//! [`documentation`] the HTML page. A new element of both descriptions goes into the writer or
+//! [`mod@documentation`] the HTML page. A new element of both descriptions goes into the writer or
 //! [`xml`]; one that only a version has, into that version's file.
 
 pub mod documentation;
@@ -39,7 +39,7 @@ pub fn write(version: FmiVersion, info: &ModelInfo, segments: Option<usize>) -> 
     }
 }
 
-/// modelDescription.xml for FMI 2.0 (the earlier path of [`write`]`(FmiVersion::Fmi2, ..)`).
+/// modelDescription.xml for FMI 2.0 (the earlier path of [`write()`] for [`FmiVersion::Fmi2`]).
 pub fn model_description(info: &ModelInfo, segments: Option<usize>) -> String {
     write(FmiVersion::Fmi2, info, segments)
 }

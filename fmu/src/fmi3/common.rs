@@ -14,7 +14,7 @@ use crate::instance::fmu_state::{
 use crate::instance::handles::free_instance;
 use crate::instance::host::{counts, put, slice, slice_mut, text, texts};
 use crate::instance::lifecycle::{self, Instantiation};
-use crate::instance::{Fail, Interface, Logger, Sink, Status, c_text, mask, unsupported};
+use crate::instance::{Checked, Fail, Interface, Logger, Sink, Status, c_text, mask, unsupported};
 
 /// The host's log callback as the core's sink (not variadic in FMI 3.0, so a '%' in a message
 /// is safe).
@@ -46,6 +46,54 @@ fn request<'a>(
         note: " (FMI 3.0)",
         sink: sink(log, env),
     }
+}
+
+/// Which derivative the host asks for.
+enum Direction {
+    /// Directional: the seed has the knowns' length, the sensitivity the unknowns'.
+    Tangent,
+    /// Adjoint: the seed has the unknowns' length, the sensitivity the knowns'.
+    Adjoint,
+}
+
+/// A host array: pointer and length.
+type Array<T> = (*const T, usize);
+
+/// fmi3GetDirectionalDerivative and fmi3GetAdjointDerivative: the lengths checked against the
+/// direction, then the core's derivative.
+///
+/// # Safety
+/// Each non-null pointer points to its length of elements.
+unsafe fn derivative(
+    inst: &mut crate::instance::Instance,
+    direction: Direction,
+    ((unknowns, n_unknowns), (knowns, n_knowns), (seed, n_seed)): (
+        Array<fmi3ValueReference>,
+        Array<fmi3ValueReference>,
+        Array<fmi3Float64>,
+    ),
+    (sensitivity, n_sensitivity): (*mut fmi3Float64, usize),
+) -> Checked<Status> {
+    let (seed_of, sensitivity_of) = match direction {
+        Direction::Tangent => (("nKnowns", n_knowns), ("nUnknowns", n_unknowns)),
+        Direction::Adjoint => (("nUnknowns", n_unknowns), ("nKnowns", n_knowns)),
+    };
+    counts(("nSeed", n_seed), seed_of)?;
+    counts(("nSensitivity", n_sensitivity), sensitivity_of)?;
+    let (u, k) = unsafe {
+        (
+            slice(unknowns, n_unknowns, "unknowns")?,
+            slice(knowns, n_knowns, "knowns")?,
+        )
+    };
+    let seed = unsafe { slice(seed, n_seed, "seed")? };
+    let out = unsafe { slice_mut(sensitivity, n_sensitivity, "sensitivity")? };
+    match direction {
+        Direction::Tangent => inst.directional_derivative(u, k, seed, out),
+        Direction::Adjoint => inst.adjoint_derivative(u, k, seed, out),
+    }
+    .map_err(Fail::Why)?;
+    Ok(Status::Ok)
 }
 
 #[unsafe(no_mangle)]
@@ -195,13 +243,8 @@ export! {
         sensitivity: *mut fmi3Float64,
         n_sensitivity: usize,
     ) in mask::GET => |inst| unsafe {
-        counts(("nSeed", n_seed), ("nKnowns", n_knowns))?;
-        counts(("nSensitivity", n_sensitivity), ("nUnknowns", n_unknowns))?;
-        let (u, k) = (slice(unknowns, n_unknowns, "unknowns")?, slice(knowns, n_knowns, "knowns")?);
-        let seed = slice(seed, n_seed, "seed")?;
-        let out = slice_mut(sensitivity, n_sensitivity, "sensitivity")?;
-        inst.directional_derivative(u, k, seed, out).map_err(Fail::Why)?;
-        Ok(Status::Ok)
+        let request = ((unknowns, n_unknowns), (knowns, n_knowns), (seed, n_seed));
+        derivative(inst, Direction::Tangent, request, (sensitivity, n_sensitivity))
     }
 
     /// # Safety
@@ -217,13 +260,8 @@ export! {
         sensitivity: *mut fmi3Float64,
         n_sensitivity: usize,
     ) in mask::GET => |inst| unsafe {
-        counts(("nSeed", n_seed), ("nUnknowns", n_unknowns))?;
-        counts(("nSensitivity", n_sensitivity), ("nKnowns", n_knowns))?;
-        let (u, k) = (slice(unknowns, n_unknowns, "unknowns")?, slice(knowns, n_knowns, "knowns")?);
-        let seed = slice(seed, n_seed, "seed")?;
-        let out = slice_mut(sensitivity, n_sensitivity, "sensitivity")?;
-        inst.adjoint_derivative(u, k, seed, out).map_err(Fail::Why)?;
-        Ok(Status::Ok)
+        let request = ((unknowns, n_unknowns), (knowns, n_knowns), (seed, n_seed));
+        derivative(inst, Direction::Adjoint, request, (sensitivity, n_sensitivity))
     }
 
     fn fmi3EnterConfigurationMode() in mask::ANY => |inst| {

@@ -138,6 +138,22 @@ pub unsafe fn set_continuous_states(
     Ok(Status::Ok)
 }
 
+/// The host's array of `n` reals that a model-exchange getter writes, checked to hold `want`.
+///
+/// # Safety
+/// A non-null `p` points to `n` reals.
+unsafe fn host_reals<'a>(
+    inst: &Instance,
+    function: &str,
+    (p, n): (*mut f64, usize),
+    (count, name): Names,
+    want: usize,
+) -> Checked<&'a mut [f64]> {
+    only_for(inst, Interface::ModelExchange, function)?;
+    check_len(count, n, want)?;
+    unsafe { slice_mut(p, n, name) }
+}
+
 /// fmiGetDerivatives (2.0), fmi3GetContinuousStateDerivatives: evaluated alone when only they
 /// are asked for.
 ///
@@ -146,12 +162,11 @@ pub unsafe fn set_continuous_states(
 pub unsafe fn get_derivatives(
     inst: &mut Instance,
     function: &str,
-    (dx, nx): (*mut f64, usize),
-    (count, name): Names,
+    dx: (*mut f64, usize),
+    names: Names,
 ) -> Checked<Status> {
-    only_for(inst, Interface::ModelExchange, function)?;
-    check_len(count, nx, inst.model.info().derivatives.len())?;
-    let dx = unsafe { slice_mut(dx, nx, name)? };
+    let want = inst.model.info().derivatives.len();
+    let dx = unsafe { host_reals(inst, function, dx, names, want)? };
     inst.refresh_derivatives().map_err(Fail::Why)?;
     for (o, &vr) in dx.iter_mut().zip(&inst.model.info().derivatives) {
         *o = inst.values[vr];
@@ -166,12 +181,11 @@ pub unsafe fn get_derivatives(
 pub unsafe fn get_event_indicators(
     inst: &mut Instance,
     function: &str,
-    (ev, ni): (*mut f64, usize),
-    (count, name): Names,
+    ev: (*mut f64, usize),
+    names: Names,
 ) -> Checked<Status> {
-    only_for(inst, Interface::ModelExchange, function)?;
-    check_len(count, ni, inst.model.info().event_indicators)?;
-    let ev = unsafe { slice_mut(ev, ni, name)? };
+    let want = inst.model.info().event_indicators;
+    let ev = unsafe { host_reals(inst, function, ev, names, want)? };
     inst.model.event_indicators(&inst.values, ev);
     Ok(Status::Ok)
 }
@@ -183,12 +197,11 @@ pub unsafe fn get_event_indicators(
 pub unsafe fn get_continuous_states(
     inst: &mut Instance,
     function: &str,
-    (x, nx): (*mut f64, usize),
-    (count, name): Names,
+    x: (*mut f64, usize),
+    names: Names,
 ) -> Checked<Status> {
-    only_for(inst, Interface::ModelExchange, function)?;
-    check_len(count, nx, inst.model.info().states.len())?;
-    let x = unsafe { slice_mut(x, nx, name)? };
+    let want = inst.model.info().states.len();
+    let x = unsafe { host_reals(inst, function, x, names, want)? };
     for (o, &vr) in x.iter_mut().zip(&inst.model.info().states) {
         *o = inst.values[vr];
     }
@@ -202,12 +215,11 @@ pub unsafe fn get_continuous_states(
 pub unsafe fn get_nominals(
     inst: &mut Instance,
     function: &str,
-    (x, nx): (*mut f64, usize),
-    (count, name): Names,
+    x: (*mut f64, usize),
+    names: Names,
 ) -> Checked<Status> {
-    only_for(inst, Interface::ModelExchange, function)?;
-    check_len(count, nx, inst.model.info().states.len())?;
-    unsafe { slice_mut(x, nx, name)? }.fill(1.0);
+    let want = inst.model.info().states.len();
+    unsafe { host_reals(inst, function, x, names, want)? }.fill(1.0);
     Ok(Status::Ok)
 }
 

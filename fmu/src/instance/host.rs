@@ -13,7 +13,7 @@ pub fn non_null<T>(p: *const T, what: &str) -> Checked<()> {
     Ok(())
 }
 
-/// Refuses a null host array of `n > 0` elements: the check of [`slice`] and [`slice_mut`].
+/// Refuses a null host array of `n > 0` elements: the check of [`slice()`] and [`slice_mut`].
 fn check_array<T>(p: *const T, n: usize, what: &str) -> Checked<()> {
     if n > 0 && p.is_null() {
         return fail(format!("{what} is NULL for {n} elements"));
@@ -37,7 +37,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Checked<&'a [T]
 /// The slice behind a host array of `n` elements that the function writes.
 ///
 /// # Safety
-/// As [`slice`].
+/// As [`slice()`].
 pub unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Checked<&'a mut [T]> {
     check_array(p, n, what)?;
     match n {
@@ -66,7 +66,7 @@ pub fn counts((what, got): (&str, usize), (of, want): (&str, usize)) -> Checked<
 }
 
 /// The host's C string, if not NULL.
-pub fn text(p: *const c_char) -> Option<String> {
+pub(crate) fn text(p: *const c_char) -> Option<String> {
     // SAFETY: a non-null string of the host is NUL-terminated (FMI 2.0, 3.0).
     (!p.is_null()).then(|| unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
 }
@@ -74,7 +74,7 @@ pub fn text(p: *const c_char) -> Option<String> {
 /// The host's `n` C strings at `p`.
 ///
 /// # Safety
-/// As [`slice`]; each non-null string is NUL-terminated.
+/// As [`slice()`]; each non-null string is NUL-terminated.
 pub unsafe fn texts(p: *const *const c_char, n: usize, what: &str) -> Checked<Vec<Option<String>>> {
     Ok(unsafe { slice(p, n, what)? }
         .iter()

@@ -6,7 +6,7 @@
 //! - [`instance`]: the instance (value vector, model, evaluation on demand, checked get/set);
 //!   [`state`]: the state machine and its masks; [`status`]: the version-neutral status;
 //!   [`log`]: the one logger.
-//! - [`handles`]: the live instances and FMU states, and [`guard`](handles::guard), which runs
+//! - [`handles`]: the live instances and FMU states, and [`handles::guard`], which runs
 //!   every body; [`host`]: the host's pointers and arrays, checked; [`exports`]: the one export
 //!   macro.
 //! - The bodies: [`lifecycle`] (instantiate, set up, initialize, terminate, reset),

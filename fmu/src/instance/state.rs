@@ -54,14 +54,8 @@ pub mod mask {
     pub const EXIT_INIT: u32 = m(InitializationMode);
     pub const TERMINATE: u32 =
         m(EventMode) | m(ContinuousTimeMode) | m(StepComplete) | m(StepFailed);
-    pub const GET: u32 = m(InitializationMode)
-        | m(EventMode)
-        | m(ContinuousTimeMode)
-        | m(StepComplete)
-        | m(StepFailed)
-        | m(StepCanceled)
-        | m(Terminated)
-        | m(Error);
+    /// Every state but Instantiated.
+    pub const GET: u32 = ANY & !m(Instantiated);
     pub const SET_REAL: u32 = m(Instantiated)
         | m(InitializationMode)
         | m(EventMode)

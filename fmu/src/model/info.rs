@@ -37,7 +37,7 @@ impl ModelInfo {
     }
 
     /// Whether the model gives directional derivatives: it declares the dependencies of every
-    /// output and derivative (a model implementing [`Model::tangent`] does).
+    /// output and derivative (a model implementing [`Model::tangent`](super::Model::tangent) does).
     pub fn provides_directional_derivatives(&self) -> bool {
         let unknowns = self
             .variables

@@ -1,8 +1,8 @@
 //! The models this binary carries, each in a folder of small files: its variables (the
 //! declaration) and its equations (an implementation of [`crate::model::Model`]).
 //!
-//! - [`water_entry_force`]: the force law alone, for a host multibody code.
-//! - [`segmented_projectile`]: the whole projectile of N segments.
+//! - [`mod@water_entry_force`]: the force law alone, for a host multibody code.
+//! - [`mod@segmented_projectile`]: the whole projectile of N segments.
 //! - `fits`: the law's fitted coefficients as parameters, shared by both.
 //! - [`registry`]: a model by name or by GUID; [`resources`]: the FMU's resource folder;
 //!   [`package`]: what goes into one .fmu archive; [`experiment`]: the default experiment.

@@ -51,11 +51,6 @@ fn segment_role(i: usize, n: usize) -> &'static str {
 /// The variables of `design`'s projectile, every parameter starting at the design's value.
 pub fn declare(design: &Design) -> (ModelInfo, Vars) {
     let n = design.segments();
-    let chain = &design.chain;
-    let origin = match &design.source {
-        Some(file) => format!("{file}'s"),
-        None => format!("the {} deg prototype's", design.nose.beta_deg),
-    };
     let mut d = Declaration::default();
     let beta = d.add(Variable::parameter(&BETA).start(design.nose.beta_deg));
     let speed = d.add(Variable::parameter(&SPEED).start(design.speed));
@@ -63,6 +58,56 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
     let body_length = d.add(Variable::parameter(&BODY_LENGTH).start(design.nose.body_length));
     let density = d.add(Variable::parameter(&DENSITY).start(design.water.rho));
     let gravity = d.add(Variable::parameter(&GRAVITY).start(design.water.g));
+    let (masses, stiffness, damping) = declare_chain(&mut d, design);
+    let (states, derivatives) = declare_states(&mut d, n);
+    let outputs = declare_outputs(&mut d, n);
+    // Declared last, so that the value references of the variables before it stay those of
+    // the FMUs without it.
+    let use_prototype_masses = d
+        .add(Variable::switch(&USE_PROTOTYPE_MASSES).start(f64::from(design.use_prototype_masses)));
+    // The fits likewise after the variables of the FMUs without them.
+    let fit = FitVars::declare(&mut d, design.fits.is_none(), &design.fit_values());
+    let info = ModelInfo {
+        identifier: "SegmentedProjectile",
+        description: description(design),
+        states: states.clone().collect(),
+        derivatives: derivatives.clone().collect(),
+        variables: d.variables,
+        event_indicators: 3,
+        experiment: design.experiment,
+        documentation: documentation(design),
+    };
+    let vars = Vars {
+        segments: n,
+        beta,
+        speed,
+        diameter,
+        body_length,
+        density,
+        gravity,
+        use_prototype_masses,
+        fit,
+        masses,
+        stiffness,
+        damping,
+        states,
+        derivatives,
+        outputs,
+    };
+    (info, vars)
+}
+
+/// The chain's parameters: the segments' masses, the links' stiffness and damping.
+fn declare_chain(
+    d: &mut Declaration,
+    design: &Design,
+) -> (Range<usize>, Range<usize>, Range<usize>) {
+    let n = design.segments();
+    let chain = &design.chain;
+    let origin = match &design.source {
+        Some(file) => format!("{file}'s"),
+        None => format!("the {} deg prototype's", design.nose.beta_deg),
+    };
     let masses = d.add_each(n, |i| {
         Variable::parameter(&MASS)
             .element(i)
@@ -86,6 +131,11 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
             .start(chain.damping[j])
             .describe(format!("damping of link {}", j + 1))
     });
+    (masses, stiffness, damping)
+}
+
+/// The core's state vector (positions, velocities, the work integrals) and its derivatives.
+fn declare_states(d: &mut Declaration, n: usize) -> (Range<usize>, Range<usize>) {
     let mut states = d.add_each(n, |i| {
         Variable::state(&projectile::POSITION.quantity).element(i)
     });
@@ -115,42 +165,59 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
         };
         d.add(Variable::derivative(&state, s, unit));
     }
-    let mut outputs = vec![];
-    let mut output = |c: Column| {
-        let v = match c {
-            Column::Element(_, i) => Variable::output(c.quantity()).element(i),
-            _ => Variable::output(c.quantity()),
-        };
-        outputs.push((d.add(v), c));
-    };
-    output(Column::Scalar(&projectile::DEPTH));
-    output(Column::Scalar(&projectile::C_BODY));
-    output(Column::Scalar(&projectile::C_NOSE));
-    output(Column::Law(&law::F_HYDRO));
-    output(Column::Law(&law::F_UNSTEADY));
-    output(Column::Law(&law::F_DRAG));
-    output(Column::Law(&law::F_BUOYANCY));
-    output(Column::Law(&law::ADDED_MASS));
-    output(Column::Scalar(&projectile::E_KINETIC));
-    output(Column::Scalar(&projectile::E_SPRING));
-    output(Column::Scalar(&projectile::E_WATER));
-    output(Column::Scalar(&projectile::W_GRAVITY));
-    output(Column::Scalar(&projectile::LEDGER_RESIDUAL));
-    for i in 0..n {
-        output(Column::Element(&projectile::SPECIFIC_FORCE, i));
-    }
-    // Declared last, so that the value references of the variables before it stay those of
-    // the FMUs without it.
-    let use_prototype_masses = d
-        .add(Variable::switch(&USE_PROTOTYPE_MASSES).start(f64::from(design.use_prototype_masses)));
-    // The fits likewise after the variables of the FMUs without them.
-    let fit = FitVars::declare(&mut d, design.fits.is_none(), &design.fit_values());
+    (states, derivatives)
+}
+
+/// The outputs: the force coefficients, the law's forces, the energy ledger and every
+/// segment's specific force, each with its value reference.
+fn declare_outputs(d: &mut Declaration, n: usize) -> Vec<(usize, Column)> {
+    let scalars = [
+        Column::Scalar(&projectile::DEPTH),
+        Column::Scalar(&projectile::C_BODY),
+        Column::Scalar(&projectile::C_NOSE),
+        Column::Law(&law::F_HYDRO),
+        Column::Law(&law::F_UNSTEADY),
+        Column::Law(&law::F_DRAG),
+        Column::Law(&law::F_BUOYANCY),
+        Column::Law(&law::ADDED_MASS),
+        Column::Scalar(&projectile::E_KINETIC),
+        Column::Scalar(&projectile::E_SPRING),
+        Column::Scalar(&projectile::E_WATER),
+        Column::Scalar(&projectile::W_GRAVITY),
+        Column::Scalar(&projectile::LEDGER_RESIDUAL),
+    ];
+    let elements = (0..n).map(|i| Column::Element(&projectile::SPECIFIC_FORCE, i));
+    scalars
+        .into_iter()
+        .chain(elements)
+        .map(|c| {
+            let v = match c {
+                Column::Element(_, i) => Variable::output(c.quantity()).element(i),
+                _ => Variable::output(c.quantity()),
+            };
+            (d.add(v), c)
+        })
+        .collect()
+}
+
+/// The model's one-line description.
+fn description(design: &Design) -> String {
+    let n = design.segments();
     let mut description = format!(
         "A {n}-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose"
     );
-    let mut documentation = String::new();
     if let Some(file) = &design.source {
         description += &format!("; start values from the scenario {file}");
+    }
+    description
+}
+
+/// The documentation's text: where the design came from, then the segments, the masses, the
+/// events and the stepping.
+fn documentation(design: &Design) -> String {
+    let n = design.segments();
+    let mut documentation = String::new();
+    if let Some(file) = &design.source {
         documentation = format!(
             "<p>Packaged by <code>gannet fmu --scenario</code> from the scenario <code>{}</code>: N = {n}, and every parameter starts \
              as that design: beta_deg, d, h_body, rho, g, U0, the masses m[i] (<code>use_prototype_masses = {}</code>), the links' k[j] and c[j], \
@@ -167,17 +234,9 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
     } else {
         ""
     };
-    let info = ModelInfo {
-        identifier: "SegmentedProjectile",
-        description,
-        states: states.clone().collect(),
-        derivatives: derivatives.clone().collect(),
-        variables: d.variables,
-        event_indicators: 3,
-        experiment: design.experiment,
-        documentation: documentation
-            + &format!(
-                "<p>Segments are numbered from the rear: m[1] is the rear body, m[{n}] the nose, the only wetted segment. \
+    documentation
+        + &format!(
+            "<p>Segments are numbered from the rear: m[1] is the rear body, m[{n}] the nose, the only wetted segment. \
              Impact is at the start time with every segment at x = 0 moving down at U0 and the springs unloaded.</p>\
              <p>The masses: with <code>use_prototype_masses = true</code>{default} they are the paper's prototype's \
              for <code>beta_deg</code> (10 to 80 deg, the cone mass interpolated between the paper's angles) and the spring that \
@@ -189,24 +248,5 @@ pub fn declare(design: &Design) -> (ModelInfo, Vars) {
              Event indicators: S - L_p, S - h, S - (h + h_body), where the law changes form. \
              Co-simulation steps with the core's error-controlled Dormand-Prince solver at the tolerance given to fmi2SetupExperiment, \
              stopping on those events inside a step.</p>"
-            ),
-    };
-    let vars = Vars {
-        segments: n,
-        beta,
-        speed,
-        diameter,
-        body_length,
-        density,
-        gravity,
-        use_prototype_masses,
-        fit,
-        masses,
-        stiffness,
-        damping,
-        states,
-        derivatives,
-        outputs,
-    };
-    (info, vars)
+        )
 }

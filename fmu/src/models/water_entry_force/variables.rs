@@ -30,6 +30,8 @@ pub struct Vars {
     pub peak_depth: usize,
 }
 
+/// The law's variables: the nose and water as parameters, the fits, the depth, velocity and
+/// acceleration as inputs, the forces as outputs.
 pub fn declare() -> (ModelInfo, Vars) {
     let f = Fits::paper(BETA.default_value());
     let mut d = Declaration::default();
@@ -77,20 +79,24 @@ pub fn declare() -> (ModelInfo, Vars) {
         total,
         peak_depth,
     };
-    let info = ModelInfo {
+    (info(d.variables), vars)
+}
+
+/// The law's description and documentation around its `variables`.
+fn info(variables: Vec<Variable>) -> ModelInfo {
+    ModelInfo {
         identifier: "WaterEntryForce",
         description: "Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity".into(),
-        variables: d.variables,
+        variables,
         states: vec![],
         derivatives: vec![],
         event_indicators: 0,
-        experiment: super::super::DEFAULT_EXPERIMENT,
+        experiment: crate::models::experiment::DEFAULT_EXPERIMENT,
         documentation: "<p>Give the nose depth, velocity and acceleration as inputs (SI units, down positive); read the forces (up positive). \
             The recommended coupling is to add <code>added_mass</code> to the nose body's mass and apply <code>F_hydro</code>; \
             <code>F_total</code> includes the added-mass inertia as an explicit force, which diverges once the added mass exceeds the body's mass. \
             Out of the water (depth &lt;= 0) every force is zero. \
             <code>peak_depth</code> (L_p) depends on the parameters alone: a calculated parameter. \
             Inputs whose forces are too large for a number (a velocity of 1e200 m/s, say) answer fmi2Error, naming the inputs.</p>".into(),
-    };
-    (info, vars)
+    }
 }
