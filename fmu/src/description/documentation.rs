@@ -250,3 +250,23 @@ pub fn documentation_of(version: FmiVersion, info: &ModelInfo, segments: Option<
 pub fn documentation(info: &ModelInfo, segments: Option<usize>) -> String {
     documentation_of(FmiVersion::Fmi2, info, segments)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::models::packages;
+
+    /// The FMI 3.0 page is the 2.0 one but for the sentence naming the interfaces, as the
+    /// packager wrote it before the version switch.
+    #[test]
+    fn the_fmi3_page_differs_from_the_fmi2_one_in_the_interfaces_alone() {
+        for p in packages(2).unwrap() {
+            let (info, n) = (p.model.info(), p.segments);
+            let replaced = documentation(info, n).replace(
+                "FMI 2.0 model exchange and co-simulation",
+                "FMI 3.0 model exchange and co-simulation (instantiation token as the GUID)",
+            );
+            assert_eq!(documentation_of(FmiVersion::Fmi3, info, n), replaced);
+        }
+    }
+}
