@@ -12,7 +12,7 @@ use fmi::fmi2::instance::{Common, InstanceCS};
 use fmi::traits::FmiImport;
 use gannet_core::law::HydroForces;
 use gannet_core::presets::{self, Spring};
-use gannet_rapier::drop::{vertical_drop, vertical_drop_with_law};
+use gannet_rapier::drop::vertical_drop;
 use gannet_rapier::prelude::SegmentedProjectileBuilder;
 use gannet_rapier::wetted::ForceLaw;
 
@@ -120,14 +120,13 @@ fn run(a: Args) -> anyhow::Result<()> {
     let spring = Spring::parse("--spring", &a.spring)?;
     let chain = presets::prototype(a.cone, spring, presets::PAPER_DAMPING)?;
     let build = || SegmentedProjectileBuilder::paper(a.cone, spring);
-    let fmu = vertical_drop_with_law(
-        build()?,
+    let fmu = vertical_drop(
+        build()?.law(law),
         a.cone,
         &chain.masses,
         a.speed,
         a.dt,
         0.03,
-        Some(Box::new(law)),
     )?;
     let native = vertical_drop(build()?, a.cone, &chain.masses, a.speed, a.dt, 0.03)?;
     let dev = (fmu.c_max_body.unwrap_or(f64::NAN) - native.c_max_body.unwrap_or(f64::NAN))

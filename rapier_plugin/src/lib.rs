@@ -45,9 +45,9 @@ pub mod wetted;
 /// The names a scene needs.
 pub mod prelude {
     pub use crate::error::PluginError;
-    pub use crate::hook::{Diagnostics, WaterEntryHook};
+    pub use crate::hook::{Diagnostics, NoseAttachment, WaterEntryHook};
     pub use crate::projectile::{SegmentedProjectile, SegmentedProjectileBuilder};
     pub use crate::water::Water;
-    pub use crate::wetted::{Buoyancy, WettedBody};
+    pub use crate::wetted::{Buoyancy, ForceLaw, WettedBody};
     pub use gannet_core::presets::Spring;
 }

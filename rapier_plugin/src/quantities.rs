@@ -10,8 +10,6 @@
 
 use gannet_core::quantity::{Bound, Quantity, Range};
 
-use crate::hook::DEFAULT_ADDED_MASS_TOLERANCE;
-
 /// Length of a segment behind the nose (a cylinder of the nose's diameter), rear body first.
 pub static SEGMENT_LENGTH: Quantity = Quantity {
     key: "projectile.segment_lengths",
@@ -68,6 +66,10 @@ pub static CROSS_FLOW_DRAG: Quantity = Quantity {
     range: Range::NON_NEGATIVE,
     default: Some(0.0),
 };
+
+/// The default of [`WaterEntryHook::set_added_mass_tolerance`](crate::hook::WaterEntryHook::set_added_mass_tolerance),
+/// declared in [`ADDED_MASS_TOLERANCE`] (also `gannet_rapier::hook::DEFAULT_ADDED_MASS_TOLERANCE`).
+pub const DEFAULT_ADDED_MASS_TOLERANCE: f64 = 1e-3;
 
 /// How far the added mass rapier holds may lag the law's `m_a(S)`, as a fraction of the body's
 /// total mass `m + m_a`, set by

@@ -187,6 +187,13 @@ pub trait ForceLaw {
     fn forces(&mut self, depth: f64, velocity: f64) -> HydroForces;
 }
 
+/// A boxed law is a law: a `Box<dyn ForceLaw>` can be given wherever a law is taken.
+impl<L: ForceLaw + ?Sized> ForceLaw for Box<L> {
+    fn forces(&mut self, depth: f64, velocity: f64) -> HydroForces {
+        (**self).forces(depth, velocity)
+    }
+}
+
 impl ForceLaw for WaterEntryLaw {
     fn forces(&mut self, depth: f64, velocity: f64) -> HydroForces {
         self.evaluate(depth, velocity)

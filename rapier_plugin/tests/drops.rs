@@ -674,7 +674,7 @@ fn the_scenes_gravity_is_the_one_used() {
     );
 
     // The core's law for a nose attached in this world has its g (attach_in), also when the
-    // forces come from another law (attach_with_law_in): its buoyancy stages are rho 3.7 V_s.
+    // forces come from another law (NoseAttachment::law): its buoyancy stages are rho 3.7 V_s.
     let nose = gannet_core::nose::Nose::paper(60.0);
     let p = SegmentedProjectileBuilder::paper(60.0, Spring::Rigid)
         .unwrap()
@@ -696,14 +696,22 @@ fn the_scenes_gravity_is_the_one_used() {
     let other = w.bodies.insert(RigidBodyBuilder::dynamic());
     w.colliders
         .insert_with_parent(ColliderBuilder::cone(0.0075, 0.026), other, &mut w.bodies);
-    hook.attach_with_law_in(&mut w, other, WettedBody::cone(60.0), Box::new(user))
-        .unwrap();
+    hook.attach_in(
+        &mut w,
+        other,
+        NoseAttachment::new(WettedBody::cone(60.0)).law(user),
+    )
+    .unwrap();
     assert_eq!(hook.law(other).unwrap().water().g, g);
     // A scene's gravity the core refuses is refused, whichever law gives the forces.
     w.gravity = Vector::new(0.0, f64::NAN, 0.0);
     for with_user_law in [false, true] {
         let e = if with_user_law {
-            hook.attach_with_law_in(&mut w, other, WettedBody::cone(60.0), Box::new(user))
+            hook.attach_in(
+                &mut w,
+                other,
+                NoseAttachment::new(WettedBody::cone(60.0)).law(user),
+            )
         } else {
             hook.attach_in(&mut w, other, WettedBody::cone(60.0))
         }

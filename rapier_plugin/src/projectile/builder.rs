@@ -1,21 +1,16 @@
-//! A segmented projectile in rapier: N bodies from the rear body to the conical nose, joined by
-//! axial spring-dampers (and optional bending springs), with the nose attached to the hook.
-//!
-//! Links are multibody joints whose motors use `MotorModel::ForceBased` with target position 0:
-//! the force is then `k e + c de/dt` in N, the physical spring of the chain's equations (docs/model.md section 4; the default
-//! acceleration-based motor model of rapier would scale it by mass). Multibody joints integrate the
-//! springs implicitly, which keeps stiff springs on light segments stable.
+//! The builder of a segmented projectile, like rapier's own builders: a paper prototype, a
+//! scenario's projectile or a custom one, checked and put into a world with its nose on the hook.
 
-use rapier3d_f64::dynamics::{
-    GenericJointBuilder, JointAxesMask, JointAxis, MotorModel, MultibodyJointHandle,
-    RigidBodyBuilder, RigidBodyHandle,
-};
-use rapier3d_f64::geometry::ColliderBuilder;
-use rapier3d_f64::math::{Pose, Rotation, Vector};
+use rapier3d_f64::math::{Rotation, Vector};
 use rapier3d_f64::pipeline::PhysicsWorld;
 
+use super::insert::{
+    NoseCone, Placement, insert_bodies, insert_links, insert_rigid, start_multibody,
+};
+use super::parts::{Link, Segment, SegmentedProjectile};
+use super::shared_law::SharedLaw;
 use crate::error::Result;
-use crate::hook::WaterEntryHook;
+use crate::hook::{NoseAttachment, WaterEntryHook};
 use crate::quantities::{
     BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, NECK_SEGMENT_LENGTH, SEGMENT_LENGTH,
 };
@@ -26,26 +21,6 @@ use gannet_core::nose::Nose;
 use gannet_core::parameters::{BODY_LENGTH, DAMPING, DIAMETER, MASS, STIFFNESS};
 use gannet_core::presets::{self, PAPER_DAMPING, Spring};
 use gannet_core::scenario::Scenario;
-
-/// One segment behind the nose: its mass and length (a cylinder of the nose's diameter).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Segment {
-    /// Mass (kg), the core's [`MASS`].
-    pub mass: f64,
-    /// Length (m), [`SEGMENT_LENGTH`].
-    pub length: f64,
-}
-
-/// A link between two consecutive segments.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Link {
-    /// Axial stiffness (N/m) and damping (N s/m), the core's [`STIFFNESS`] and [`DAMPING`].
-    pub stiffness: f64,
-    pub damping: f64,
-    /// Bending stiffness (N m/rad) and damping (N m s/rad), [`BENDING_STIFFNESS`] and
-    /// [`BENDING_DAMPING`]; `None`: the link does not bend.
-    pub bending: Option<(f64, f64)>,
-}
 
 /// Builds a [`SegmentedProjectile`], like rapier's own builders.
 ///
@@ -68,19 +43,8 @@ pub struct SegmentedProjectileBuilder {
     velocity: Vector,
     cross_flow_drag: f64,
     buoyancy: Buoyancy,
-}
-
-/// The bodies and joints of a built projectile.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SegmentedProjectile {
-    /// Every body, rear body first, nose last.
-    pub segments: Vec<RigidBodyHandle>,
-    /// The links, rear first.
-    pub links: Vec<MultibodyJointHandle>,
-    /// The nose (attached to the hook).
-    pub nose: RigidBodyHandle,
-    /// The rear body (the accelerometer's).
-    pub rear: RigidBodyHandle,
+    /// The nose's forces, `None`: the core's law.
+    law: Option<SharedLaw>,
 }
 
 impl SegmentedProjectileBuilder {
@@ -185,6 +149,7 @@ impl SegmentedProjectileBuilder {
             velocity: Vector::ZERO,
             cross_flow_drag: CROSS_FLOW_DRAG.default_value(),
             buoyancy: Buoyancy::Geometry,
+            law: None,
         }
     }
 
@@ -241,6 +206,13 @@ impl SegmentedProjectileBuilder {
     /// Cross-flow drag coefficient on the nose, [`CROSS_FLOW_DRAG`] (0: off).
     pub fn cross_flow_drag(mut self, c: f64) -> Self {
         self.cross_flow_drag = c;
+        self
+    }
+    /// Take the nose's forces from `law` instead of the core's (an FMU of the law, say); the
+    /// builder's description still gives the nose's geometry. The builder's clones and every
+    /// projectile built from them share this one law.
+    pub fn law(mut self, law: impl ForceLaw + 'static) -> Self {
+        self.law = Some(SharedLaw::new(law));
         self
     }
 
@@ -313,59 +285,32 @@ impl SegmentedProjectileBuilder {
         Ok(())
     }
 
-    /// Insert the bodies, colliders and joints into `world`, and attach the nose to `hook` (every
-    /// segment floats).
+    /// Insert the bodies, colliders and joints into `world`, and attach the nose to `hook`
+    /// with the builder's [`law`](Self::law) (every segment floats, unless the buoyancy is the
+    /// paper's).
     pub fn build(
         &self,
         world: &mut PhysicsWorld,
         hook: &mut WaterEntryHook,
     ) -> Result<SegmentedProjectile> {
-        self.build_with_law(world, hook, None)
-    }
-
-    /// [`Self::build`], with the nose's forces from `law` instead of the core's (an FMU, say).
-    pub fn build_with_law(
-        &self,
-        world: &mut PhysicsWorld,
-        hook: &mut WaterEntryHook,
-        law: Option<Box<dyn ForceLaw>>,
-    ) -> Result<SegmentedProjectile> {
         self.validate()?;
-        let dir = self.direction.normalize();
+        let direction = self.direction.normalize();
         // Bodies are built along their local +Y, rotated so that +Y is where the nose points.
-        let rot = Rotation::from_rotation_arc(Vector::Y, dir);
+        let at = Placement {
+            tip: self.tip,
+            direction,
+            rotation: Rotation::from_rotation_arc(Vector::Y, direction),
+            velocity: self.velocity,
+        };
         let nose = self.nose();
-        let (h, r) = (nose.cone_height(), nose.radius());
-        let rigid = self.links.is_empty();
-        let mut handles = vec![];
-        let body_at = |center_back: f64| Pose::from_parts(self.tip - dir * center_back, rot);
-        // Segments behind the nose, from the nose backwards, then reversed to rear-first order.
-        let mut back = h; // distance from the tip to the back of the part placed last
-        let mut placed = vec![];
-        if rigid {
-            // One body: the cone at its origin and the segments as further colliders behind it.
-            let body = world.bodies.insert(
-                RigidBodyBuilder::dynamic()
-                    .pose(body_at(0.5 * h))
-                    .linvel(self.velocity)
-                    .ccd_enabled(false),
-            );
-            world.colliders.insert_with_parent(
-                ColliderBuilder::cone(0.5 * h, r).mass(self.nose_mass),
-                body,
-                &mut world.bodies,
-            );
-            let mut off = 0.5 * h;
-            for s in &self.segments {
-                let c = ColliderBuilder::cylinder(0.5 * s.length, r)
-                    .mass(s.mass)
-                    .translation(Vector::new(0.0, -(off + 0.5 * s.length), 0.0));
-                world
-                    .colliders
-                    .insert_with_parent(c, body, &mut world.bodies);
-                off += s.length;
-            }
-            attach(world, hook, body, self.wetted(), law)?;
+        let cone = NoseCone {
+            height: nose.cone_height(),
+            radius: nose.radius(),
+            mass: self.nose_mass,
+        };
+        if self.links.is_empty() {
+            let body = insert_rigid(world, &at, &cone, &self.segments);
+            hook.attach_in(world, body, self.attachment())?;
             return Ok(SegmentedProjectile {
                 segments: vec![body],
                 links: vec![],
@@ -373,100 +318,31 @@ impl SegmentedProjectileBuilder {
                 rear: body,
             });
         }
-        let nose_body = world.bodies.insert(
-            RigidBodyBuilder::dynamic()
-                .pose(body_at(0.5 * h))
-                .linvel(self.velocity),
-        );
-        world.colliders.insert_with_parent(
-            ColliderBuilder::cone(0.5 * h, r).mass(self.nose_mass),
-            nose_body,
-            &mut world.bodies,
-        );
-        for s in self.segments.iter().rev() {
-            let b = world.bodies.insert(
-                RigidBodyBuilder::dynamic()
-                    .pose(body_at(back + 0.5 * s.length))
-                    .linvel(self.velocity),
-            );
-            world.colliders.insert_with_parent(
-                ColliderBuilder::cylinder(0.5 * s.length, r).mass(s.mass),
-                b,
-                &mut world.bodies,
-            );
-            placed.push((b, s.length));
-            back += s.length;
-        }
-        placed.reverse();
-        handles.extend(placed.iter().map(|p| p.0));
-        handles.push(nose_body);
-        // Half-lengths along +Y of every body, rear first, to place the joint anchors.
-        let mut half: Vec<f64> = placed.iter().map(|p| 0.5 * p.1).collect();
-        half.push(0.5 * h);
-        let mut links = vec![];
-        for (j, l) in self.links.iter().enumerate() {
-            let (parent, child) = (handles[j], handles[j + 1]);
-            // A bending link frees all three rotations: rapier 0.36's multibody joints do not
-            // implement exactly two free angular axes (`todo!()` in MultibodyJoint::jacobian), so
-            // the twist gets a torsion spring as stiff as the bending one.
-            let locked = if l.bending.is_some() {
-                JointAxesMask::LIN_Y | JointAxesMask::LIN_Z
-            } else {
-                JointAxesMask::LOCKED_PRISMATIC_AXES
-            };
-            let mut jb = GenericJointBuilder::new(locked)
-                .local_axis1(Vector::Y)
-                .local_axis2(Vector::Y)
-                .local_anchor1(Vector::new(0.0, half[j], 0.0))
-                .local_anchor2(Vector::new(0.0, -half[j + 1], 0.0))
-                .contacts_enabled(false)
-                .motor_position(JointAxis::LinX, 0.0, l.stiffness, l.damping)
-                .motor_model(JointAxis::LinX, MotorModel::ForceBased);
-            if let Some((kb, cb)) = l.bending {
-                for ax in [JointAxis::AngX, JointAxis::AngY, JointAxis::AngZ] {
-                    jb = jb
-                        .motor_position(ax, 0.0, kb, cb)
-                        .motor_model(ax, MotorModel::ForceBased);
-                }
-            }
-            let handle = world
-                .multibody_joints
-                .insert(parent, child, jb.build(), true)
-                .ok_or_else(|| {
-                    invalid(
-                        "projectile.links",
-                        format!("link {j}"),
-                        "a tree of bodies (rapier refused the multibody joint)",
-                    )
-                })?;
-            links.push(handle);
-        }
-        // A multibody keeps its velocity in generalized coordinates: the free root's first three
-        // are its linear velocity; every link starts at rest relative to it.
-        if let Some((mb, _)) = links
-            .first()
-            .and_then(|&l| world.multibody_joints.get_mut(l))
-        {
-            let mut gv = mb.generalized_velocity_mut();
-            gv.fill(0.0);
-            if gv.len() >= 3 {
-                gv[0] = self.velocity.x;
-                gv[1] = self.velocity.y;
-                gv[2] = self.velocity.z;
-            }
-        }
+        let (handles, half) = insert_bodies(world, &at, &cone, &self.segments);
+        let links = insert_links(world, &handles, &half, &self.links)?;
+        start_multibody(world, &links, self.velocity);
+        let nose_body = handles[handles.len() - 1];
         if self.buoyancy == Buoyancy::Geometry {
             for &b in &handles[..handles.len() - 1] {
                 hook.float(&mut world.bodies, &world.colliders, b)?;
             }
         }
-        attach(world, hook, nose_body, self.wetted(), law)?;
+        hook.attach_in(world, nose_body, self.attachment())?;
         Ok(SegmentedProjectile {
             rear: handles[0],
             nose: nose_body,
             segments: handles,
             links,
         })
+    }
+
+    /// The nose and its law, as the hook attaches it.
+    fn attachment(&self) -> NoseAttachment {
+        let nose = NoseAttachment::new(self.wetted());
+        match &self.law {
+            Some(law) => nose.law(law.clone()),
+            None => nose,
+        }
     }
 
     /// The nose body's wetted description: its tip half a cone height up its local +Y.
@@ -479,18 +355,5 @@ impl SegmentedProjectileBuilder {
             .body_length(nose.body_length)
             .cross_flow_drag(self.cross_flow_drag)
             .buoyancy(self.buoyancy)
-    }
-}
-
-fn attach(
-    world: &mut PhysicsWorld,
-    hook: &mut WaterEntryHook,
-    body: RigidBodyHandle,
-    nose: WettedBody,
-    law: Option<Box<dyn ForceLaw>>,
-) -> Result<()> {
-    match law {
-        None => hook.attach_in(world, body, nose),
-        Some(l) => hook.attach_with_law_in(world, body, nose, l),
     }
 }
