@@ -22,13 +22,16 @@ use gannet_core::simulate::{Entry, RunOptions, simulate};
 pub struct Comparison {
     /// The scene's buoyancy convention.
     pub buoyancy: Buoyancy,
+    /// The drop in rapier.
     pub scene: DropResult,
+    /// The core's run of the prototype.
     pub core: Metrics,
     /// The scene's body peak `C_max` and its `t*`, read as the core read its own
     /// (`core.peak_kind_body`, docs/model.md section 5): the first local maximum of `C_body`
     /// ([`DropResult::c_max_body`]), or where the core's run has none (the sharp cones), the
     /// value where the scene's nose first reached the core's peak depth `L_p`.
     pub c_max_body: Option<f64>,
+    /// `t*` of [`Self::c_max_body`].
     pub t_star_max_body: Option<f64>,
 }
 

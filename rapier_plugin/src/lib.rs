@@ -31,6 +31,18 @@
 //! let nose = water.diagnostics(projectile.nose).unwrap();
 //! println!("depth {} m, added mass {} kg", nose.depth, nose.added_mass);
 //! ```
+//!
+//! A nose's forces can come from another [`ForceLaw`](wetted::ForceLaw) (an FMU of the law, a
+//! user's model) as a builder option, `.law(my_law)`: on the projectile's builder
+//! ([`SegmentedProjectileBuilder::law`](projectile::SegmentedProjectileBuilder::law)) or on a
+//! nose attached by hand ([`NoseAttachment::law`](hook::NoseAttachment::law)).
+//!
+//! The modules, bottom up: [`error`], [`quantities`] (the plugin's declared inputs and
+//! outputs), [`water`] and [`wetted`] (the water, a wetted nose and its force law),
+//! [`geometry`] (submerged volumes, one file a shape), [`hook`] (the per-step forces),
+//! [`projectile`] (the segmented projectile's builder), and the studies on top: [`drop`](mod@drop) (a
+//! vertical drop measured as the paper measures it) and [`compare`] (a drop beside the core's
+//! run).
 
 pub mod compare;
 pub mod drop;

@@ -28,6 +28,7 @@ impl Water {
         }
     }
 
+    /// The water's density `rho` (kg/m^3), checked with [`DENSITY`] when the hook takes a body.
     pub fn density(mut self, rho: f64) -> Self {
         self.density = rho;
         self

@@ -103,30 +103,38 @@ impl WettedBody {
         }
     }
 
+    /// Where the nose tip is (local frame).
     pub fn tip(mut self, local: Vector) -> Self {
         self.tip = local;
         self
     }
+    /// The direction the nose points (local frame), from the base to the tip; normalized on
+    /// attach.
     pub fn axis(mut self, local: Vector) -> Self {
         self.axis = local;
         self
     }
+    /// The base diameter (m).
     pub fn diameter(mut self, d: f64) -> Self {
         self.diameter = d;
         self
     }
+    /// The length of body behind the cone (m).
     pub fn body_length(mut self, l: f64) -> Self {
         self.body_length = l;
         self
     }
+    /// Your own fits in place of the paper's polynomials.
     pub fn fits(mut self, f: FitOverrides) -> Self {
         self.fits = f;
         self
     }
+    /// Where the body's buoyancy comes from ([`Buoyancy`]).
     pub fn buoyancy(mut self, b: Buoyancy) -> Self {
         self.buoyancy = b;
         self
     }
+    /// The cross-flow drag coefficient [`CROSS_FLOW_DRAG`] (0: off).
     pub fn cross_flow_drag(mut self, c: f64) -> Self {
         self.cross_flow_drag = c;
         self
