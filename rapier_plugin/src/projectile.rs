@@ -9,7 +9,7 @@
 //! The wing, bottom up: the parts ([`Segment`], [`Link`]) and what a build gives
 //! ([`SegmentedProjectile`]); the law a builder's projectiles share (`shared_law`); putting the
 //! bodies, colliders and joints into a world (`insert`); and the builder,
-//! [`SegmentedProjectileBuilder`].
+//! [`SegmentedProjectileBuilder`] (`projectile/builder.rs`).
 
 mod builder;
 mod insert;
