@@ -29,6 +29,24 @@ use gannet_core::scenario::Scenario;
 /// `projectile.masses[i]` and `projectile.segment_lengths[i]`, link `j` is
 /// `projectile.stiffness[j]`, `projectile.damping[j]`, `projectile.bending_stiffness[j]` and
 /// `projectile.bending_damping[j]`.
+///
+/// ```no_run
+/// # use gannet_rapier::prelude::*;
+/// # use rapier3d_f64::prelude::*;
+/// # let mut world = PhysicsWorld::default();
+/// # let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
+/// // The nose's forces from another law (here the core's at another gravity; an FMU, say).
+/// let my_law = WettedBody::cone(60.0).law(1000.0, 9.81).unwrap();
+/// let projectile = SegmentedProjectileBuilder::paper(60.0, Spring::Firm)
+///     .unwrap()
+///     .law(my_law)
+///     .velocity(Vector::new(0.0, -3.1, 0.0))
+///     .build(&mut world, &mut hook)
+///     .unwrap();
+/// ```
+///
+/// The builder holds its [`law`](Self::law) behind an `Rc`, shared by its clones, so it stays
+/// on the thread that made it, as the hook that takes the law does.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SegmentedProjectileBuilder {
     beta_deg: f64,
