@@ -1,85 +1,8 @@
-//! `gannet`: the water-entry force law of the paper, reproduced and swept.
+//! `gannet`: the water-entry force law of the paper, reproduced and swept. The command line
+//! lives in the library's [`gannet::cli`] wing; this is only its door.
 
 use std::process::ExitCode;
 
-use clap::{Parser, Subcommand};
-
-mod args;
-mod commands;
-mod fmu_package;
-mod fmu_package3;
-mod portable;
-mod series;
-mod stdout;
-mod study;
-
-/// Water-entry forces on conical noses and segmented projectiles (Boom et al.): reproduce the
-/// paper, run one drop, or sweep designs.
-#[derive(Debug, Parser)]
-#[command(name = "gannet", version, about, long_about = None)]
-struct Cli {
-    #[command(subcommand)]
-    command: Command,
-}
-
-#[derive(Debug, Subcommand)]
-enum Command {
-    /// Run one drop and print its metrics (C_max, t*_max, jerk, impulse, omega0, energy).
-    Simulate(commands::simulate::SimulateArgs),
-    /// Reproduce the paper's Table 3 (rigid, 2.2 m/s) beside the paper's columns.
-    Table(commands::table::TableArgs),
-    /// Run a design sweep in parallel: one CSV row per run, and the paper's figures.
-    Sweep(commands::sweep::SweepArgs),
-    /// Evaluate the force law on a grid of depths and velocities.
-    Law(commands::law::LawArgs),
-    /// Package the FMUs (WaterEntryForce, SegmentedProjectile), ME and CS: FMI 2.0, or 3.0 with --fmi-version 3.
-    Fmu(commands::fmu::FmuArgs),
-    /// The paper's study in one command: table, 90-run study, force-time plots, figures, summary.
-    Paper(commands::paper::PaperArgs),
-    /// Minimise a metric of a drop over design fields, subject to bounds on other metrics.
-    Optimize(commands::optimize::OptimizeArgs),
-}
-
-/// The commands print through [`stdout::print`], which ends quietly on a closed pipe; anything
-/// printed with `println!` elsewhere would panic there instead: end quietly too.
-fn quiet_on_a_closed_pipe() {
-    let default = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        let p = info.payload();
-        let msg = p
-            .downcast_ref::<String>()
-            .map(String::as_str)
-            .or_else(|| p.downcast_ref::<&str>().copied())
-            .unwrap_or("");
-        if msg.starts_with("failed printing to stdout") && msg.contains("Broken pipe") {
-            std::process::exit(0);
-        }
-        default(info)
-    }));
-}
-
 fn main() -> ExitCode {
-    quiet_on_a_closed_pipe();
-    let cli = match Cli::try_parse() {
-        Ok(c) => c,
-        Err(e) => {
-            use clap::CommandFactory;
-            return gannet::report::usage_error(e, &Cli::command());
-        }
-    };
-    let r = match &cli.command {
-        Command::Simulate(a) => commands::simulate::run(a),
-        Command::Table(a) => commands::table::run(a),
-        Command::Sweep(a) => commands::sweep::run(a),
-        Command::Fmu(a) => commands::fmu::run(a),
-        Command::Law(a) => commands::law::run(a),
-        Command::Paper(a) => commands::paper::run(a),
-        Command::Optimize(a) => commands::optimize::run(a),
-    };
-    match r {
-        Ok(()) => ExitCode::SUCCESS,
-        // The reader went away (`gannet paper | head`): what it read was all it wanted.
-        Err(e) if e.downcast_ref::<stdout::ClosedPipe>().is_some() => ExitCode::SUCCESS,
-        Err(e) => gannet::report::error(&format!("{e:#}")),
-    }
+    gannet::cli::main()
 }

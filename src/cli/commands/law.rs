@@ -5,8 +5,13 @@ use clap::Args;
 use gannet_core::law::{Water, WaterEntryLaw};
 use gannet_core::nose::Nose;
 use gannet_core::observe::law::ALL as OUTPUTS;
-use gannet_core::parameters::{BETA, BODY_LENGTH, DEPTH, DIAMETER, VELOCITY};
+use gannet_core::parameters::{BODY_LENGTH, DEPTH, DIAMETER, VELOCITY};
 use gannet_core::quantity::number;
+
+use crate::cli::flags::{self, name_the_flag};
+
+/// The flags of `law` that set the nose's fields (see [`flags::SCENARIO_FLAGS`]).
+const NOSE_FLAGS: [&str; 3] = ["--cone", "--diameter", "--h-body"];
 
 #[derive(Debug, Args)]
 pub struct LawArgs {
@@ -15,21 +20,21 @@ pub struct LawArgs {
         long,
         value_name = "DEG",
         default_value_t = 60.0,
-        allow_negative_numbers = true, value_parser = crate::args::number
+        allow_negative_numbers = true, value_parser = flags::number
     )]
     pub cone: f64,
     /// Base diameter, m.
-    #[arg(long, value_name = "m", default_value_t = DIAMETER.default_value(), allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "m", default_value_t = DIAMETER.default_value(), allow_negative_numbers = true, value_parser = flags::number)]
     pub diameter: f64,
     /// Body length behind the cone, m.
-    #[arg(long, value_name = "m", default_value_t = BODY_LENGTH.default_value(), allow_negative_numbers = true, value_parser = crate::args::number)]
+    #[arg(long, value_name = "m", default_value_t = BODY_LENGTH.default_value(), allow_negative_numbers = true, value_parser = flags::number)]
     pub h_body: f64,
     /// Depths S, m, comma-separated.
     #[arg(
         long,
         value_name = "m,..",
         value_delimiter = ',',
-        allow_negative_numbers = true, value_parser = crate::args::number,
+        allow_negative_numbers = true, value_parser = flags::number,
         required = true
     )]
     pub depth: Vec<f64>,
@@ -38,7 +43,7 @@ pub struct LawArgs {
         long,
         value_name = "m/s,..",
         value_delimiter = ',',
-        allow_negative_numbers = true, value_parser = crate::args::number,
+        allow_negative_numbers = true, value_parser = flags::number,
         required = true
     )]
     pub velocity: Vec<f64>,
@@ -53,23 +58,7 @@ const MAX_POINTS: usize = 1_000_000;
 pub fn run(a: &LawArgs) -> Result<()> {
     // An error about the nose starts with the flag that set the field.
     let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())
-        .map_err(|e| {
-            let field = match &e {
-                gannet_core::Error::Invalid(p) => p.field.as_str(),
-                _ => "",
-            };
-            let flag = [
-                ("--cone", &BETA),
-                ("--diameter", &DIAMETER),
-                ("--h-body", &BODY_LENGTH),
-            ]
-            .into_iter()
-            .find(|(_, q)| q.key == field);
-            match flag {
-                Some((flag, _)) => anyhow!("{flag}: {e}"),
-                None => e.into(),
-            }
-        })?;
+        .map_err(|e| name_the_flag(e, |flag| NOSE_FLAGS.contains(&flag)))?;
     for (flag, q, values) in [
         ("--depth", &DEPTH, &a.depth),
         ("--velocity", &VELOCITY, &a.velocity),
@@ -149,5 +138,5 @@ pub fn run(a: &LawArgs) -> Result<()> {
         text += &line;
         text.push('\n');
     }
-    crate::stdout::print(&text)
+    crate::cli::stdout::print(&text)
 }

@@ -8,8 +8,7 @@ use clap::Args;
 use gannet_core::quantity::number;
 use gannet_fmu::models::{Design, Package, design_package};
 
-use crate::fmu_package;
-use crate::fmu_package3::FMI3;
+use crate::package::{archive, check, layout, library};
 
 #[derive(Debug, Args)]
 pub struct FmuArgs {
@@ -50,11 +49,11 @@ pub struct FmuArgs {
 
 pub fn run(a: &FmuArgs) -> Result<()> {
     if !a.check.is_empty() {
-        return fmu_package::check_fmus(&a.check);
+        return check::check_fmus(&a.check);
     }
     if let Some(d) = &a.descriptions {
-        for layout in [&fmu_package::FMI2, &FMI3] {
-            for f in fmu_package::write_descriptions(d, layout)? {
+        for layout in layout::ALL {
+            for f in archive::write_descriptions(d, layout)? {
                 crate::out!("wrote {}", f.display());
             }
         }
@@ -66,22 +65,17 @@ pub fn run(a: &FmuArgs) -> Result<()> {
     gannet_fmu::models::packages(a.segments).map_err(anyhow::Error::msg)?;
     let lib = match &a.library {
         Some(l) => l.clone(),
-        None => fmu_package::default_library()?,
+        None => library::default_library()?,
     };
-    let layout = match a.fmi_version {
-        3 => &FMI3,
-        _ => &fmu_package::FMI2,
-    };
+    let layout = layout::for_version(a.fmi_version);
     let Some((package, notes)) = scenario else {
-        let written =
-            fmu_package::package_version(&a.out, a.segments, layout, &lib, a.require_portable)?;
+        let written = archive::package(&a.out, a.segments, layout, &lib, a.require_portable)?;
         for f in written {
             crate::out!("wrote {}", f.display());
         }
         return Ok(());
     };
-    let written =
-        fmu_package::package_models(&a.out, &[package], layout, &lib, a.require_portable)?;
+    let written = archive::package_models(&a.out, &[package], layout, &lib, a.require_portable)?;
     for f in written {
         crate::out!("wrote {}", f.display());
     }
@@ -94,7 +88,7 @@ pub fn run(a: &FmuArgs) -> Result<()> {
 /// The SegmentedProjectile of the scenario `file` and what to say about it: the design packaged,
 /// the default experiment, and a note for each field the FMU does not carry.
 fn scenario_package(file: &Path) -> Result<(Package, Vec<String>)> {
-    let spec = crate::args::read_scenario(file)?;
+    let spec = crate::cli::drop_args::read_scenario(file)?;
     let source = file.file_name().map_or_else(
         || file.display().to_string(),
         |f| f.to_string_lossy().into_owned(),

@@ -19,7 +19,7 @@ pub fn run(a: &TableArgs) -> Result<()> {
     if a.json {
         crate::out!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
-        crate::stdout::print(&text(&rows))?;
+        crate::cli::stdout::print(&text(&rows))?;
     }
     Ok(())
 }

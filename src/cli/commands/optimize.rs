@@ -11,9 +11,15 @@ use gannet_core::presets::Spring;
 use gannet_core::scenario::ScenarioSpec;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 
-use crate::series;
-use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise};
-use gannet::plot::{self, Colour, Dash, Look, Marker, Panel, Series, Shape};
+use crate::figures::{
+    self,
+    plot::{Colour, Dash, Look},
+    search::{Curve, Search, SearchHistory},
+};
+use crate::study::optimizer::{
+    Aggregate, Constraint, Evaluation, Problem, Variable, metric, minimise,
+};
+use crate::study::series;
 
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
@@ -50,7 +56,7 @@ pub struct OptimizeArgs {
 }
 
 fn problem(a: &OptimizeArgs, bar: ProgressBar) -> Result<Problem> {
-    let text = gannet::paths::read_input("--scenario", &a.scenario)?;
+    let text = crate::cli::paths::read_input("--scenario", &a.scenario)?;
     // Parsed once through the checked reader, so that its errors name the file.
     ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.scenario.display()))?;
     let base: toml::Table = toml::from_str(&text)?;
@@ -168,7 +174,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     }
     let p = problem(a, bar.clone())?;
     // The output folder is checked (and made) before the search, not after it.
-    gannet::paths::output_folder("--out", &a.out)?;
+    crate::cli::paths::output_folder("--out", &a.out)?;
     minimise(&p)?;
     bar.finish_and_clear();
     let best = p.best().context("no design could be evaluated")?;
@@ -273,85 +279,49 @@ fn write_history(p: &Problem, path: &Path) -> Result<()> {
 }
 
 /// The objective against the evaluations, and the best design's C_body(t*) against the rigid
-/// projectile and the paper's firm spring on the same nose.
+/// projectile and the paper's firm spring on the same nose, into optimize.png.
 fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
+    let history = search_history(p);
+    let speed = p.speeds.first().copied();
+    let beta = best.beta_deg()?;
+    let curves = comparison_curves(best, speed)?;
+    let search = Search {
+        objective: &p.objective.quantity,
+        history,
+        beta,
+        speed,
+        curves,
+    };
+    figures::search::draw(&search, &out.join("optimize.png"))
+}
+
+/// Every design tried, `(evaluation, objective)`: the feasible ones, the others, and the best
+/// feasible objective so far.
+fn search_history(p: &Problem) -> SearchHistory {
     let h = p.history.lock().unwrap_or_else(|e| e.into_inner());
     let mut so_far = f64::INFINITY;
-    // Every design tried: the feasible ones filled, the others hollow.
-    let (mut feasible, mut infeasible) = (vec![], vec![]);
-    let mut running = vec![];
+    let mut history = SearchHistory::default();
     for (i, e) in h.iter().enumerate() {
+        let x = (i + 1) as f64;
         if let Some(f) = e.objective {
-            let x = (i + 1) as f64;
             if e.feasible {
-                feasible.push((x, f));
-            } else {
-                infeasible.push((x, f));
-            }
-            if e.feasible {
+                history.feasible.push((x, f));
                 so_far = so_far.min(f);
+            } else {
+                history.infeasible.push((x, f));
             }
         }
         if so_far.is_finite() {
-            running.push(((i + 1) as f64, so_far));
+            history.running.push((x, so_far));
         }
     }
-    drop(h);
-    let q = &p.objective.quantity;
-    // A log axis when the designs' objectives span more than two decades (all positive).
-    let ys = || feasible.iter().chain(&infeasible).map(|&(_, y)| y);
-    let (lo, hi) = ys().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), y| {
-        (a.min(y), b.max(y))
-    });
-    let log_y = lo > 0.0 && hi / lo > 100.0;
-    // The figures write a pure number's unit `-`.
-    let unit = match q.unit {
-        "1" | "" => "-",
-        u => u,
-    };
-    let dot = |filled| Marker {
-        shape: Shape::Circle,
-        filled,
-    };
-    let mut series = vec![];
-    if !feasible.is_empty() {
-        series.push(Series::new(
-            "design tried, feasible",
-            feasible,
-            Look::points(Colour::Grey, dot(true)),
-        ));
-    }
-    if !infeasible.is_empty() {
-        series.push(Series::new(
-            "design tried, infeasible",
-            infeasible,
-            Look::points(Colour::Palette(3), dot(false)),
-        ));
-    }
-    series.push(Series::new(
-        "best feasible so far",
-        running,
-        Look::line(Colour::Black),
-    ));
-    let history = Panel {
-        title: format!("{} over the search", q.name),
-        x_label: "design (evaluation)".into(),
-        y_label: format!("{} ({unit})", q.name),
-        series,
-        log_y,
-        ..Default::default()
-    };
-    let beta = best.beta_deg()?;
-    let speed = p.speeds.first().copied();
-    let mut curves = Panel {
-        title: match speed {
-            Some(u) => format!("C_body of the best design, beta = {beta} deg, U0 = {u} m/s"),
-            None => format!("C_body of the best design, beta = {beta} deg"),
-        },
-        x_label: "t* = t U0 / h (-)".into(),
-        y_label: "C_body (-)".into(),
-        ..Default::default()
-    };
+    history
+}
+
+/// C_body(t*) of the best design, and of the paper's rigid projectile and firm spring on the
+/// same nose, each at `speed` (else its own entry), sampled a hundredth of h/U0 apart over 4 to
+/// 12 h/U0; a design that does not build is left out.
+fn comparison_curves(best: &ScenarioSpec, speed: Option<f64>) -> Result<Vec<Curve>> {
     // The paper's colours for its springs (rigid blue, firm orange); the best design in black.
     let mut designs = vec![(
         "best design".to_string(),
@@ -370,6 +340,7 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
         s.projectile.spring = Some(spring.label());
         designs.push((format!("paper, {}", spring.label()), s, look));
     }
+    let mut curves = vec![];
     for (label, mut s, look) in designs {
         if let Some(u) = speed {
             s.entry = gannet_core::scenario::EntrySpec {
@@ -377,27 +348,19 @@ fn draw(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<()> {
                 height: None,
             };
         }
-        let Ok(sc) = s.build() else { continue };
+        let Ok(mut sc) = s.build() else { continue };
         let h = sc.projectile.law().cone_height();
         let u0 = sc.entry.impact_speed(sc.projectile.law().water().g);
-        let mut sc = sc;
         sc.run.duration = sc.run.duration.min(12.0 * h / u0).max(4.0 * h / u0);
         let (x, y) = (T_STAR.quantity.name, C_BODY.quantity.name);
         let ts = series::record(&sc, h / u0 / 100.0, &[x, y])?;
-        curves.series.push(Series::new(label, ts.xy(x, y), look));
+        curves.push(Curve {
+            label,
+            points: ts.xy(x, y),
+            look,
+        });
     }
-    // The t* axis from its first value to a round one past the last.
-    let ts = curves
-        .series
-        .iter()
-        .flat_map(|s| s.points.iter().map(|q| q.0));
-    let (t0, t1) = ts.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), t| {
-        (a.min(t), b.max(t))
-    });
-    if t0.is_finite() && t1 > t0 {
-        curves.x_range = Some((t0.min(0.0).floor(), t1.ceil()));
-    }
-    plot::draw(&out.join("optimize.png"), &[history, curves], 1, 2)
+    Ok(curves)
 }
 
 /// The best design's neck study (N > 2), at the first speed like its C_body curve: the link
@@ -412,5 +375,5 @@ fn neck_plots(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<Vec<PathBu
     }
     let sc = spec.build()?;
     let title = format!("best design, {}", super::simulate::title(&sc));
-    gannet::neck_plots::for_scenario(&sc, &out.join("optimize.png"), &title)
+    crate::cli::neck_study::for_scenario(&sc, &out.join("optimize.png"), &title)
 }

@@ -1,12 +1,15 @@
 //! `gannet sweep`: a design sweep run in parallel, one CSV row per run, and the paper's figures.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
 use gannet_core::scenario::{ScenarioSpec, SweepSpec};
 
-use crate::study;
+use crate::cli::flags::{self, field_of};
+use crate::figures;
+use crate::study::energy::energy_traces;
+use crate::study::sweep::{self as study, RunResult};
 
 #[derive(Debug, Args)]
 pub struct SweepArgs {
@@ -21,7 +24,7 @@ pub struct SweepArgs {
         value_name = "DEG,..",
         value_delimiter = ',',
         allow_negative_numbers = true,
-        value_parser = crate::args::number
+        value_parser = flags::number
     )]
     pub cone: Vec<f64>,
     /// Springs to sweep: rigid, firm, soft or N/m, comma-separated (sets projectile.spring).
@@ -38,7 +41,7 @@ pub struct SweepArgs {
         value_name = "m/s,..",
         value_delimiter = ',',
         allow_negative_numbers = true,
-        value_parser = crate::args::number
+        value_parser = flags::number
     )]
     pub speed: Vec<f64>,
     /// Any scenario field: --set nose.h_body=0.1,0.25 (repeatable).
@@ -63,7 +66,7 @@ fn value(s: &str) -> toml::Value {
 pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
     let mut spec = match &a.file {
         Some(f) => {
-            let text = gannet::paths::read_input("sweep FILE", f)?;
+            let text = crate::cli::paths::read_input("sweep FILE", f)?;
             SweepSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
         }
         None => SweepSpec {
@@ -73,19 +76,19 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
     };
     if !a.cone.is_empty() {
         spec.grid.insert(
-            "nose.beta_deg".into(),
+            field_of("--cone").into(),
             a.cone.iter().map(|&c| c.into()).collect(),
         );
     }
     if !a.spring.is_empty() {
         spec.grid.insert(
-            "projectile.spring".into(),
+            field_of("--spring").into(),
             a.spring.iter().map(|s| s.clone().into()).collect(),
         );
     }
     if !a.speed.is_empty() {
         spec.grid.insert(
-            "entry.speed".into(),
+            field_of("--speed").into(),
             a.speed.iter().map(|&u| u.into()).collect(),
         );
         if let Some(e) = spec.base.get_mut("entry").and_then(|e| e.as_table_mut()) {
@@ -104,7 +107,7 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
 
 pub fn run(a: &SweepArgs) -> Result<()> {
     let runs = spec(a)?.expand()?;
-    gannet::paths::output_folder("--out", &a.out)?;
+    crate::cli::paths::output_folder("--out", &a.out)?;
     let n = runs.len();
     let t = std::time::Instant::now();
     let results = study::run_all(runs)?;
@@ -116,9 +119,39 @@ pub fn run(a: &SweepArgs) -> Result<()> {
         csv.display()
     );
     if !a.no_plots {
-        for f in study::figures(&results, &a.out)? {
+        for f in figures(&results, &a.out)? {
             crate::out!("figure {}", f.display());
         }
     }
     Ok(())
+}
+
+/// The sweep's figures into `dir`: Figs. 7 (a-d), 9 and 10 (a, b) over every run, and Fig. 8
+/// over the runs at the highest impact speed, down to the deepest body end.
+fn figures(results: &[RunResult], dir: &Path) -> Result<Vec<PathBuf>> {
+    let all: Vec<&RunResult> = results.iter().collect();
+    let mut written = vec![];
+    let f = dir.join("fig7_peaks_vs_omega.png");
+    figures::sweep::fig7(&all, &f)?;
+    written.push(f);
+    let f = dir.join("fig9_impulse_vs_speed.png");
+    figures::sweep::fig9(&all, &f)?;
+    written.push(f);
+    let f = dir.join("fig10_jerk_vs_speed.png");
+    figures::sweep::fig10(&all, &f)?;
+    written.push(f);
+    let top = results.iter().map(|r| r.metrics.u0).fold(0.0, f64::max);
+    let fast: Vec<&RunResult> = results.iter().filter(|r| r.metrics.u0 == top).collect();
+    let depth = fast
+        .iter()
+        .map(|r| {
+            let n = r.scenario.projectile.law().nose();
+            r.metrics.cone_height + n.body_length
+        })
+        .fold(0.0, f64::max);
+    let f = dir.join("fig8_energy_vs_depth.png");
+    let traces = energy_traces(&fast, depth)?;
+    figures::sweep::fig8(&fast, &traces, depth, &f)?;
+    written.push(f);
+    Ok(written)
 }

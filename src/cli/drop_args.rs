@@ -1,10 +1,13 @@
-//! Flags that describe one drop, turned into a scenario through the same checks as a file.
+//! Flags that describe one drop, turned into a scenario through the same checks as a file; an
+//! error about a field a flag set names the flag ([`super::flags`]).
 
 use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
 use gannet_core::scenario::{EntrySpec, PerLink, Scenario, ScenarioSpec};
+
+use super::flags::{self, name_the_flag};
 
 /// The projectile, the entry and the run, from flags and/or a scenario file.
 #[derive(Debug, Clone, Args)]
@@ -14,7 +17,7 @@ pub struct DropArgs {
     pub scenario: Option<PathBuf>,
     /// Cone half-angle beta in degrees, in (0, 90) [default: 60]. Paper prototypes exist for
     /// 10..80 deg; between the paper's angles the cone mass is interpolated.
-    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = number)]
+    #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = flags::number)]
     pub cone: Option<f64>,
     /// rigid, firm (8.16 N/mm), soft (1.74 N/mm) or a stiffness in N/m [default: firm].
     #[arg(
@@ -24,7 +27,7 @@ pub struct DropArgs {
     )]
     pub spring: Option<String>,
     /// Damper between nose and body, N s/m [default: 10, the paper's].
-    #[arg(long, value_name = "N s/m", allow_negative_numbers = true, value_parser = number)]
+    #[arg(long, value_name = "N s/m", allow_negative_numbers = true, value_parser = flags::number)]
     pub damping: Option<f64>,
     /// Impact speed U0, m/s [default: 3.1].
     #[arg(
@@ -32,43 +35,26 @@ pub struct DropArgs {
         value_name = "m/s",
         conflicts_with = "height",
         allow_negative_numbers = true,
-        value_parser = number
+        value_parser = flags::number
     )]
     pub speed: Option<f64>,
     /// Drop height of the nose tip above the water, m (U0 = sqrt(2 g H)).
-    #[arg(long, value_name = "m", allow_negative_numbers = true, value_parser = number)]
+    #[arg(long, value_name = "m", allow_negative_numbers = true, value_parser = flags::number)]
     pub height: Option<f64>,
     /// Simulated time after impact, s [default: 0.1].
-    #[arg(long, value_name = "s", allow_negative_numbers = true, value_parser = number)]
+    #[arg(long, value_name = "s", allow_negative_numbers = true, value_parser = flags::number)]
     pub duration: Option<f64>,
-}
-
-/// A number on the command line: what clap says when it is not one.
-pub fn number(s: &str) -> Result<f64, String> {
-    s.trim()
-        .parse()
-        .map_err(|_| "not a number (allowed: a number such as 60, 2.5 or 1e-3)".to_string())
 }
 
 /// The scenario file `f`, parsed (not yet checked: [`ScenarioSpec::build`] does that); an error
 /// names the file.
 pub fn read_scenario(f: &Path) -> Result<ScenarioSpec> {
-    let text = gannet::paths::read_input("--scenario", f)?;
+    let text = super::paths::read_input("--scenario", f)?;
     ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))
 }
 
-/// The scenario field each flag sets: an error about the field names the flag too.
-const FLAGS: [(&str, &str); 6] = [
-    ("--cone", "nose.beta_deg"),
-    ("--spring", "projectile.spring"),
-    ("--damping", "projectile.damping"),
-    ("--speed", "entry.speed"),
-    ("--height", "entry.height"),
-    ("--duration", "run.duration"),
-];
-
 impl DropArgs {
-    /// Whether the flag was given.
+    /// Whether the flag (of [`flags::SCENARIO_FLAGS`]) was given.
     fn given(&self, flag: &str) -> bool {
         match flag {
             "--cone" => self.cone.is_some(),
@@ -112,15 +98,7 @@ impl DropArgs {
     /// The checked scenario; an error about a field a flag set starts with the flag.
     pub fn scenario(&self) -> Result<Scenario> {
         let spec = self.spec()?;
-        spec.build().map_err(|e| {
-            let field = match &e {
-                gannet_core::Error::Invalid(p) => p.field.split('[').next().unwrap_or(""),
-                _ => "",
-            };
-            match FLAGS.iter().find(|(f, k)| *k == field && self.given(f)) {
-                Some((flag, _)) => anyhow::anyhow!("{flag}: {e}"),
-                None => e.into(),
-            }
-        })
+        spec.build()
+            .map_err(|e| name_the_flag(e, |flag| self.given(flag)))
     }
 }

@@ -5,15 +5,17 @@ use std::path::{Path, PathBuf};
 use anyhow::Result;
 use clap::Args;
 
-use crate::args::DropArgs;
-use crate::series;
-use gannet::plot::{self, Colour, Dash, Look, Panel, Series};
 use gannet_core::metrics::Metrics;
-use gannet_core::observe::law::{F_BUOYANCY, F_DRAG, F_UNSTEADY};
-use gannet_core::observe::projectile::{C_BODY, C_NOSE, T_STAR};
 use gannet_core::scenario::Scenario;
 use gannet_core::simulate::simulate;
 
+use crate::cli::drop_args::DropArgs;
+use crate::figures::drop::{coefficients_and_forces, drop_columns};
+use crate::figures::plot::Colour;
+use crate::figures::style::spring_colour;
+use crate::study::series;
+
+/// `gannet simulate`'s flags.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
     #[command(flatten)]
@@ -31,13 +33,14 @@ pub struct SimulateArgs {
     pub json: bool,
 }
 
+/// Run the drop; print its metrics (text or JSON), and write the CSV and the plots asked for.
 pub fn run(a: &SimulateArgs) -> Result<()> {
     // Every refusal before any work: the paths, the scenario, the size of the time series.
     if let Some(f) = &a.csv {
-        gannet::paths::output_file("--csv", f, None)?;
+        crate::cli::paths::output_file("--csv", f, None)?;
     }
     if let Some(f) = &a.plot {
-        gannet::paths::output_file("--plot", f, Some("png"))?;
+        crate::cli::paths::output_file("--plot", f, Some("png"))?;
     }
     let sc = a.drop.scenario()?;
     if a.csv.is_some() {
@@ -50,7 +53,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
     };
     if let Some(f) = &a.plot {
         draw(&sc, &m, f)?;
-        for written in gannet::neck_plots::for_scenario(&sc, f, &title(&sc))? {
+        for written in crate::cli::neck_study::for_scenario(&sc, f, &title(&sc))? {
             eprintln!("wrote {}", written.display());
         }
     }
@@ -60,7 +63,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         crate::out!("{}", serde_json::to_string(&v)?);
         return Ok(());
     }
-    crate::stdout::print(&text(&sc, &m))
+    crate::cli::stdout::print(&text(&sc, &m))
 }
 
 /// The metrics as text, with the same names as the JSON.
@@ -133,26 +136,18 @@ pub fn title(sc: &Scenario) -> String {
 
 /// The run's colour: its spring's, as in the paper's figures.
 fn colour(sc: &Scenario) -> Colour {
-    crate::study::spring_colour(sc.spring.as_ref(), &[])
+    spring_colour(sc.spring.as_ref(), &[])
 }
 
+/// `--plot`: C_body, C_nose and the law's forces against t* around the slam, sampled a
+/// hundredth of h/U0 apart (or the CSV's interval if finer), up to three times the later of the
+/// two first peaks.
 fn draw(sc: &Scenario, m: &Metrics, path: &Path) -> Result<()> {
     let p = &sc.projectile;
     let u0 = sc.entry.impact_speed(p.law().water().g);
     let h = p.law().cone_height();
-    // Fine enough for the slam: a hundredth of h/U0 (or the CSV's interval if finer).
     let every = sc.output_interval.min(h / u0 / 100.0);
-    let names = [
-        T_STAR.quantity.name,
-        C_BODY.quantity.name,
-        C_NOSE.quantity.name,
-        F_UNSTEADY.quantity.name,
-        F_DRAG.quantity.name,
-        F_BUOYANCY.quantity.name,
-    ];
-    let tr = series::record(sc, every, &names)?;
-    let c = colour(sc);
-    // C against t* around the slam: three times the later of the two first peaks.
+    let tr = series::record(sc, every, &drop_columns())?;
     let end = sc.run.duration * u0 / h;
     let peak = m
         .t_star_max_body
@@ -160,50 +155,5 @@ fn draw(sc: &Scenario, m: &Metrics, path: &Path) -> Result<()> {
         .chain(m.t_star_max_nose)
         .fold(0.0, f64::max);
     let zoom = (3.0 * peak).max(2.0).min(end);
-    let coefficients = Panel {
-        title: format!("Force coefficients, {}", title(sc)),
-        x_label: "t* = t U0 / h (-)".into(),
-        y_label: "C = F / (0.5 rho A U0^2) (-)".into(),
-        series: vec![
-            Series::new(
-                "C_body",
-                tr.xy(T_STAR.quantity.name, C_BODY.quantity.name),
-                Look::line(c),
-            ),
-            Series::new(
-                "C_nose",
-                tr.xy(T_STAR.quantity.name, C_NOSE.quantity.name),
-                Look::dashed(c, Dash::Dashed),
-            ),
-        ],
-        x_range: Some((0.0, zoom)),
-        ..Default::default()
-    };
-    // Both panels on the same t* range.
-    let ts = T_STAR.quantity.name;
-    let forces = Panel {
-        title: "Hydrodynamic forces on the nose".into(),
-        x_label: "t* = t U0 / h (-)".into(),
-        y_label: "force (N)".into(),
-        series: vec![
-            Series::new(
-                "F_u (unsteady)",
-                tr.xy(ts, F_UNSTEADY.quantity.name),
-                Look::line(c),
-            ),
-            Series::new(
-                "F_d (steady drag)",
-                tr.xy(ts, F_DRAG.quantity.name),
-                Look::dashed(c, Dash::Dashed),
-            ),
-            Series::new(
-                "F_b (buoyancy)",
-                tr.xy(ts, F_BUOYANCY.quantity.name),
-                Look::dashed(c, Dash::Dotted),
-            ),
-        ],
-        x_range: Some((0.0, zoom)),
-        ..Default::default()
-    };
-    plot::draw(path, &[coefficients, forces], 1, 2)
+    coefficients_and_forces(&tr, &title(sc), colour(sc), zoom, path)
 }

@@ -31,6 +31,6 @@ impl std::error::Error for ClosedPipe {}
 #[macro_export]
 macro_rules! out {
     ($($arg:tt)*) => {
-        $crate::stdout::print(&format!("{}\n", format_args!($($arg)*)))?
+        $crate::cli::stdout::print(&format!("{}\n", format_args!($($arg)*)))?
     };
 }

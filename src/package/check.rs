@@ -1,0 +1,79 @@
+//! `gannet fmu --check`: whether the Linux binaries of built FMUs (or shared libraries given
+//! directly) are portable.
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+
+use super::portable::Requirements;
+
+/// What `gannet fmu --check` prints for each linux64 binary of each FMU (or for a shared
+/// library given directly); an error naming how many are not portable.
+pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
+    let (mut total, mut bad) = (0, 0);
+    for path in paths {
+        let data = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+        let binaries = if data.starts_with(b"\x7fELF") {
+            vec![(path.display().to_string(), data)]
+        } else {
+            linux64_binaries(&data)
+                .with_context(|| format!("reading {}", path.display()))?
+                .into_iter()
+                .map(|(entry, so)| (format!("{}!{entry}", path.display()), so))
+                .collect()
+        };
+        if binaries.is_empty() {
+            println!(
+                "{}: NOT PORTABLE: no binaries/linux64/*.so or binaries/x86_64-linux/*.so",
+                path.display()
+            );
+            total += 1;
+            bad += 1;
+        }
+        for (name, so) in binaries {
+            total += 1;
+            let problems = match Requirements::read(&so) {
+                Ok(r) => {
+                    let p = r.problems();
+                    let verdict = if p.is_empty() {
+                        "portable"
+                    } else {
+                        "NOT PORTABLE"
+                    };
+                    println!("{name}: {verdict}: {}", r.summary());
+                    p.iter().map(|p| format!("it {p}")).collect()
+                }
+                Err(e) => {
+                    println!("{name}: NOT PORTABLE");
+                    vec![format!("it is {e:#}")]
+                }
+            };
+            for p in &problems {
+                println!("  - {p}");
+            }
+            bad += usize::from(!problems.is_empty());
+        }
+    }
+    if bad > 0 {
+        bail!("{bad} of {total} linux64 binaries are not portable");
+    }
+    Ok(())
+}
+
+/// The Linux x86_64 binaries of an FMU, `binaries/linux64/*.so` (FMI 2.0) or
+/// `binaries/x86_64-linux/*.so` (FMI 3.0): (entry name, bytes).
+fn linux64_binaries(fmu: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
+    let mut z = zip::ZipArchive::new(std::io::Cursor::new(fmu)).context("not a zip file")?;
+    let mut out = vec![];
+    for i in 0..z.len() {
+        let mut f = z.by_index(i)?;
+        let name = f.name().to_string();
+        let linux = ["binaries/linux64/", "binaries/x86_64-linux/"];
+        if linux.iter().any(|d| name.starts_with(d)) && name.ends_with(".so") {
+            let mut so = vec![];
+            std::io::Read::read_to_end(&mut f, &mut so)?;
+            out.push((name, so));
+        }
+    }
+    Ok(out)
+}

@@ -1,0 +1,175 @@
+//! Many runs at once: a sweep run in parallel, one [`RunResult`] per run, and its CSV. Its
+//! figures are [`crate::figures::sweep`]'s.
+
+use std::io::IsTerminal;
+use std::path::Path;
+
+use anyhow::{Context, Result, anyhow};
+use gannet_core::metrics::{self, Metrics};
+use gannet_core::parameters::BETA;
+use gannet_core::scenario::{SPRING_KEY, Scenario, SweepRun};
+use gannet_core::simulate::simulate;
+use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
+use rayon::prelude::*;
+
+/// One finished run.
+#[derive(Debug, Clone)]
+pub struct RunResult {
+    /// The swept fields and their values, as text.
+    pub settings: Vec<(String, String)>,
+    /// The run's scenario, checked.
+    pub scenario: Scenario,
+    /// What the run measured.
+    pub metrics: Metrics,
+}
+
+impl RunResult {
+    /// The value of the swept field `key`, as text.
+    pub fn setting(&self, key: &str) -> Option<&str> {
+        self.settings
+            .iter()
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| v.as_str())
+    }
+
+    /// The label of the design, without the entry (what a curve over U0 shares).
+    pub fn design(&self) -> String {
+        self.label(|k| !k.starts_with("entry."))
+    }
+
+    /// The swept settings that `keep` keeps, as `symbol=value`.
+    pub fn label(&self, keep: impl Fn(&str) -> bool) -> String {
+        let s: Vec<String> = self
+            .settings
+            .iter()
+            .filter(|(k, _)| keep(k))
+            .map(|(k, v)| format!("{}={}", short(k), v.trim_matches('"')))
+            .collect();
+        if s.is_empty() {
+            "base".into()
+        } else {
+            s.join(" ")
+        }
+    }
+
+    /// Whether the projectile has more than one segment.
+    pub fn is_sprung(&self) -> bool {
+        self.scenario.projectile.segments() > 1
+    }
+
+    /// What the run's colour stands for: its spring (or its custom chain).
+    pub fn spring(&self) -> String {
+        spring_name(&self.scenario)
+    }
+
+    /// What else the design varies, beyond its spring, its cone and its entry.
+    pub fn rest(&self) -> String {
+        self.label(|k| !k.starts_with("entry.") && k != BETA.key && k != SPRING_KEY)
+    }
+}
+
+/// A swept field's short label: the declared symbol (`beta`), else the key's last part.
+fn short(key: &str) -> &str {
+    match gannet_core::parameters::ALL.iter().find(|q| q.key == key) {
+        Some(q) => q.symbol,
+        None => key.rsplit('.').next().unwrap_or(key),
+    }
+}
+
+/// What a run's spring is called in a legend: the paper's spring with its stiffness, or the
+/// custom chain.
+fn spring_name(sc: &Scenario) -> String {
+    match &sc.spring {
+        Some(s) => s.describe(),
+        None => format!(
+            "custom chain, {} segment{}",
+            sc.projectile.segments(),
+            if sc.projectile.segments() == 1 {
+                ""
+            } else {
+                "s"
+            }
+        ),
+    }
+}
+
+/// Run every scenario in parallel, with a progress bar on a terminal.
+pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {
+    let bar = ProgressBar::new(runs.len() as u64);
+    if std::io::stdout().is_terminal() && std::io::stderr().is_terminal() {
+        bar.set_draw_target(ProgressDrawTarget::stderr());
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} runs, {elapsed} elapsed, eta {eta}")
+                .expect("a valid template"),
+        );
+    } else {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    let out: Result<Vec<RunResult>> = runs
+        .into_par_iter()
+        .map(|r| {
+            let m = simulate(&r.scenario.projectile, r.scenario.entry, &r.scenario.run);
+            bar.inc(1);
+            let settings = r
+                .settings
+                .iter()
+                .map(|(k, v)| (k.clone(), v.to_string()))
+                .collect::<Vec<_>>();
+            let metrics = m.with_context(|| {
+                format!(
+                    "run {}",
+                    settings
+                        .iter()
+                        .map(|(k, v)| format!("{k}={v}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                )
+            })?;
+            Ok(RunResult {
+                settings,
+                scenario: r.scenario,
+                metrics,
+            })
+        })
+        .collect();
+    bar.finish_and_clear();
+    out
+}
+
+/// One CSV row of metrics per run: the swept fields, then every metric the core declares
+/// ([`gannet_core::metrics::ALL`]), headed with its unit; a metric the run has not got is empty.
+/// The folder of `path` must exist.
+pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
+    let file = crate::cli::paths::create(path)?;
+    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
+    let keys: Vec<String> = results
+        .first()
+        .map(|r| r.settings.iter().map(|(k, _)| k.clone()).collect())
+        .unwrap_or_default();
+    let mut head: Vec<String> = keys.clone();
+    head.push("peak_kind_body".into());
+    head.extend(
+        metrics::ALL
+            .iter()
+            .map(|m| format!("{} [{}]", m.quantity.name, m.quantity.unit)),
+    );
+    let fail = |e: csv::Error| anyhow!("writing {}: {e}", path.display());
+    w.write_record(&head).map_err(fail)?;
+    for r in results {
+        let m = &r.metrics;
+        let mut row: Vec<String> = keys
+            .iter()
+            .map(|k| r.setting(k).unwrap_or("").trim_matches('"').to_string())
+            .collect();
+        row.push(m.peak_kind_body.name().into());
+        row.extend(
+            metrics::ALL
+                .iter()
+                .map(|q| (q.value)(m).map_or(String::new(), |x| format!("{x:.9e}"))),
+        );
+        w.write_record(&row).map_err(fail)?;
+    }
+    w.flush()
+        .with_context(|| format!("writing {}", path.display()))?;
+    Ok(())
+}
