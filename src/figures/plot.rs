@@ -646,19 +646,41 @@ where
 }
 
 /// The series, error bars and reference lines, in the chart's plot area (clipped to it).
-fn draw_data<DB: DrawingBackend>(chart: &Chart2d<DB>, p: &Panel, (x0, x1): (f64, f64)) -> Result<()>
+fn draw_data<DB: DrawingBackend>(chart: &Chart2d<DB>, p: &Panel, xs: (f64, f64)) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    draw_rules(chart, p, xs)?;
+    for s in &p.series {
+        draw_series(chart, p, s, xs)?;
+    }
+    Ok(())
+}
+
+/// The pixel of a data point `(x, y)` in the chart's plot area (its own origin, top left).
+fn pixel_of<'c, DB: DrawingBackend>(
+    chart: &'c Chart2d<DB>,
+) -> impl Fn(f64, f64) -> (i32, i32) + 'c {
+    let (xr, yr) = chart.plotting_area().get_pixel_range();
+    let origin = (xr.start, yr.start);
+    move |x: f64, y: f64| {
+        let (a, b) = chart.backend_coord(&(x, y));
+        (a - origin.0, b - origin.1)
+    }
+}
+
+/// The horizontal and vertical reference lines within `[x0, x1]` and the y range.
+fn draw_rules<DB: DrawingBackend>(
+    chart: &Chart2d<DB>,
+    p: &Panel,
+    (x0, x1): (f64, f64),
+) -> Result<()>
 where
     DB::ErrorType: 'static,
 {
     let y_range = chart.y_range();
     let area = chart.plotting_area().strip_coord_spec();
-    let (xr, yr) = chart.plotting_area().get_pixel_range();
-    let origin = (xr.start, yr.start);
-    let px = |x: f64, y: f64| {
-        let (a, b) = chart.backend_coord(&(x, y));
-        (a - origin.0, b - origin.1)
-    };
-    let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y_range.start && y <= y_range.end;
+    let px = pixel_of(chart);
     // A grey rule is a reference (1 px); a coloured one stands for data (a rigid run's value).
     let width = |r: &Rule| if r.look.colour == Colour::Grey { 1 } else { 2 };
     for r in &p.hlines {
@@ -682,59 +704,91 @@ where
             draw_line(&area, pts, d, r.look.colour.rgb(), width(r))?;
         }
     }
-    for s in &p.series {
-        let c = s.look.colour.rgb();
-        let pts: Vec<(usize, f64, f64)> = s
-            .points
-            .iter()
-            .enumerate()
-            .filter_map(|(i, &(x, y))| Some((i, x, y_of(p, y)?)))
-            .filter(|&(_, x, _)| x.is_finite() && x >= x0 && x <= x1)
-            .collect();
-        for &(i, x, _) in &pts {
-            let Some(&e) = s.y_err.get(i).filter(|e| **e > 0.0) else {
-                continue;
-            };
-            let (Some(lo), Some(hi)) = (y_of(p, s.points[i].1 - e), y_of(p, s.points[i].1 + e))
-            else {
-                continue;
-            };
-            let (lo, hi) = (lo.max(y_range.start), hi.min(y_range.end));
-            let (a, b) = (px(x, lo), px(x, hi));
-            let style = c.stroke_width(1);
-            area.draw(&PathElement::new(vec![a, b], style))
-                .map_err(err)?;
-            for end in [a, b] {
-                let cap = vec![(end.0 - 4, end.1), (end.0 + 4, end.1)];
-                area.draw(&PathElement::new(cap, style)).map_err(err)?;
+    Ok(())
+}
+
+/// One series: its error bars, its line (split where it leaves the y range) and its markers,
+/// within `[x0, x1]`.
+fn draw_series<DB: DrawingBackend>(
+    chart: &Chart2d<DB>,
+    p: &Panel,
+    s: &Series,
+    (x0, x1): (f64, f64),
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let y_range = chart.y_range();
+    let area = chart.plotting_area().strip_coord_spec();
+    let px = pixel_of(chart);
+    let inside = |x: f64, y: f64| x >= x0 && x <= x1 && y >= y_range.start && y <= y_range.end;
+    let c = s.look.colour.rgb();
+    let pts: Vec<(usize, f64, f64)> = s
+        .points
+        .iter()
+        .enumerate()
+        .filter_map(|(i, &(x, y))| Some((i, x, y_of(p, y)?)))
+        .filter(|&(_, x, _)| x.is_finite() && x >= x0 && x <= x1)
+        .collect();
+    draw_error_bars(chart, p, s, &pts)?;
+    if let Some(d) = s.look.line {
+        // Clip in y by splitting the line where it leaves the plot area.
+        let mut run: Vec<(i32, i32)> = vec![];
+        for &(_, x, y) in &pts {
+            if y >= y_range.start && y <= y_range.end {
+                run.push(px(x, y));
+            } else if !run.is_empty() {
+                draw_line(&area, std::mem::take(&mut run), d, c, 2)?;
             }
         }
-        if let Some(d) = s.look.line {
-            // Clip in y by splitting the line where it leaves the plot area.
-            let mut run: Vec<(i32, i32)> = vec![];
-            for &(_, x, y) in &pts {
-                if y >= y_range.start && y <= y_range.end {
-                    run.push(px(x, y));
-                } else if !run.is_empty() {
-                    draw_line(&area, std::mem::take(&mut run), d, c, 2)?;
-                }
-            }
-            if run.len() > 1 {
-                draw_line(&area, run, d, c, 2)?;
+        if run.len() > 1 {
+            draw_line(&area, run, d, c, 2)?;
+        }
+    }
+    if let Some(m) = s.look.marker {
+        // Markers alone are the data (a scatter): every point; on a line, a dozen.
+        let every = if s.look.line.is_none() {
+            1
+        } else {
+            marked(pts.len())
+        };
+        for &(_, x, y) in pts.iter().step_by(every) {
+            if inside(x, y) {
+                draw_marker(&area, px(x, y), m, c)?;
             }
         }
-        if let Some(m) = s.look.marker {
-            // Markers alone are the data (a scatter): every point; on a line, a dozen.
-            let every = if s.look.line.is_none() {
-                1
-            } else {
-                marked(pts.len())
-            };
-            for &(_, x, y) in pts.iter().step_by(every) {
-                if inside(x, y) {
-                    draw_marker(&area, px(x, y), m, c)?;
-                }
-            }
+    }
+    Ok(())
+}
+
+/// The error bars of the points `pts` (`(index, x, y)`) of `s`, capped, clipped to the y range.
+fn draw_error_bars<DB: DrawingBackend>(
+    chart: &Chart2d<DB>,
+    p: &Panel,
+    s: &Series,
+    pts: &[(usize, f64, f64)],
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    let y_range = chart.y_range();
+    let area = chart.plotting_area().strip_coord_spec();
+    let px = pixel_of(chart);
+    let style = s.look.colour.rgb().stroke_width(1);
+    for &(i, x, _) in pts {
+        let Some(&e) = s.y_err.get(i).filter(|e| **e > 0.0) else {
+            continue;
+        };
+        let (Some(lo), Some(hi)) = (y_of(p, s.points[i].1 - e), y_of(p, s.points[i].1 + e)) else {
+            continue;
+        };
+        let (lo, hi) = (lo.max(y_range.start), hi.min(y_range.end));
+        let (a, b) = (px(x, lo), px(x, hi));
+        area.draw(&PathElement::new(vec![a, b], style))
+            .map_err(err)?;
+        for end in [a, b] {
+            let cap = vec![(end.0 - 4, end.1), (end.0 + 4, end.1)];
+            area.draw(&PathElement::new(cap, style)).map_err(err)?;
         }
     }
     Ok(())

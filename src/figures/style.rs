@@ -26,6 +26,36 @@ pub fn spring_colour(spring: Option<&Spring>, others: &[String]) -> Colour {
     }
 }
 
+/// The springs' colours: the paper's springs first, in their order, in their colours; then the
+/// others as they come, in the next palette colours.
+fn spring_colours(mut springs: Vec<(String, Option<Spring>)>) -> Vec<(String, Colour)> {
+    let rank = |s: &Option<Spring>| match s {
+        Some(Spring::Rigid) => 0,
+        Some(Spring::Firm) => 1,
+        Some(Spring::Soft) => 2,
+        _ => 3,
+    };
+    springs.sort_by_key(|(_, s)| rank(s));
+    let others: Vec<String> = springs
+        .iter()
+        .filter(|(_, s)| rank(s) == 3)
+        .map(|(n, _)| n.clone())
+        .collect();
+    springs
+        .iter()
+        .map(|(n, s)| {
+            let c = match s {
+                Some(_) => spring_colour(s.as_ref(), &others),
+                None => {
+                    let i = others.iter().position(|o| o == n).unwrap_or(0);
+                    Colour::Palette(3 + i % (COLOURS - 3))
+                }
+            };
+            (n.clone(), c)
+        })
+        .collect()
+}
+
 /// The look of every design of a figure, and the legend that explains them.
 pub struct Styler {
     springs: Vec<(String, Colour)>,
@@ -44,6 +74,8 @@ const POINT: Marker = Marker {
 };
 
 impl Styler {
+    /// The looks of `runs`: the paper's convention when it tells them apart, else a look per
+    /// design.
     pub fn new(runs: &[&RunResult]) -> Self {
         let mut springs: Vec<(String, Option<Spring>)> = vec![];
         let mut cones: Vec<f64> = vec![];
@@ -59,35 +91,9 @@ impl Styler {
                 rest.push(r.rest());
             }
         }
-        // The paper's springs first, in their order, then the others as they come.
-        let rank = |s: &Option<Spring>| match s {
-            Some(Spring::Rigid) => 0,
-            Some(Spring::Firm) => 1,
-            Some(Spring::Soft) => 2,
-            _ => 3,
-        };
-        springs.sort_by_key(|(_, s)| rank(s));
-        let others: Vec<String> = springs
-            .iter()
-            .filter(|(_, s)| rank(s) == 3)
-            .map(|(n, _)| n.clone())
-            .collect();
-        let springs: Vec<(String, Colour)> = springs
-            .iter()
-            .map(|(n, s)| {
-                let c = match s {
-                    Some(_) => spring_colour(s.as_ref(), &others),
-                    None => {
-                        let i = others.iter().position(|o| o == n).unwrap_or(0);
-                        Colour::Palette(3 + i % (COLOURS - 3))
-                    }
-                };
-                (n.clone(), c)
-            })
-            .collect();
         cones.sort_by(|a, b| b.total_cmp(a));
         let mut st = Styler {
-            springs,
+            springs: spring_colours(springs),
             cones,
             rest,
             designs: None,
@@ -96,36 +102,40 @@ impl Styler {
             && st.cones.len() <= Dash::ALL.len()
             && st.rest.len() <= Marker::COUNT;
         if !fits {
-            // One look per design: within a spring's colour, line styles then markers.
-            let mut designs: Vec<(String, Look)> = vec![];
-            let mut per_colour: Vec<(Colour, usize)> = vec![];
-            for r in runs {
-                let d = format!("{} {}", r.spring(), r.design());
-                if designs.iter().any(|(n, _)| *n == d) {
-                    continue;
-                }
-                let c = st.colour(&r.spring());
-                let k = match per_colour.iter_mut().find(|(pc, _)| *pc == c) {
-                    Some((_, k)) => {
-                        *k += 1;
-                        *k
-                    }
-                    None => {
-                        per_colour.push((c, 0));
-                        0
-                    }
-                };
-                let n = Dash::ALL.len();
-                let look = Look {
-                    colour: c,
-                    line: Some(Dash::ALL[k % n]),
-                    marker: Some(Marker::nth(k / n)),
-                };
-                designs.push((d, look));
-            }
-            st.designs = Some(designs);
+            st.designs = Some(st.design_looks(runs));
         }
         st
+    }
+
+    /// One look per design: within a spring's colour, line styles then markers.
+    fn design_looks(&self, runs: &[&RunResult]) -> Vec<(String, Look)> {
+        let mut designs: Vec<(String, Look)> = vec![];
+        let mut per_colour: Vec<(Colour, usize)> = vec![];
+        for r in runs {
+            let d = format!("{} {}", r.spring(), r.design());
+            if designs.iter().any(|(n, _)| *n == d) {
+                continue;
+            }
+            let c = self.colour(&r.spring());
+            let k = match per_colour.iter_mut().find(|(pc, _)| *pc == c) {
+                Some((_, k)) => {
+                    *k += 1;
+                    *k
+                }
+                None => {
+                    per_colour.push((c, 0));
+                    0
+                }
+            };
+            let n = Dash::ALL.len();
+            let look = Look {
+                colour: c,
+                line: Some(Dash::ALL[k % n]),
+                marker: Some(Marker::nth(k / n)),
+            };
+            designs.push((d, look));
+        }
+        designs
     }
 
     fn colour(&self, spring: &str) -> Colour {

@@ -105,31 +105,38 @@ pub fn fig7(runs: &[&RunResult], path: &Path) -> Result<()> {
                 legend: legend.clone(),
                 ..Default::default()
             };
-            let mut seen: Vec<String> = vec![];
-            for r in &rigid {
-                let d = r.design();
-                if seen.contains(&d) {
-                    continue;
-                }
-                seen.push(d.clone());
-                let v: Vec<f64> = rigid
-                    .iter()
-                    .filter(|o| o.design() == d)
-                    .filter_map(|o| get(&o.metrics))
-                    .collect();
-                if !v.is_empty() {
-                    p.hlines.push(Rule {
-                        label: String::new(),
-                        at: v.iter().sum::<f64>() / v.len() as f64,
-                        look: st.look(r, false),
-                    });
-                }
-            }
+            p.hlines = rigid_means(&rigid, &st, get);
             p
         })
         .collect();
     shared_x(&mut panels);
     plot::draw(path, &panels, 2, 2)
+}
+
+/// A horizontal line per rigid design at the mean of `get` over its runs (its speeds).
+fn rigid_means(rigid: &[&RunResult], st: &Styler, get: fn(&Metrics) -> Option<f64>) -> Vec<Rule> {
+    let mut seen: Vec<String> = vec![];
+    let mut rules = vec![];
+    for r in rigid {
+        let d = r.design();
+        if seen.contains(&d) {
+            continue;
+        }
+        seen.push(d.clone());
+        let v: Vec<f64> = rigid
+            .iter()
+            .filter(|o| o.design() == d)
+            .filter_map(|o| get(&o.metrics))
+            .collect();
+        if !v.is_empty() {
+            rules.push(Rule {
+                label: String::new(),
+                at: v.iter().sum::<f64>() / v.len() as f64,
+                look: st.look(r, false),
+            });
+        }
+    }
+    rules
 }
 
 /// Fig. 9: the impulse over its window (the paper's 0.1 s) against U0.

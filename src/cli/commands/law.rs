@@ -13,6 +13,7 @@ use crate::cli::flags::{self, name_the_flag};
 /// The flags of `law` that set the nose's fields (see [`flags::SCENARIO_FLAGS`]).
 const NOSE_FLAGS: [&str; 3] = ["--cone", "--diameter", "--h-body"];
 
+/// `gannet law`'s flags.
 #[derive(Debug, Args)]
 pub struct LawArgs {
     /// Cone half-angle, degrees, in (0, 90).
@@ -55,10 +56,23 @@ pub struct LawArgs {
 /// The most grid points one call evaluates (each is a line of output).
 const MAX_POINTS: usize = 1_000_000;
 
+/// Evaluate the law on the grid `--depth` x `--velocity`; print a table, or JSON.
 pub fn run(a: &LawArgs) -> Result<()> {
     // An error about the nose starts with the flag that set the field.
     let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())
         .map_err(|e| name_the_flag(e, |flag| NOSE_FLAGS.contains(&flag)))?;
+    let points = grid(a)?;
+    finite_forces(&law, &points)?;
+    if a.json {
+        crate::out!("{}", serde_json::to_string(&json_rows(&law, &points))?);
+        return Ok(());
+    }
+    crate::cli::stdout::print(&table(&law, &points))
+}
+
+/// The grid's points `(depth, velocity)`, depth by depth, each value checked against its
+/// declaration; at most [`MAX_POINTS`].
+fn grid(a: &LawArgs) -> Result<Vec<(f64, f64)>> {
     for (flag, q, values) in [
         ("--depth", &DEPTH, &a.depth),
         ("--velocity", &VELOCITY, &a.velocity),
@@ -73,13 +87,15 @@ pub fn run(a: &LawArgs) -> Result<()> {
             "invalid --depth x --velocity: {n} points (allowed: at most {MAX_POINTS}; split the grid over several calls)"
         );
     }
-    let points: Vec<(f64, f64)> = a
-        .depth
+    Ok(a.depth
         .iter()
         .flat_map(|&s| a.velocity.iter().map(move |&v| (s, v)))
-        .collect();
-    // A force too large for a number is refused, naming the input that gave it.
-    for &(s, v) in &points {
+        .collect())
+}
+
+/// A force too large for a number is refused, naming the input that gave it.
+fn finite_forces(law: &WaterEntryLaw, points: &[(f64, f64)]) -> Result<()> {
+    for &(s, v) in points {
         let f = law.evaluate(s, v);
         if let Some(o) = OUTPUTS.iter().find(|o| !(o.value)(&f).is_finite()) {
             bail!(
@@ -91,31 +107,34 @@ pub fn run(a: &LawArgs) -> Result<()> {
             );
         }
     }
-    if a.json {
-        // One object per point, keyed by the declared names (as the FMU's variables).
-        let rows: Vec<serde_json::Value> = points
-            .iter()
-            .map(|&(s, v)| {
-                let f = law.evaluate(s, v);
-                let mut row = serde_json::Map::new();
-                row.insert(DEPTH.name.into(), s.into());
-                row.insert(VELOCITY.name.into(), v.into());
-                for o in OUTPUTS {
-                    row.insert(o.quantity.name.into(), (o.value)(&f).into());
-                }
-                row.into()
-            })
-            .collect();
-        crate::out!("{}", serde_json::to_string(&rows)?);
-        return Ok(());
-    }
+    Ok(())
+}
+
+/// One object per point, keyed by the declared names (as the FMU's variables).
+fn json_rows(law: &WaterEntryLaw, points: &[(f64, f64)]) -> Vec<serde_json::Value> {
+    points
+        .iter()
+        .map(|&(s, v)| {
+            let f = law.evaluate(s, v);
+            let mut row = serde_json::Map::new();
+            row.insert(DEPTH.name.into(), s.into());
+            row.insert(VELOCITY.name.into(), v.into());
+            for o in OUTPUTS {
+                row.insert(o.quantity.name.into(), (o.value)(&f).into());
+            }
+            row.into()
+        })
+        .collect()
+}
+
+/// `L_p` and `h`, then a header and a line per point. Each column as wide as its header
+/// (`submerged_volume [m3]` is 21), at least 15, and a blank between columns.
+fn table(law: &WaterEntryLaw, points: &[(f64, f64)]) -> String {
     let mut text = format!(
         "L_p = {:.6} m, h = {:.6} m\n",
         law.peak_depth(),
         law.cone_height()
     );
-    // Each column as wide as its header (`submerged_volume [m3]` is 21), at least 15, and a
-    // blank between columns.
     let heads: Vec<String> = [(DEPTH.name, DEPTH.unit), (VELOCITY.name, VELOCITY.unit)]
         .into_iter()
         .chain(OUTPUTS.iter().map(|o| (o.quantity.name, o.quantity.unit)))
@@ -129,7 +148,7 @@ pub fn run(a: &LawArgs) -> Result<()> {
         .collect();
     text += &line.join(" ");
     text.push('\n');
-    for &(s, v) in &points {
+    for &(s, v) in points {
         let f = law.evaluate(s, v);
         let mut line = format!("{s:>w0$.5} {v:>w1$.3}", w0 = widths[0], w1 = widths[1]);
         for (o, w) in OUTPUTS.iter().zip(&widths[2..]) {
@@ -138,5 +157,5 @@ pub fn run(a: &LawArgs) -> Result<()> {
         text += &line;
         text.push('\n');
     }
-    crate::cli::stdout::print(&text)
+    text
 }

@@ -21,6 +21,7 @@ use crate::study::optimizer::{
 };
 use crate::study::series;
 
+/// `gannet optimize`'s flags.
 #[derive(Debug, Args)]
 pub struct OptimizeArgs {
     /// The base design (a scenario file); the varied fields are set on it.
@@ -161,17 +162,10 @@ fn best_toml(p: &Problem, best: &Evaluation, spec: &mut ScenarioSpec) -> Result<
     })
 }
 
+/// Search the designs; write best.toml, history.csv and the plots; print the best design (text
+/// or JSON).
 pub fn run(a: &OptimizeArgs) -> Result<()> {
-    let bar = ProgressBar::new(a.max_evaluations as u64);
-    if std::io::stderr().is_terminal() {
-        bar.set_draw_target(ProgressDrawTarget::stderr());
-        bar.set_style(
-            ProgressStyle::with_template("{bar:40} {pos}/{len} designs, {elapsed} elapsed")
-                .expect("a valid template"),
-        );
-    } else {
-        bar.set_draw_target(ProgressDrawTarget::hidden());
-    }
+    let bar = progress_bar(a.max_evaluations);
     let p = problem(a, bar.clone())?;
     // The output folder is checked (and made) before the search, not after it.
     crate::cli::paths::output_folder("--out", &a.out)?;
@@ -185,24 +179,51 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     write_history(&p, &a.out.join("history.csv"))?;
     draw(&p, &best_spec, &a.out)?;
     let neck = neck_plots(&p, &best_spec, &a.out)?;
-    let worst = worst_metrics(&p, &best);
     if a.json {
-        let mut bestv = serde_json::Map::new();
-        for (v, x) in p.variables.iter().zip(&best.values) {
-            bestv.insert(v.field.clone(), (*x).into());
-        }
-        let out = serde_json::json!({
-            "best": bestv,
-            "objective": best.objective,
-            "metrics": serde_json::to_value(worst)?,
-            "evaluations": p.evaluations() * p.speeds.len().max(1),
-            "designs": p.evaluations(),
-            "feasible": best.feasible,
-            "scenario": best_file,
-        });
-        crate::out!("{}", serde_json::to_string(&out)?);
-        return Ok(());
+        return print_json(&p, &best, &best_file);
     }
+    print_text(&p, &best, &a.out, &neck)
+}
+
+/// A bar of the designs tried, drawn on stderr when it is a terminal.
+fn progress_bar(designs: usize) -> ProgressBar {
+    let bar = ProgressBar::new(designs as u64);
+    if std::io::stderr().is_terminal() {
+        bar.set_draw_target(ProgressDrawTarget::stderr());
+        bar.set_style(
+            ProgressStyle::with_template("{bar:40} {pos}/{len} designs, {elapsed} elapsed")
+                .expect("a valid template"),
+        );
+    } else {
+        bar.set_draw_target(ProgressDrawTarget::hidden());
+    }
+    bar
+}
+
+/// `--json`: the best design, its objective, the metrics where it is worst, the drops and the
+/// designs counted, whether it is feasible, and its file.
+fn print_json(p: &Problem, best: &Evaluation, best_file: &Path) -> Result<()> {
+    let worst = worst_metrics(p, best);
+    let mut bestv = serde_json::Map::new();
+    for (v, x) in p.variables.iter().zip(&best.values) {
+        bestv.insert(v.field.clone(), (*x).into());
+    }
+    let out = serde_json::json!({
+        "best": bestv,
+        "objective": best.objective,
+        "metrics": serde_json::to_value(worst)?,
+        "evaluations": p.evaluations() * p.speeds.len().max(1),
+        "designs": p.evaluations(),
+        "feasible": best.feasible,
+        "scenario": best_file,
+    });
+    crate::out!("{}", serde_json::to_string(&out)?);
+    Ok(())
+}
+
+/// The best design as text: the objective and the counts, each varied field, each constrained
+/// metric against its bound, and the files written into `out`.
+fn print_text(p: &Problem, best: &Evaluation, out: &Path, neck: &[PathBuf]) -> Result<()> {
     crate::out!(
         "{} = {} ({} designs, {} drops){}",
         p.objective.quantity.name,
@@ -229,11 +250,11 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     }
     crate::out!(
         "wrote {}, {}, {}",
-        best_file.display(),
-        a.out.join("history.csv").display(),
-        a.out.join("optimize.png").display()
+        out.join("best.toml").display(),
+        out.join("history.csv").display(),
+        out.join("optimize.png").display()
     );
-    for f in &neck {
+    for f in neck {
         crate::out!("wrote {}", f.display());
     }
     Ok(())

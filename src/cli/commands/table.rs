@@ -7,6 +7,7 @@ use clap::Args;
 use gannet_core::metrics::PeakKind;
 use gannet_core::paper::{self, PaperValue, Table3Result};
 
+/// `gannet table`'s flags.
 #[derive(Debug, Args)]
 pub struct TableArgs {
     /// Print a JSON array of objects (beta_deg, c_max, t_star_max, the paper's values, deviations).
@@ -14,6 +15,7 @@ pub struct TableArgs {
     pub json: bool,
 }
 
+/// Compute Table 3 and print it, as text or JSON.
 pub fn run(a: &TableArgs) -> Result<()> {
     let rows = paper::table3()?;
     if a.json {
@@ -28,6 +30,15 @@ pub fn run(a: &TableArgs) -> Result<()> {
 /// `simulate --json` and the study's CSV name it, with the depth of the peak over `L_p`), what the
 /// paper's value is, and whether the project checks it; then what the names mean.
 pub fn text(rows: &[Table3Result]) -> String {
+    let mut s = header();
+    for r in rows {
+        s += &row(r);
+    }
+    s + &key()
+}
+
+/// The title and the column heads.
+fn header() -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
@@ -50,35 +61,42 @@ pub fn text(rows: &[Table3Result]) -> String {
         "ours (peak_kind_body)",
         "paper's"
     );
-    for r in rows {
-        let e = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.3}"));
-        let ours = if r.exceeded_later {
-            format!("{}, exceeded later", r.peak_kind.name())
+    s
+}
+
+/// One row: our values and the paper's, their deviations, and what each value is.
+fn row(r: &Table3Result) -> String {
+    let e = |v: Option<f64>| v.map_or("-".to_string(), |x| format!("{x:.3}"));
+    let ours = if r.exceeded_later {
+        format!("{}, exceeded later", r.peak_kind.name())
+    } else {
+        r.peak_kind.name().to_string()
+    };
+    format!(
+        "{:>6} | {:>8.4} {:>8.3} {:>7.2}% {:>8} | {:>8.4} {:>8.3} {:>7.2}% {:>8} | {:>5.3} | {:<29} | {:<10} | {}\n",
+        r.beta_deg,
+        r.c_max,
+        r.c_max_paper_model,
+        100.0 * r.c_max_deviation,
+        e(r.c_max_paper_experiment),
+        r.t_star_max,
+        r.t_star_max_paper_model,
+        100.0 * r.t_star_max_deviation,
+        e(r.t_star_max_paper_experiment),
+        r.depth_over_peak_depth,
+        ours,
+        r.paper_value.name(),
+        if r.checked {
+            "within 2 %"
         } else {
-            r.peak_kind.name().to_string()
-        };
-        let _ = writeln!(
-            s,
-            "{:>6} | {:>8.4} {:>8.3} {:>7.2}% {:>8} | {:>8.4} {:>8.3} {:>7.2}% {:>8} | {:>5.3} | {:<29} | {:<10} | {}",
-            r.beta_deg,
-            r.c_max,
-            r.c_max_paper_model,
-            100.0 * r.c_max_deviation,
-            e(r.c_max_paper_experiment),
-            r.t_star_max,
-            r.t_star_max_paper_model,
-            100.0 * r.t_star_max_deviation,
-            e(r.t_star_max_paper_experiment),
-            r.depth_over_peak_depth,
-            ours,
-            r.paper_value.name(),
-            if r.checked {
-                "within 2 %"
-            } else {
-                "informational"
-            }
-        );
-    }
+            "informational"
+        }
+    )
+}
+
+/// What the names of the last columns mean.
+fn key() -> String {
+    let mut s = String::new();
     let _ = writeln!(
         s,
         "ours (peak_kind_body, as simulate --json and study.csv name it):"
