@@ -27,7 +27,7 @@ impl std::fmt::Display for ClosedPipe {
 
 impl std::error::Error for ClosedPipe {}
 
-/// Print a line to stdout (see [`print`]).
+/// Print a line to stdout (see [`fn@crate::cli::stdout::print`]).
 #[macro_export]
 macro_rules! out {
     ($($arg:tt)*) => {

@@ -5,7 +5,7 @@
 //! - [`style`]: the paper's convention for a sweep's runs (a colour per spring, a line style per
 //!   cone);
 //! - [`table3`], [`sweep`], [`force_time`]: the paper's Figs. 5, 7 to 10, and 4 and 6;
-//! - [`drop`]: one drop's coefficients and forces, and the rapier drop beside the core's;
+//! - [`mod@drop`]: one drop's coefficients and forces, and the rapier drop beside the core's;
 //! - [`search`]: the optimiser's search and its best design;
 //! - [`neck`]: a neck study's link forces, energy and modes.
 //!

@@ -359,7 +359,7 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
     if h.samples.is_empty() {
         return Err(anyhow!("{}: no energy to draw", path.display()));
     }
-    let series: Vec<(f64, [f64; 9], f64)> = h
+    let series: Vec<LedgerAt> = h
         .samples
         .iter()
         .map(|s| {
@@ -370,13 +370,12 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
     let shown: Vec<usize> = (0..PARTS.len())
         .filter(|&k| series.iter().any(|s| s.1[k] != 0.0))
         .collect();
-    let came_in_look = Look::dashed(Colour::Black, Dash::Dashed);
     let mut legend: Vec<LegendEntry> = shown
         .iter()
         .rev()
         .map(|&k| LegendEntry::band(PARTS[k].label, PARTS[k].colour))
         .collect();
-    legend.insert(0, LegendEntry::new("E0 + W_g: what came in", came_in_look));
+    legend.insert(0, LegendEntry::new("E0 + W_g: what came in", CAME_IN));
     let lines: Vec<usize> = CHAIN_PARTS
         .into_iter()
         .filter(|k| shown.contains(k))
@@ -393,21 +392,50 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
         &format!("Energy of the chain and the water, {title}"),
     )?;
     let (upper, lower) = figure.split_vertically(panel_h);
-    let t_end = series.last().map_or(1.0, |s| s.0).max(1e-12);
-    let residual = h.ledger_residual();
-    let caption_a =
-        format!("a) The ledger over E0: held, then spent (closes to {residual:.1e} E0)");
-    let caption_b = "b) The neck's own parts over E0 (the rear body's kinetic energy left out)";
-
+    let caption_a = format!(
+        "a) The ledger over E0: held, then spent (closes to {:.1e} E0)",
+        h.ledger_residual()
+    );
     let (plot, side) = upper.split_horizontally(panel_w);
+    let chart = stacked_ledger(&plot, &caption_a, &series, &shown)?;
+    legend_beside(&side, &chart, &legend)?;
+    let caption_b = "b) The neck's own parts over E0 (the rear body's kinetic energy left out)";
+    let (plot, side) = lower.split_horizontally(panel_w);
+    let chart = chain_lines(&plot, caption_b, &series, &lines)?;
+    legend_beside(&side, &chart, &lower_legend)?;
+    present(&root, path)
+}
+
+/// The ledger at one kept instant: `t*`, the parts over `E0` (bottom first) and what came in,
+/// `(E0 + W_gravity) / E0` (see [`energy_parts`]).
+type LedgerAt = (f64, [f64; 9], f64);
+
+/// The look of what came in, `E0 + W_gravity`.
+const CAME_IN: Look = Look::dashed(Colour::Black, Dash::Dashed);
+
+/// The `t*` the ledger ends at.
+fn t_end(series: &[LedgerAt]) -> f64 {
+    series.last().map_or(1.0, |s| s.0).max(1e-12)
+}
+
+/// The parts `shown` stacked as bands over `t*`, under the dashed line of what came in.
+fn stacked_ledger<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    series: &[LedgerAt],
+    shown: &[usize],
+) -> Result<Chart2d<'a, DB>>
+where
+    DB::ErrorType: 'static,
+{
     let top = series
         .iter()
         .map(|s| s.2.max(s.1.iter().sum()))
         .fold(0.0, f64::max);
-    let mut chart = energy_chart(&plot, &caption_a, t_end, (0.0, 1.05 * top.max(1e-12)))?;
+    let mut chart = energy_chart(area, caption, t_end(series), (0.0, 1.05 * top.max(1e-12)))?;
     let mut below = vec![0.0; series.len()];
-    for &k in &shown {
-        let above: Vec<f64> = below.iter().zip(&series).map(|(b, s)| b + s.1[k]).collect();
+    for &k in shown {
+        let above: Vec<f64> = below.iter().zip(series).map(|(b, s)| b + s.1[k]).collect();
         let mut outline: Vec<(f64, f64)> = series.iter().map(|s| s.0).zip(above.clone()).collect();
         outline.extend(series.iter().map(|s| s.0).zip(below.iter().copied()).rev());
         chart
@@ -425,25 +453,34 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
             came_in,
             on,
             off,
-            came_in_look.colour.rgb().stroke_width(2),
+            CAME_IN.colour.rgb().stroke_width(2),
         )))
         .map_err(err)?;
-    legend_beside(&side, &chart, &legend)?;
+    Ok(chart)
+}
 
-    let (plot, side) = lower.split_horizontally(panel_w);
+/// The parts `lines` as lines over `t*`, on their own scale.
+fn chain_lines<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    series: &[LedgerAt],
+    lines: &[usize],
+) -> Result<Chart2d<'a, DB>>
+where
+    DB::ErrorType: 'static,
+{
     let peak = series
         .iter()
         .flat_map(|s| lines.iter().map(move |&k| s.1[k]))
         .fold(0.0, f64::max);
-    let mut chart = energy_chart(&plot, caption_b, t_end, (0.0, 1.05 * peak.max(1e-12)))?;
-    for &k in &lines {
+    let mut chart = energy_chart(area, caption, t_end(series), (0.0, 1.05 * peak.max(1e-12)))?;
+    for &k in lines {
         let pts: Vec<(f64, f64)> = series.iter().map(|s| (s.0, s.1[k])).collect();
         chart
             .draw_series(LineSeries::new(pts, PARTS[k].colour.rgb().stroke_width(2)))
             .map_err(err)?;
     }
-    legend_beside(&side, &chart, &lower_legend)?;
-    present(&root, path)
+    Ok(chart)
 }
 
 /// The time axis's description.
@@ -488,26 +525,8 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
         ));
     }
     let n = chain.len();
-    let dot = Marker {
-        shape: Shape::Circle,
-        filled: true,
-    };
     let marked = n <= 40;
-    let legend: Vec<LegendEntry> = modes
-        .iter()
-        .enumerate()
-        .map(|(a, m)| {
-            // The first is the omega0 a run reports.
-            let name = if a == 0 {
-                "mode 1 (omega0)".to_string()
-            } else {
-                format!("mode {}", a + 1)
-            };
-            let label = format!("{name}: {} Hz, {} rad/s", value(m.hertz()), value(m.omega));
-            let look = Look::line(Colour::Palette(a % COLOURS)).with_marker(marked.then_some(dot));
-            LegendEntry::new(label, look)
-        })
-        .collect();
+    let legend = mode_legend(&modes, marked);
     let legend_w = legend_width(&legend);
     let (panel_w, panel_h) = (820u32, 460u32);
     let root = canvas(path, (panel_w + legend_w, FIGURE_TITLE + panel_h))?;
@@ -537,7 +556,49 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
             Colour::Grey.rgb().stroke_width(1),
         ))
         .map_err(err)?;
-    for (m, entry) in modes.iter().zip(&legend) {
+    draw_modes(&mut chart, &modes, &legend, marked)?;
+    legend_beside(&side, &chart, &legend)?;
+    present(&root, path)?;
+    Ok(modes)
+}
+
+/// The dot on each segment of a mode's line.
+const MODE_DOT: Marker = Marker {
+    shape: Shape::Circle,
+    filled: true,
+};
+
+/// A legend line per mode, with its frequency in Hz and rad/s (the first is the omega0 a run
+/// reports); a dot on each segment when `marked`.
+fn mode_legend(modes: &[Mode], marked: bool) -> Vec<LegendEntry> {
+    modes
+        .iter()
+        .enumerate()
+        .map(|(a, m)| {
+            let name = if a == 0 {
+                "mode 1 (omega0)".to_string()
+            } else {
+                format!("mode {}", a + 1)
+            };
+            let label = format!("{name}: {} Hz, {} rad/s", value(m.hertz()), value(m.omega));
+            let look =
+                Look::line(Colour::Palette(a % COLOURS)).with_marker(marked.then_some(MODE_DOT));
+            LegendEntry::new(label, look)
+        })
+        .collect()
+}
+
+/// Each mode's shape, scaled to a largest displacement of 1, in its legend entry's colour.
+fn draw_modes<DB: DrawingBackend>(
+    chart: &mut Chart2d<DB>,
+    modes: &[Mode],
+    legend: &[LegendEntry],
+    marked: bool,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    for (m, entry) in modes.iter().zip(legend) {
         let c = entry.look.colour.rgb();
         let pts: Vec<(f64, f64)> = m
             .unit_peak_shape()
@@ -555,9 +616,7 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
                 .map_err(err)?;
         }
     }
-    legend_beside(&side, &chart, &legend)?;
-    present(&root, path)?;
-    Ok(modes)
+    Ok(())
 }
 
 #[cfg(test)]
