@@ -3,11 +3,8 @@
 //! over the run, and the lowest mode shapes of the free-free chain with their frequencies. PNG
 //! files (plotters).
 //!
-//! The data come from the core: a run's samples through the declared outputs
-//! ([`observe::projectile::LINK_FORCE`], [`observe::projectile::COMPRESSION`], the energy terms
-//! of [`Energy`]) and the chain's modes ([`Chain::lowest_modes`]). A [`NeckHistory`] keeps what
-//! the plots need of a run, bounded in memory whatever N and the run's length: at most
-//! [`MAX_LINK_ROWS`] rows of links and [`MAX_TIMES`] instants.
+//! The data come from a run kept by [`NeckHistory`] (the study wing's) and the chain's modes
+//! ([`Chain::lowest_modes`]); nothing here runs a simulation.
 //!
 //! The figures follow the project's conventions: `t* = t U0 / h` on the time axis, every axis
 //! labelled with its unit, legends beside the plot area (never over the data), the heat map's
@@ -18,10 +15,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Result, anyhow};
 use gannet_core::chain::{Chain, Mode, REPORTED_MODES};
-use gannet_core::observe::{self, Instant};
 use gannet_core::projectile::{Energy, Projectile};
-use gannet_core::scenario::Scenario;
-use gannet_core::simulate::{Entry, RunOptions, Sample, simulate_sampled};
 use plotters::coord::Shift;
 use plotters::coord::ranged1d::Ranged;
 use plotters::coord::types::RangedCoordf64;
@@ -29,170 +23,12 @@ use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use crate::plot::{
+use super::plot::{
     self, AXIS_SIZE, BAND_OPACITY, COLOURS, Chart2d, Colour, Dash, FONT, LABEL_SIZE, LegendEntry,
     Look, MARKER_RADIUS, Marker, Shape, TITLE_SIZE, axis_ticks, canvas, describe_axes, draw_legend,
     err, frame, integer_tick, legend_width, present,
 };
-
-/// The most heat-map rows kept: a longer neck's links are grouped, a row per group.
-pub const MAX_LINK_ROWS: usize = 400;
-/// The most instants kept: a longer run keeps every second, fourth, ... sample.
-pub const MAX_TIMES: usize = 4000;
-
-/// One kept instant of a run.
-#[derive(Debug, Clone, PartialEq)]
-pub struct NeckSample {
-    /// Time since impact (s).
-    pub t: f64,
-    /// `t* = t U0 / h`.
-    pub t_star: f64,
-    /// Per heat-map row, the force `L_j = k_j e_j + c_j de_j/dt` (N, tension positive) of the
-    /// row's most loaded link (largest `|L_j|`): with a row per link, each link's force.
-    pub link_force: Vec<f64>,
-    /// The compression `-e_j` (m, positive when shortened) of the same link.
-    pub compression: Vec<f64>,
-    /// The link each row's values are of (0 = link 1, the body side).
-    pub link: Vec<usize>,
-    /// The energy ledger at this instant (docs/model.md section 5).
-    pub energy: Energy,
-}
-
-/// What the neck plots keep of a run: the samples after impact (`t >= 0`), thinned to at most
-/// [`MAX_TIMES`], with the link forces in at most [`MAX_LINK_ROWS`] rows.
-#[derive(Debug, Clone)]
-pub struct NeckHistory {
-    /// `h` (m) and `U0` (m/s), for `t*`.
-    pub cone_height: f64,
-    pub u0: f64,
-    /// `E0 = 0.5 (sum m_i) U0^2` (J), the ledger's scale.
-    pub e0: f64,
-    /// N - 1.
-    pub links: usize,
-    /// Heat-map rows: link `j` (from 0) is in row `j * rows / links`.
-    pub rows: usize,
-    pub samples: Vec<NeckSample>,
-    /// Every how many samples after impact one is kept.
-    every: usize,
-    seen: usize,
-}
-
-impl NeckHistory {
-    /// An empty history for a run of `p` at impact speed `u0`.
-    pub fn new(p: &Projectile, u0: f64) -> Self {
-        let links = p.segments().saturating_sub(1);
-        NeckHistory {
-            cone_height: p.law().cone_height(),
-            u0,
-            e0: p.initial_energy(u0),
-            links,
-            rows: links.min(MAX_LINK_ROWS),
-            samples: vec![],
-            every: 1,
-            seen: 0,
-        }
-    }
-
-    /// Run `p` from `entry` with `opts`, sampled every `every` seconds (as `simulate --csv`
-    /// samples it), and keep what the plots need.
-    pub fn run(p: &Projectile, entry: Entry, opts: &RunOptions, every: f64) -> Result<Self> {
-        let u0 = entry.impact_speed(p.law().water().g);
-        let mut h = NeckHistory::new(p, u0);
-        simulate_sampled(p, entry, opts, every, &mut |s: &Sample| h.record(p, s))?;
-        Ok(h)
-    }
-
-    /// Keep sample `s` of a run of `p` (a sink for `simulate_sampled`); samples before impact
-    /// are left out.
-    pub fn record(&mut self, p: &Projectile, s: &Sample) {
-        if s.t < 0.0 || self.links == 0 {
-            return;
-        }
-        let k = self.seen;
-        self.seen += 1;
-        if k % self.every != 0 {
-            return;
-        }
-        let at = Instant::new(p, self.u0, s.t, s.y, s.dy);
-        self.samples.push(self.sample(&at));
-        if self.samples.len() >= 2 * MAX_TIMES {
-            // Keep every other one: the kept samples stay evenly spaced.
-            let kept = std::mem::take(&mut self.samples);
-            self.samples = kept.into_iter().step_by(2).collect();
-            self.every *= 2;
-        }
-    }
-
-    /// The heat-map row of link `j`.
-    pub fn row_of(&self, j: usize) -> usize {
-        j * self.rows / self.links
-    }
-
-    fn sample(&self, at: &Instant) -> NeckSample {
-        use observe::projectile::{COMPRESSION, LINK_FORCE};
-        let mut force = vec![0.0_f64; self.rows];
-        let mut link = vec![usize::MAX; self.rows];
-        for j in 0..self.links {
-            let r = self.row_of(j);
-            let l = (LINK_FORCE.value)(at, j);
-            if link[r] == usize::MAX || l.abs() > force[r].abs() {
-                force[r] = l;
-                link[r] = j;
-            }
-        }
-        let compression = link.iter().map(|&j| (COMPRESSION.value)(at, j)).collect();
-        NeckSample {
-            t: at.t,
-            t_star: (observe::projectile::T_STAR.value)(at),
-            link_force: force,
-            compression,
-            link,
-            energy: at.energy,
-        }
-    }
-
-    /// The largest `|L_j|` kept (N).
-    pub fn peak_link_force(&self) -> f64 {
-        self.samples
-            .iter()
-            .flat_map(|s| s.link_force.iter())
-            .fold(0.0, |a: f64, l| a.max(l.abs()))
-    }
-
-    /// The `t*` of the largest `|L_j|` kept (its first instant), 0 if no link is loaded.
-    pub fn peak_link_force_t_star(&self) -> f64 {
-        let mut best = (0.0, 0.0);
-        for s in &self.samples {
-            let l = s.link_force.iter().fold(0.0_f64, |a, l| a.max(l.abs()));
-            if l > best.0 {
-                best = (l, s.t_star);
-            }
-        }
-        best.1
-    }
-
-    /// The largest `|ledger residual| / E0` over the kept samples.
-    pub fn ledger_residual(&self) -> f64 {
-        self.samples
-            .iter()
-            .map(|s| s.energy.ledger_residual(self.e0).abs() / self.e0)
-            .fold(0.0, f64::max)
-    }
-}
-
-/// The neck-study plots of the drop `sc` describes, beside `base` (see [`neck_plot_paths`]),
-/// for a neck (N > 2; nothing for the paper's one- and two-segment projectiles). Sampled every
-/// hundredth of `h / U0`, fine enough for the slam, or at the scenario's output interval if finer.
-pub fn for_scenario(sc: &Scenario, base: &Path, title: &str) -> Result<Vec<PathBuf>> {
-    let p = &sc.projectile;
-    if p.segments() <= 2 {
-        return Ok(vec![]);
-    }
-    let u0 = sc.entry.impact_speed(p.law().water().g);
-    let every = sc.output_interval.min(p.law().cone_height() / u0 / 100.0);
-    let history = NeckHistory::run(p, sc.entry, &sc.run, every)?;
-    neck_study_plots(p, &history, base, title)
-}
+use crate::study::neck::NeckHistory;
 
 /// Where the three plots of a neck study go: beside `base` (the command's own PNG), named after
 /// its stem: `run.png` gives `run_link_forces.png`, `run_energy.png`, `run_modes.png`.
@@ -523,7 +359,7 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
     if h.samples.is_empty() {
         return Err(anyhow!("{}: no energy to draw", path.display()));
     }
-    let series: Vec<(f64, [f64; 9], f64)> = h
+    let series: Vec<LedgerAt> = h
         .samples
         .iter()
         .map(|s| {
@@ -534,13 +370,12 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
     let shown: Vec<usize> = (0..PARTS.len())
         .filter(|&k| series.iter().any(|s| s.1[k] != 0.0))
         .collect();
-    let came_in_look = Look::dashed(Colour::Black, Dash::Dashed);
     let mut legend: Vec<LegendEntry> = shown
         .iter()
         .rev()
         .map(|&k| LegendEntry::band(PARTS[k].label, PARTS[k].colour))
         .collect();
-    legend.insert(0, LegendEntry::new("E0 + W_g: what came in", came_in_look));
+    legend.insert(0, LegendEntry::new("E0 + W_g: what came in", CAME_IN));
     let lines: Vec<usize> = CHAIN_PARTS
         .into_iter()
         .filter(|k| shown.contains(k))
@@ -557,21 +392,50 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
         &format!("Energy of the chain and the water, {title}"),
     )?;
     let (upper, lower) = figure.split_vertically(panel_h);
-    let t_end = series.last().map_or(1.0, |s| s.0).max(1e-12);
-    let residual = h.ledger_residual();
-    let caption_a =
-        format!("a) The ledger over E0: held, then spent (closes to {residual:.1e} E0)");
-    let caption_b = "b) The neck's own parts over E0 (the rear body's kinetic energy left out)";
-
+    let caption_a = format!(
+        "a) The ledger over E0: held, then spent (closes to {:.1e} E0)",
+        h.ledger_residual()
+    );
     let (plot, side) = upper.split_horizontally(panel_w);
+    let chart = stacked_ledger(&plot, &caption_a, &series, &shown)?;
+    legend_beside(&side, &chart, &legend)?;
+    let caption_b = "b) The neck's own parts over E0 (the rear body's kinetic energy left out)";
+    let (plot, side) = lower.split_horizontally(panel_w);
+    let chart = chain_lines(&plot, caption_b, &series, &lines)?;
+    legend_beside(&side, &chart, &lower_legend)?;
+    present(&root, path)
+}
+
+/// The ledger at one kept instant: `t*`, the parts over `E0` (bottom first) and what came in,
+/// `(E0 + W_gravity) / E0` (see [`energy_parts`]).
+type LedgerAt = (f64, [f64; 9], f64);
+
+/// The look of what came in, `E0 + W_gravity`.
+const CAME_IN: Look = Look::dashed(Colour::Black, Dash::Dashed);
+
+/// The `t*` the ledger ends at.
+fn t_end(series: &[LedgerAt]) -> f64 {
+    series.last().map_or(1.0, |s| s.0).max(1e-12)
+}
+
+/// The parts `shown` stacked as bands over `t*`, under the dashed line of what came in.
+fn stacked_ledger<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    series: &[LedgerAt],
+    shown: &[usize],
+) -> Result<Chart2d<'a, DB>>
+where
+    DB::ErrorType: 'static,
+{
     let top = series
         .iter()
         .map(|s| s.2.max(s.1.iter().sum()))
         .fold(0.0, f64::max);
-    let mut chart = energy_chart(&plot, &caption_a, t_end, (0.0, 1.05 * top.max(1e-12)))?;
+    let mut chart = energy_chart(area, caption, t_end(series), (0.0, 1.05 * top.max(1e-12)))?;
     let mut below = vec![0.0; series.len()];
-    for &k in &shown {
-        let above: Vec<f64> = below.iter().zip(&series).map(|(b, s)| b + s.1[k]).collect();
+    for &k in shown {
+        let above: Vec<f64> = below.iter().zip(series).map(|(b, s)| b + s.1[k]).collect();
         let mut outline: Vec<(f64, f64)> = series.iter().map(|s| s.0).zip(above.clone()).collect();
         outline.extend(series.iter().map(|s| s.0).zip(below.iter().copied()).rev());
         chart
@@ -589,25 +453,34 @@ pub fn chain_energy(h: &NeckHistory, path: &Path, title: &str) -> Result<()> {
             came_in,
             on,
             off,
-            came_in_look.colour.rgb().stroke_width(2),
+            CAME_IN.colour.rgb().stroke_width(2),
         )))
         .map_err(err)?;
-    legend_beside(&side, &chart, &legend)?;
+    Ok(chart)
+}
 
-    let (plot, side) = lower.split_horizontally(panel_w);
+/// The parts `lines` as lines over `t*`, on their own scale.
+fn chain_lines<'a, DB: DrawingBackend + 'a>(
+    area: &'a DrawingArea<DB, Shift>,
+    caption: &str,
+    series: &[LedgerAt],
+    lines: &[usize],
+) -> Result<Chart2d<'a, DB>>
+where
+    DB::ErrorType: 'static,
+{
     let peak = series
         .iter()
         .flat_map(|s| lines.iter().map(move |&k| s.1[k]))
         .fold(0.0, f64::max);
-    let mut chart = energy_chart(&plot, caption_b, t_end, (0.0, 1.05 * peak.max(1e-12)))?;
-    for &k in &lines {
+    let mut chart = energy_chart(area, caption, t_end(series), (0.0, 1.05 * peak.max(1e-12)))?;
+    for &k in lines {
         let pts: Vec<(f64, f64)> = series.iter().map(|s| (s.0, s.1[k])).collect();
         chart
             .draw_series(LineSeries::new(pts, PARTS[k].colour.rgb().stroke_width(2)))
             .map_err(err)?;
     }
-    legend_beside(&side, &chart, &lower_legend)?;
-    present(&root, path)
+    Ok(chart)
 }
 
 /// The time axis's description.
@@ -652,26 +525,8 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
         ));
     }
     let n = chain.len();
-    let dot = Marker {
-        shape: Shape::Circle,
-        filled: true,
-    };
     let marked = n <= 40;
-    let legend: Vec<LegendEntry> = modes
-        .iter()
-        .enumerate()
-        .map(|(a, m)| {
-            // The first is the omega0 a run reports.
-            let name = if a == 0 {
-                "mode 1 (omega0)".to_string()
-            } else {
-                format!("mode {}", a + 1)
-            };
-            let label = format!("{name}: {} Hz, {} rad/s", value(m.hertz()), value(m.omega));
-            let look = Look::line(Colour::Palette(a % COLOURS)).with_marker(marked.then_some(dot));
-            LegendEntry::new(label, look)
-        })
-        .collect();
+    let legend = mode_legend(&modes, marked);
     let legend_w = legend_width(&legend);
     let (panel_w, panel_h) = (820u32, 460u32);
     let root = canvas(path, (panel_w + legend_w, FIGURE_TITLE + panel_h))?;
@@ -701,7 +556,49 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
             Colour::Grey.rgb().stroke_width(1),
         ))
         .map_err(err)?;
-    for (m, entry) in modes.iter().zip(&legend) {
+    draw_modes(&mut chart, &modes, &legend, marked)?;
+    legend_beside(&side, &chart, &legend)?;
+    present(&root, path)?;
+    Ok(modes)
+}
+
+/// The dot on each segment of a mode's line.
+const MODE_DOT: Marker = Marker {
+    shape: Shape::Circle,
+    filled: true,
+};
+
+/// A legend line per mode, with its frequency in Hz and rad/s (the first is the omega0 a run
+/// reports); a dot on each segment when `marked`.
+fn mode_legend(modes: &[Mode], marked: bool) -> Vec<LegendEntry> {
+    modes
+        .iter()
+        .enumerate()
+        .map(|(a, m)| {
+            let name = if a == 0 {
+                "mode 1 (omega0)".to_string()
+            } else {
+                format!("mode {}", a + 1)
+            };
+            let label = format!("{name}: {} Hz, {} rad/s", value(m.hertz()), value(m.omega));
+            let look =
+                Look::line(Colour::Palette(a % COLOURS)).with_marker(marked.then_some(MODE_DOT));
+            LegendEntry::new(label, look)
+        })
+        .collect()
+}
+
+/// Each mode's shape, scaled to a largest displacement of 1, in its legend entry's colour.
+fn draw_modes<DB: DrawingBackend>(
+    chart: &mut Chart2d<DB>,
+    modes: &[Mode],
+    legend: &[LegendEntry],
+    marked: bool,
+) -> Result<()>
+where
+    DB::ErrorType: 'static,
+{
+    for (m, entry) in modes.iter().zip(legend) {
         let c = entry.look.colour.rgb();
         let pts: Vec<(f64, f64)> = m
             .unit_peak_shape()
@@ -719,9 +616,7 @@ pub fn mode_shapes(chain: &Chain, path: &Path, title: &str) -> Result<Vec<Mode>>
                 .map_err(err)?;
         }
     }
-    legend_beside(&side, &chart, &legend)?;
-    present(&root, path)?;
-    Ok(modes)
+    Ok(())
 }
 
 #[cfg(test)]
