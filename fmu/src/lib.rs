@@ -40,7 +40,8 @@ pub mod exports {
 
 /// The earlier path of the FMI 3.0 description ([`description::fmi3`]).
 pub mod description3 {
-    pub use crate::description::fmi3::{Extra, extra, indicator_vr, model_description, time_vr};
+    pub use crate::description::fmi3::{Extra, extra, indicator_vr, time_vr};
+    pub use crate::description::model_description3 as model_description;
 }
 
 pub use description::xml;

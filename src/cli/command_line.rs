@@ -5,7 +5,8 @@ use std::process::ExitCode;
 
 use clap::{Parser, Subcommand};
 
-use super::{commands, report, stdout};
+use super::{commands, report};
+use crate::output::stdout;
 
 /// Water-entry forces on conical noses and segmented projectiles (Boom et al.): reproduce the
 /// paper, run one drop, or sweep designs.

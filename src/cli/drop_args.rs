@@ -49,7 +49,7 @@ pub struct DropArgs {
 /// The scenario file `f`, parsed (not yet checked: [`ScenarioSpec::build`] does that); an error
 /// names the file.
 pub fn read_scenario(f: &Path) -> Result<ScenarioSpec> {
-    let text = super::paths::read_input("--scenario", f)?;
+    let text = crate::output::paths::read_input("--scenario", f)?;
     ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))
 }
 

@@ -1,7 +1,6 @@
 //! The command-line front end: the subcommands (`commands/`, one file per subcommand), the flags
 //! they share (the drop's flags and the one table of scenario fields to flags), and how the
-//! binary talks to a person (stdout that stops quietly on a closed pipe, errors in one line,
-//! the checks of the paths a user names).
+//! binary reports an error (in one line; output itself goes through the `output` wing).
 //!
 //! A new command: a file in `commands/` with its `Args` and `run`, one variant in
 //! [`command_line`]'s `Command`. It computes through the `study` wing, draws through the
@@ -12,8 +11,6 @@ pub mod commands;
 pub mod drop_args;
 pub mod flags;
 pub mod neck_study;
-pub mod paths;
 pub mod report;
-pub mod stdout;
 
 pub use command_line::main;

@@ -298,7 +298,7 @@ pub(crate) fn canvas(
     size: (u32, u32),
 ) -> Result<DrawingArea<BitMapBackend<'_>, Shift>> {
     fonts();
-    crate::cli::paths::create(path)?;
+    crate::output::paths::create(path)?;
     let root = BitMapBackend::new(path, size).into_drawing_area();
     root.fill(&WHITE).map_err(err)?;
     Ok(root)

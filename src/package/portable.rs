@@ -138,90 +138,132 @@ fn parse_version(name: &str) -> Option<(&str, Vec<u32>)> {
     Some((prefix, numbers))
 }
 
+/// The ELF header of an x86_64 shared object, and its byte order; an error naming what the file
+/// is otherwise.
+fn shared_object_header(data: &[u8]) -> Result<(&Header, Endianness)> {
+    match FileKind::parse(data) {
+        Ok(FileKind::Elf64) => {}
+        Ok(FileKind::Elf32) => bail!("a 32-bit ELF file, not an x86_64 one"),
+        _ => bail!("not an ELF file"),
+    }
+    let header = Header::parse(data)?;
+    let endian = header.endian()?;
+    if header.e_machine(endian) != elf::EM_X86_64 {
+        bail!(
+            "an ELF file for machine {:#x}, not x86_64",
+            header.e_machine(endian).0
+        );
+    }
+    if header.e_type(endian) != elf::ET_DYN {
+        bail!("an ELF file that is not a shared object");
+    }
+    Ok((header, endian))
+}
+
+/// Whether the library asks for an executable stack (no PT_GNU_STACK header asks for one too).
+fn executable_stack(header: &Header, endian: Endianness, data: &[u8]) -> Result<bool> {
+    Ok(header
+        .program_headers(endian, data)?
+        .iter()
+        .find(|p| p.p_type(endian) == elf::PT_GNU_STACK)
+        .is_none_or(|p| p.p_flags(endian).0 & elf::PF_X.0 != 0))
+}
+
+/// The libraries the dynamic section names (DT_NEEDED).
+fn needed_libraries(sections: &Sections, endian: Endianness, data: &[u8]) -> Result<Vec<String>> {
+    if !sections
+        .iter()
+        .any(|s| s.sh_type(endian) == elf::SHT_DYNAMIC)
+    {
+        bail!("a shared object without a dynamic section (stripped section headers?)");
+    }
+    let dynamic = sections
+        .dynamic_table(endian, data)
+        .context("reading the dynamic section")?;
+    let mut needed = vec![];
+    for d in &dynamic {
+        if d.tag == elf::DT_NEEDED {
+            needed.push(text(dynamic.string(d)?));
+        }
+    }
+    Ok(needed)
+}
+
+/// Which undefined symbols are bound to which required version (SHT_GNU_VERSYM), keyed by
+/// (library, version).
+fn symbols_by_version(
+    sections: &Sections,
+    endian: Endianness,
+    data: &[u8],
+) -> Result<BTreeMap<(String, String), Vec<String>>> {
+    let mut users: BTreeMap<(String, String), Vec<String>> = BTreeMap::new();
+    let Some(table) = sections.versions(endian, data)? else {
+        return Ok(users);
+    };
+    let symbols = sections.symbols(endian, data, elf::SHT_DYNSYM)?;
+    for (i, s) in symbols.iter().enumerate() {
+        if !s.is_undefined(endian) {
+            continue;
+        }
+        let index = table.version_index(endian, SymbolIndex(i));
+        let Some(v) = table.version(index.index())? else {
+            continue;
+        };
+        if let Some(file) = v.file() {
+            users
+                .entry((text(file), text(v.name())))
+                .or_default()
+                .push(text(s.name(endian, symbols.strings())?));
+        }
+    }
+    Ok(users)
+}
+
+/// Every version the library requires (SHT_GNU_VERNEED), with the symbols of `users` bound to
+/// it, sorted.
+fn version_needs(
+    sections: &Sections,
+    endian: Endianness,
+    data: &[u8],
+    mut users: BTreeMap<(String, String), Vec<String>>,
+) -> Result<Vec<VersionNeed>> {
+    let mut versions = vec![];
+    let Some((mut files, link)) = sections.gnu_verneed(endian, data)? else {
+        return Ok(versions);
+    };
+    let strings = sections.strings(endian, data, link)?;
+    while let Some((need, mut auxes)) = files.next()? {
+        let library = text(need.file(endian, strings)?);
+        while let Some(aux) = auxes.next()? {
+            let version = text(aux.name(endian, strings)?);
+            let mut symbols = users
+                .remove(&(library.clone(), version.clone()))
+                .unwrap_or_default();
+            symbols.sort();
+            versions.push(VersionNeed {
+                library: library.clone(),
+                version,
+                symbols,
+            });
+        }
+    }
+    Ok(versions)
+}
+
+/// The 64-bit ELF header `binaries/linux64` must hold, and its section table.
+type Header = elf::FileHeader64<Endianness>;
+type Sections<'data> = object::read::elf::SectionTable<'data, Header>;
+
 impl Requirements {
     /// Read the requirements of an ELF file; an error unless it is a 64-bit little-endian
     /// x86_64 shared object (what `binaries/linux64` must hold).
     pub fn read(data: &[u8]) -> Result<Requirements> {
-        match FileKind::parse(data) {
-            Ok(FileKind::Elf64) => {}
-            Ok(FileKind::Elf32) => bail!("a 32-bit ELF file, not an x86_64 one"),
-            _ => bail!("not an ELF file"),
-        }
-        let header = elf::FileHeader64::<Endianness>::parse(data)?;
-        let endian = header.endian()?;
-        if header.e_machine(endian) != elf::EM_X86_64 {
-            bail!(
-                "an ELF file for machine {:#x}, not x86_64",
-                header.e_machine(endian).0
-            );
-        }
-        if header.e_type(endian) != elf::ET_DYN {
-            bail!("an ELF file that is not a shared object");
-        }
-
-        let executable_stack = header
-            .program_headers(endian, data)?
-            .iter()
-            .find(|p| p.p_type(endian) == elf::PT_GNU_STACK)
-            .is_none_or(|p| p.p_flags(endian).0 & elf::PF_X.0 != 0);
-
+        let (header, endian) = shared_object_header(data)?;
+        let executable_stack = executable_stack(header, endian, data)?;
         let sections = header.sections(endian, data)?;
-        if !sections
-            .iter()
-            .any(|s| s.sh_type(endian) == elf::SHT_DYNAMIC)
-        {
-            bail!("a shared object without a dynamic section (stripped section headers?)");
-        }
-        let dynamic = sections
-            .dynamic_table(endian, data)
-            .context("reading the dynamic section")?;
-        let mut needed = vec![];
-        for d in &dynamic {
-            if d.tag == elf::DT_NEEDED {
-                needed.push(text(dynamic.string(d)?));
-            }
-        }
-
-        // Which symbols are bound to which required version (SHT_GNU_VERSYM).
-        let mut users: BTreeMap<(String, String), Vec<String>> = BTreeMap::new();
-        if let Some(table) = sections.versions(endian, data)? {
-            let symbols = sections.symbols(endian, data, elf::SHT_DYNSYM)?;
-            for (i, s) in symbols.iter().enumerate() {
-                if !s.is_undefined(endian) {
-                    continue;
-                }
-                let index = table.version_index(endian, SymbolIndex(i));
-                let Some(v) = table.version(index.index())? else {
-                    continue;
-                };
-                if let Some(file) = v.file() {
-                    users
-                        .entry((text(file), text(v.name())))
-                        .or_default()
-                        .push(text(s.name(endian, symbols.strings())?));
-                }
-            }
-        }
-
-        let mut versions = vec![];
-        if let Some((mut files, link)) = sections.gnu_verneed(endian, data)? {
-            let strings = sections.strings(endian, data, link)?;
-            while let Some((need, mut auxes)) = files.next()? {
-                let library = text(need.file(endian, strings)?);
-                while let Some(aux) = auxes.next()? {
-                    let version = text(aux.name(endian, strings)?);
-                    let mut symbols = users
-                        .remove(&(library.clone(), version.clone()))
-                        .unwrap_or_default();
-                    symbols.sort();
-                    versions.push(VersionNeed {
-                        library: library.clone(),
-                        version,
-                        symbols,
-                    });
-                }
-            }
-        }
+        let needed = needed_libraries(&sections, endian, data)?;
+        let users = symbols_by_version(&sections, endian, data)?;
+        let versions = version_needs(&sections, endian, data, users)?;
         Ok(Requirements {
             needed,
             versions,

@@ -25,16 +25,16 @@ pub fn write_csv(sc: &Scenario, path: &Path) -> Result<Metrics> {
     let p = &sc.projectile;
     let u0 = sc.entry.impact_speed(p.law().water().g);
     let columns = observe::columns(p.segments());
-    let file = crate::cli::paths::create(path)?;
+    let file = crate::output::paths::create(path)?;
     let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
     // A closed pipe (`--csv /dev/stdout | head`) ends the command quietly.
     let io_fail = |e: std::io::Error| match e.kind() {
-        std::io::ErrorKind::BrokenPipe => anyhow!(crate::cli::stdout::ClosedPipe),
+        std::io::ErrorKind::BrokenPipe => anyhow!(crate::output::stdout::ClosedPipe),
         _ => anyhow!("writing {}: {e}", path.display()),
     };
     let fail = |e: csv::Error| match e.kind() {
         csv::ErrorKind::Io(io) if io.kind() == std::io::ErrorKind::BrokenPipe => {
-            anyhow!(crate::cli::stdout::ClosedPipe)
+            anyhow!(crate::output::stdout::ClosedPipe)
         }
         _ => anyhow!("writing {}: {e}", path.display()),
     };

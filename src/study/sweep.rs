@@ -140,7 +140,7 @@ pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {
 /// ([`gannet_core::metrics::ALL`]), headed with its unit; a metric the run has not got is empty.
 /// The folder of `path` must exist.
 pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
-    let file = crate::cli::paths::create(path)?;
+    let file = crate::output::paths::create(path)?;
     let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
     let keys: Vec<String> = results
         .first()

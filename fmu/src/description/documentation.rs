@@ -3,8 +3,8 @@
 
 use std::fmt::Write;
 
-use super::FmiVersion;
 use super::token::guid;
+use super::version::FmiVersion;
 use super::xml::{self, esc};
 use crate::model::ModelInfo;
 use crate::model::variables::Kind;

@@ -129,9 +129,3 @@ fn dependencies(d: Option<&Vec<usize>>) -> String {
         vec!["dependent"; d.len()].join(" ")
     )
 }
-
-/// modelDescription.xml for FMI 3.0 (the earlier path of [`super::write()`] for
-/// [`super::FmiVersion::Fmi3`]).
-pub fn model_description(info: &ModelInfo, segments: Option<usize>) -> String {
-    super::write(super::FmiVersion::Fmi3, info, segments)
-}

@@ -12,22 +12,15 @@ pub mod documentation;
 pub mod fmi2;
 pub mod fmi3;
 pub mod token;
+mod version;
 mod writer;
 pub mod xml;
 
 pub use documentation::{MODEL_DOC, PAPER, documentation, documentation_of};
 pub use token::guid;
+pub use version::FmiVersion;
 
 use crate::model::ModelInfo;
-
-/// The FMI version a description or an FMU is written for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum FmiVersion {
-    /// FMI 2.0: `guid`, `ScalarVariable`, ModelStructure by index.
-    Fmi2,
-    /// FMI 3.0: `instantiationToken`, typed variables, ModelStructure by value reference.
-    Fmi3,
-}
 
 /// modelDescription.xml of FMI `version` for the model `info` (of `segments` segments, for the
 /// projectile).
@@ -42,4 +35,9 @@ pub fn write(version: FmiVersion, info: &ModelInfo, segments: Option<usize>) -> 
 /// modelDescription.xml for FMI 2.0 (the earlier path of [`write()`] for [`FmiVersion::Fmi2`]).
 pub fn model_description(info: &ModelInfo, segments: Option<usize>) -> String {
     write(FmiVersion::Fmi2, info, segments)
+}
+
+/// modelDescription.xml for FMI 3.0 (the earlier path of [`write()`] for [`FmiVersion::Fmi3`]).
+pub fn model_description3(info: &ModelInfo, segments: Option<usize>) -> String {
+    write(FmiVersion::Fmi3, info, segments)
 }

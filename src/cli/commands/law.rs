@@ -67,7 +67,7 @@ pub fn run(a: &LawArgs) -> Result<()> {
         crate::out!("{}", serde_json::to_string(&json_rows(&law, &points))?);
         return Ok(());
     }
-    crate::cli::stdout::print(&table(&law, &points))
+    crate::output::stdout::print(&table(&law, &points))
 }
 
 /// The grid's points `(depth, velocity)`, depth by depth, each value checked against its

@@ -57,7 +57,7 @@ pub struct OptimizeArgs {
 }
 
 fn problem(a: &OptimizeArgs, bar: ProgressBar) -> Result<Problem> {
-    let text = crate::cli::paths::read_input("--scenario", &a.scenario)?;
+    let text = crate::output::paths::read_input("--scenario", &a.scenario)?;
     // Parsed once through the checked reader, so that its errors name the file.
     ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.scenario.display()))?;
     let base: toml::Table = toml::from_str(&text)?;
@@ -168,7 +168,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     let bar = progress_bar(a.max_evaluations);
     let p = problem(a, bar.clone())?;
     // The output folder is checked (and made) before the search, not after it.
-    crate::cli::paths::output_folder("--out", &a.out)?;
+    crate::output::paths::output_folder("--out", &a.out)?;
     minimise(&p)?;
     bar.finish_and_clear();
     let best = p.best().context("no design could be evaluated")?;

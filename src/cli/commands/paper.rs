@@ -43,7 +43,7 @@ const ENERGY_DEPTH: f64 = 0.3;
 /// is computed) and in summary.txt.
 pub fn run(a: &PaperArgs) -> Result<()> {
     let out = &a.out;
-    crate::cli::paths::output_folder("--out", out)?;
+    crate::output::paths::output_folder("--out", out)?;
     let mut summary = String::new();
     let t0 = std::time::Instant::now();
     let rows = table3(out)?;
@@ -66,7 +66,7 @@ pub fn run(a: &PaperArgs) -> Result<()> {
     }
     let _ = writeln!(summary, "\nTotal {:.2} s.", t0.elapsed().as_secs_f64());
     write(&out.join("summary.txt"), &summary)?;
-    crate::cli::stdout::print(&summary[text.len()..])
+    crate::output::stdout::print(&summary[text.len()..])
 }
 
 /// Table 3 computed, into table3.txt and table3.json.

@@ -37,10 +37,10 @@ pub struct SimulateArgs {
 pub fn run(a: &SimulateArgs) -> Result<()> {
     // Every refusal before any work: the paths, the scenario, the size of the time series.
     if let Some(f) = &a.csv {
-        crate::cli::paths::output_file("--csv", f, None)?;
+        crate::output::paths::output_file("--csv", f, None)?;
     }
     if let Some(f) = &a.plot {
-        crate::cli::paths::output_file("--plot", f, Some("png"))?;
+        crate::output::paths::output_file("--plot", f, Some("png"))?;
     }
     let sc = a.drop.scenario()?;
     if a.csv.is_some() {
@@ -63,7 +63,7 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         crate::out!("{}", serde_json::to_string(&v)?);
         return Ok(());
     }
-    crate::cli::stdout::print(&text(&sc, &m))
+    crate::output::stdout::print(&text(&sc, &m))
 }
 
 /// The metrics as text, with the same names as the JSON.

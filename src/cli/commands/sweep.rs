@@ -66,7 +66,7 @@ fn value(s: &str) -> toml::Value {
 pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
     let mut spec = match &a.file {
         Some(f) => {
-            let text = crate::cli::paths::read_input("sweep FILE", f)?;
+            let text = crate::output::paths::read_input("sweep FILE", f)?;
             SweepSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
         }
         None => SweepSpec {
@@ -107,7 +107,7 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
 
 pub fn run(a: &SweepArgs) -> Result<()> {
     let runs = spec(a)?.expand()?;
-    crate::cli::paths::output_folder("--out", &a.out)?;
+    crate::output::paths::output_folder("--out", &a.out)?;
     let n = runs.len();
     let t = std::time::Instant::now();
     let results = study::run_all(runs)?;

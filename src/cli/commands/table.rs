@@ -21,7 +21,7 @@ pub fn run(a: &TableArgs) -> Result<()> {
     if a.json {
         crate::out!("{}", serde_json::to_string_pretty(&rows)?);
     } else {
-        crate::cli::stdout::print(&text(&rows))?;
+        crate::output::stdout::print(&text(&rows))?;
     }
     Ok(())
 }

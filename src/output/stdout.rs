@@ -27,10 +27,10 @@ impl std::fmt::Display for ClosedPipe {
 
 impl std::error::Error for ClosedPipe {}
 
-/// Print a line to stdout (see [`fn@crate::cli::stdout::print`]).
+/// Print a line to stdout (see [`fn@crate::output::stdout::print`]).
 #[macro_export]
 macro_rules! out {
     ($($arg:tt)*) => {
-        $crate::cli::stdout::print(&format!("{}\n", format_args!($($arg)*)))?
+        $crate::output::stdout::print(&format!("{}\n", format_args!($($arg)*)))?
     };
 }
