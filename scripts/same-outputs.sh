@@ -8,7 +8,7 @@
 # in target/same-outputs/), builds this checkout, runs the same commands with both binaries on
 # this checkout's example files, and compares every file they write: `gannet paper`, `gannet
 # table` (text and JSON), `gannet sweep` (flags and a sweep file), `gannet optimize` (the
-# README's example with its report), `gannet simulate` (JSON, CSV) and the model descriptions
+# example of docs/optimize.md with its report), `gannet simulate` (JSON, CSV) and the model descriptions
 # of both FMI versions (`gannet fmu --descriptions`). Exit 0 when all are identical, 1 with the
 # list of files that differ otherwise.
 set -euo pipefail

@@ -1,6 +1,6 @@
 //! One drop of the 60 deg nose at 3.1 m/s on a neck of N segments (the firm spring and the
 //! paper's damper shared in series over the links, 40 g of neck), no output requested: what
-//! the README's memory figure measures.
+//! the memory figure of docs/benchmarks.md ("Long necks") measures.
 //!
 //! ```sh
 //! cargo run --release -p gannet-core --example neck_drop -- 10000 implicit 0.1

@@ -18,7 +18,7 @@ use gannet_fmu::exports::{
 use gannet_fmu::fmi2::fmi2Status::fmi2OK;
 use gannet_fmu::models::{Design, Package, design_package, from_token};
 
-/// The scenario file the README's neck comes from.
+/// The scenario file of the neck in docs/fmu.md ("From a scenario file").
 const NECK_FILE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/neck.toml");
 
 /// An 8-segment neck design with a linear stiffness profile, on a 45 deg nose of its own body

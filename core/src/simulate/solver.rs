@@ -415,8 +415,8 @@ mod tests {
         }
     }
 
-    /// The neck of the README's targets: the firm spring and the paper's damper shared over
-    /// the N - 1 links, 40 g of neck.
+    /// The neck of the targets in docs/benchmarks.md ("Long necks"): the firm spring and the
+    /// paper's damper shared over the N - 1 links, 40 g of neck.
     fn shared_neck(n: usize) -> Projectile {
         projectile(presets::neck(60.0, Spring::Firm, 10.0, n, 0.040).unwrap())
     }
