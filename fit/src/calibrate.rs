@@ -1,0 +1,234 @@
+//! A whole calibration: prepare the trials, solve, refit once the windows settle, and report.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+use std::time::Instant;
+
+use crate::bootstrap::{Bootstrap, bootstrap};
+use crate::error::{FitError, Result, input};
+use crate::experiment::Experiment;
+use crate::nuisance::FREE_FALL;
+use crate::parameters::{FreeParameter, appendix_a};
+use crate::prepare::{Preparation, initial_globals, prepare_trials, trial_models};
+use crate::problem::{Point, Problem};
+use crate::report::FitReport;
+use crate::solve::{Progress, ProgressSink, Solution, solve};
+use crate::summary::{Summary, summarise};
+
+/// How many times the windows may be re-chosen around the fitted contact times and refitted.
+const RESELECTIONS: usize = 3;
+
+/// What to fit and how.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitOptions {
+    /// The free parameters; `None`: the paper's appendix A set ([`appendix_a`]).
+    pub free: Option<Vec<FreeParameter>>,
+    /// Fields held at given values (`--fix`).
+    pub fixed: Vec<(String, f64)>,
+    /// The fit window relative to contact (s, `--window`); `None`: the default per trial.
+    pub window: Option<(f64, f64)>,
+    /// Free the bias of each trial (`--fit-bias`), instead of measuring it on the free fall.
+    pub fit_bias: bool,
+    /// Fit the free parameters; `false` (`--no-fit`) scores the scenario as it is, with only
+    /// the nuisances fitted.
+    pub fit_law: bool,
+    /// Bootstrap resamples of the trials (`--bootstrap N`), 0 for none.
+    pub bootstrap: usize,
+    /// The bootstrap's seed.
+    pub seed: u64,
+    /// Where the bias is measured, relative to contact (s).
+    pub free_fall: (f64, f64),
+}
+
+impl Default for FitOptions {
+    fn default() -> Self {
+        FitOptions {
+            free: None,
+            fixed: vec![],
+            window: None,
+            fit_bias: false,
+            fit_law: true,
+            bootstrap: 0,
+            seed: 16,
+            free_fall: FREE_FALL,
+        }
+    }
+}
+
+impl FitOptions {
+    /// The free parameters this fit varies (none for `--no-fit`).
+    pub fn free_parameters(&self) -> Vec<FreeParameter> {
+        match (self.fit_law, &self.free) {
+            (false, _) => vec![],
+            (true, Some(f)) => f.clone(),
+            (true, None) => appendix_a(),
+        }
+    }
+}
+
+/// A finished calibration: the report and what made it.
+#[derive(Debug, Clone)]
+pub struct Calibration {
+    /// `fit.json`.
+    pub report: FitReport,
+    /// The problem at the solution (its trials and windows).
+    pub problem: Problem,
+    /// The solution.
+    pub point: Point,
+    /// The experiment's base scenario table.
+    pub base: toml::Table,
+    /// The fixed fields.
+    pub fixed: Vec<(String, f64)>,
+}
+
+/// Calibrate `exp` as `options` say.
+pub fn calibrate(exp: &Experiment, options: &FitOptions) -> Result<Calibration> {
+    calibrate_with_progress(exp, options, &|_: &Progress| {})
+}
+
+/// [`calibrate`], reporting progress to `progress` after every evaluation.
+pub fn calibrate_with_progress(
+    exp: &Experiment,
+    options: &FitOptions,
+    progress: ProgressSink<'_>,
+) -> Result<Calibration> {
+    let clock = Instant::now();
+    let free = options.free_parameters();
+    check_fields(&free, &options.fixed)?;
+    let models = trial_models(exp, &options.fixed)?;
+    let globals = initial_globals(&models[0], &free)?;
+    let prep = Preparation {
+        free: &free,
+        fixed: &options.fixed,
+        window: options.window,
+        free_fall: options.free_fall,
+        fit_bias: options.fit_bias,
+    };
+    let (trials, start) = prepare_trials(exp, models, &globals, &prep)?;
+    let fields = free.iter().map(|p| p.field.clone()).collect();
+    let bounds = free.iter().map(|p| (p.lower, p.upper)).collect();
+    let problem = Problem::new(fields, bounds, trials, options.fit_bias);
+    let (problem, solution, evaluations) = solve_settled(problem, start, progress)?;
+    let boot = (options.bootstrap > 0)
+        .then(|| bootstrap(&problem, &solution.point, options.bootstrap, options.seed));
+    let summary: Summary = summarise(&problem, &solution.point)?;
+    let report = crate::summary::report(&crate::summary::ReportInputs {
+        experiment: exp.path.display().to_string(),
+        free: &free,
+        initial: &globals,
+        options,
+        problem: &problem,
+        solution: &solution,
+        evaluations,
+        summary: &summary,
+        bootstrap: boot.as_ref(),
+        wall_time_s: clock.elapsed().as_secs_f64(),
+    });
+    Ok(Calibration {
+        report,
+        problem,
+        point: solution.point,
+        base: exp.base.clone(),
+        fixed: options.fixed.clone(),
+    })
+}
+
+/// Refuse a field both free and fixed, or free twice.
+fn check_fields(free: &[FreeParameter], fixed: &[(String, f64)]) -> Result<()> {
+    for (i, p) in free.iter().enumerate() {
+        if free[..i].iter().any(|q| q.field == p.field) {
+            return Err(input(format!("--vary {}: given twice", p.field)));
+        }
+        if fixed.iter().any(|(f, _)| *f == p.field) {
+            return Err(input(format!(
+                "{}: both free (--vary or the default set) and fixed (--fix)",
+                p.field
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// Solve, re-choose each trial's window around its fitted contact, and refit until the windows
+/// stay put (at most [`RESELECTIONS`] times). Returns the whole-model evaluations too.
+fn solve_settled(
+    mut problem: Problem,
+    start: Point,
+    progress: ProgressSink<'_>,
+) -> Result<(Problem, Solution, usize)> {
+    let mut solution = solve(&problem, &start, progress)?;
+    let mut evaluations = solution.evaluations;
+    for _ in 0..RESELECTIONS {
+        let mut changed = false;
+        for (t, t0) in problem.trials.iter_mut().zip(&solution.point.t0) {
+            changed |= t.select(*t0);
+        }
+        if !changed {
+            break;
+        }
+        let runs = problem.runs();
+        let trials = std::mem::take(&mut problem.trials);
+        let next = Problem::new(
+            problem.fields.clone(),
+            problem.bounds.clone(),
+            trials,
+            problem.fit_bias,
+        );
+        next.add_runs(runs);
+        problem = next;
+        solution = solve(&problem, &solution.point, progress)?;
+        evaluations += solution.evaluations;
+    }
+    Ok((problem, solution, evaluations))
+}
+
+impl Calibration {
+    /// `fit.toml`'s text (see [`crate::fragment`]).
+    pub fn fragment(&self) -> Result<String> {
+        let trial = &self.problem.trials[0];
+        let scenario = trial
+            .model
+            .scenario(&self.problem.fields, &self.point.globals)?;
+        let mut fields: Vec<(String, f64)> = self
+            .problem
+            .fields
+            .iter()
+            .cloned()
+            .zip(self.point.globals.iter().copied())
+            .collect();
+        fields.extend(self.fixed.iter().cloned());
+        let header = vec![
+            format!("gannet fit of {}", self.report.experiment),
+            format!(
+                "RMS residual {:.4} g over {} samples of {} trials",
+                self.report.rms_g,
+                self.report.samples,
+                self.report.trials.len()
+            ),
+            "all four [nose.fit] values are given: the paper's polynomials are not used".into(),
+        ];
+        crate::fragment::fragment(&self.base, &fields, &scenario, &header)
+    }
+
+    /// Write `fit.toml` and `fit.json` into `dir` (created if needed); nothing is written if
+    /// either cannot be made.
+    pub fn write(&self, dir: &Path) -> Result<()> {
+        let toml_text = self.fragment()?;
+        let json = self.report.to_json();
+        let io = |e: std::io::Error| FitError::Input(format!("{}: {e}", dir.display()));
+        std::fs::create_dir_all(dir).map_err(io)?;
+        std::fs::write(dir.join("fit.toml"), toml_text).map_err(io)?;
+        std::fs::write(dir.join("fit.json"), json + "\n").map_err(io)?;
+        Ok(())
+    }
+
+    /// The fixed fields as a map.
+    pub fn fixed_map(&self) -> BTreeMap<String, f64> {
+        self.fixed.iter().cloned().collect()
+    }
+
+    /// The bootstrap cannot be rerun from the report: this reruns it on the solution.
+    pub fn bootstrap(&self, resamples: usize, seed: u64) -> Bootstrap {
+        bootstrap(&self.problem, &self.point, resamples, seed)
+    }
+}

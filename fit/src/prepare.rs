@@ -1,0 +1,169 @@
+//! Turning an experiment's trials into the fit's prepared trials and its starting point.
+
+use gannet_core::scenario::Scenario;
+use rayon::prelude::*;
+
+use crate::error::{Result, input};
+use crate::experiment::Experiment;
+use crate::model::TrialModel;
+use crate::nuisance::{
+    ONSET_FRACTION, QUIET, default_window, free_fall_bias, half_rise_time, slam_half_rise,
+};
+use crate::parameters::{FreeParameter, field_value, set_field};
+use crate::problem::{Point, PreparedTrial};
+
+/// What the preparation needs from the options.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Preparation<'a> {
+    /// The free parameters.
+    pub free: &'a [FreeParameter],
+    /// Fields held at given values.
+    pub fixed: &'a [(String, f64)],
+    /// The fit window relative to contact (s); `None`: [`default_window`] per trial.
+    pub window: Option<(f64, f64)>,
+    /// Where the bias is measured, relative to contact (s).
+    pub free_fall: (f64, f64),
+    /// Whether the bias is free (then a record without free fall starts from 0).
+    pub fit_bias: bool,
+}
+
+/// Every trial's model: the base, the trial's settings and the fixed fields.
+pub fn trial_models(exp: &Experiment, fixed: &[(String, f64)]) -> Result<Vec<TrialModel>> {
+    (0..exp.trials.len())
+        .map(|i| {
+            let mut table = exp.trial_table(i)?;
+            for (f, v) in fixed {
+                set_field(&mut table, f, *v)
+                    .map_err(|e| input(format!("{}: --fix {e}", exp.trial_name(i))))?;
+            }
+            Ok(TrialModel {
+                table,
+                sensor: exp.record.sensor - 1,
+                name: exp.trial_name(i),
+            })
+        })
+        .collect()
+}
+
+/// The free parameters' starting values: each one's `initial`, else the first trial's
+/// scenario value (the paper's polynomial for the law's fit values) if inside the bounds, else
+/// the middle of the bounds.
+pub fn initial_globals(first: &TrialModel, free: &[FreeParameter]) -> Result<Vec<f64>> {
+    let scenario = first.scenario(&[], &[])?;
+    Ok(free
+        .iter()
+        .map(|p| {
+            let v = p
+                .initial
+                .or_else(|| field_value(&first.table, &p.field, &scenario));
+            match v {
+                Some(v) if v >= p.lower && v <= p.upper => v,
+                _ => p.middle(),
+            }
+        })
+        .collect())
+}
+
+/// Prepare every trial (in parallel): its record, window, contact estimate and bias.
+pub fn prepare_trials(
+    exp: &Experiment,
+    models: Vec<TrialModel>,
+    globals: &[f64],
+    prep: &Preparation<'_>,
+) -> Result<(Vec<PreparedTrial>, Point)> {
+    let fields: Vec<String> = prep.free.iter().map(|p| p.field.clone()).collect();
+    let out: Vec<(PreparedTrial, f64, f64)> = models
+        .into_par_iter()
+        .enumerate()
+        .map(|(i, m)| prepare_trial(exp, i, m, &fields, globals, prep))
+        .collect::<Result<_>>()?;
+    let mut point = Point {
+        globals: globals.to_vec(),
+        t0: vec![],
+        bias: vec![],
+    };
+    let trials = out
+        .into_iter()
+        .map(|(t, t0, b)| {
+            point.t0.push(t0);
+            point.bias.push(b);
+            t
+        })
+        .collect();
+    Ok((trials, point))
+}
+
+/// One trial: `(prepared, t0, bias)`.
+fn prepare_trial(
+    exp: &Experiment,
+    i: usize,
+    model: TrialModel,
+    fields: &[String],
+    globals: &[f64],
+    prep: &Preparation<'_>,
+) -> Result<(PreparedTrial, f64, f64)> {
+    let record = exp.read_record(i)?;
+    let scenario = model.scenario(fields, globals)?;
+    let g = scenario.projectile.law().water().g;
+    let clock = record.clock();
+    let reading_g = record.reading_g(g);
+    let window = prep.window.unwrap_or_else(|| default_window(&scenario));
+    let t0 = contact_estimate(&model, &scenario, &clock, &reading_g, window)?;
+    let bias = match free_fall_bias(&model.name, &clock, &reading_g, t0, prep.free_fall) {
+        Ok(b) => b,
+        Err(_) if prep.fit_bias => 0.0,
+        Err(e) => return Err(e),
+    };
+    let spec = &exp.trials[i];
+    let mut trial = PreparedTrial {
+        model,
+        file: spec.file.clone(),
+        variable: spec.variable.clone(),
+        settings: spec.settings.clone(),
+        clock,
+        reading_g,
+        window,
+        samples: (0, 0),
+    };
+    trial.select(t0);
+    if trial.samples.1 < 2 {
+        return Err(input(format!(
+            "{}: fewer than 2 samples in the fit window [{:.4}, {:.4}] s around contact at {t0:.4} s",
+            trial.model.name,
+            t0 + window.0,
+            t0 + window.1
+        )));
+    }
+    Ok((trial, t0, bias))
+}
+
+/// A first contact time on the record's clock: the record's half-rise time to its largest
+/// reading less the model's half-rise time to its largest value in the window.
+pub fn contact_estimate(
+    model: &TrialModel,
+    scenario: &Scenario,
+    clock: &[f64],
+    reading_g: &[f64],
+    window: (f64, f64),
+) -> Result<f64> {
+    let n = clock.len();
+    let step = 0.25 * (clock[n - 1] - clock[0]) / (n - 1) as f64;
+    let count = (window.1 / step).ceil().max(2.0) as usize;
+    let grid: Vec<f64> = (0..=count).map(|k| k as f64 * step).collect();
+    let f = model.specific_force_g(scenario, &grid)?;
+    let model_peak = f.iter().copied().fold(0.0, f64::max);
+    let Some(model_half) = half_rise_time(&grid, &f) else {
+        return Err(input(format!(
+            "{}: the model reads no force in the fit window: widen it (--window)",
+            model.name
+        )));
+    };
+    let level = ONSET_FRACTION * model_peak;
+    match slam_half_rise(clock, reading_g, level, window.1) {
+        Some(d) => Ok(d - model_half),
+        None => Err(input(format!(
+            "{}: no slam found: the record never rises through {level:.3} g ({ONSET_FRACTION} of the model's peak) after {QUIET} s of free fall",
+            model.name
+        ))),
+    }
+}

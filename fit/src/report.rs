@@ -1,0 +1,139 @@
+//! The report of a fit, serialisable to `fit.json`.
+//!
+//! Schema: `params` keyed by the dotted scenario field (`value`, `stderr`, `stderr_cluster`,
+//! `ci95` as `[low, high]`, ...), `correlation` (`fields`, `matrix`), `rms_g` over all samples
+//! of all trials in the fit window, `evaluations`, and `trials` (per trial `file`, `variable`,
+//! `rms_g`, `t0_s` the record's time at which the model's contact happens, `bias_g` the
+//! record's free-fall reading that is subtracted, `peak_data_g` and `peak_model_g`, the largest
+//! bias-free reading and model value in the window).
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+/// One free parameter's result.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ParamReport {
+    /// The fitted value.
+    pub value: f64,
+    /// Classical standard error, `s^2 (J^T J)^-1` (null if undetermined).
+    pub stderr: Option<f64>,
+    /// Cluster-robust standard error, trials as clusters.
+    pub stderr_cluster: Option<f64>,
+    /// The 95 % interval `[low, high]`: the bootstrap's percentiles when one ran, else the
+    /// value +- 1.96 cluster-robust standard errors (see `ci95_method`).
+    pub ci95: [Option<f64>; 2],
+    /// Where the fit started.
+    pub initial: f64,
+    /// The bounds.
+    pub lower: f64,
+    /// The bounds.
+    pub upper: f64,
+    /// Whether the value lies on a bound (then its errors mean little).
+    pub at_bound: bool,
+    /// The paper's polynomial value (appendix A), for the law's four fit fields.
+    pub paper: Option<f64>,
+}
+
+/// A correlation matrix with the fields of its rows and columns.
+#[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
+pub struct Correlation {
+    /// The fields, in the matrix's order.
+    pub fields: Vec<String>,
+    /// `matrix[a][b]`, the correlation of `fields[a]` and `fields[b]` (null if undetermined).
+    pub matrix: Vec<Vec<Option<f64>>>,
+}
+
+/// One trial's result.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct TrialReport {
+    /// The record's file, as the experiment names it.
+    pub file: String,
+    /// The MAT-file's matrix, if any.
+    pub variable: Option<String>,
+    /// The trial's own scenario settings (dotted keys).
+    pub settings: BTreeMap<String, serde_json::Value>,
+    /// RMS residual (g) over the trial's samples in the window.
+    pub rms_g: f64,
+    /// The record's time at which the model's contact happens (s).
+    pub t0_s: f64,
+    /// Its standard error (s), classical.
+    pub t0_stderr_s: Option<f64>,
+    /// The record's free-fall reading that is subtracted (g).
+    pub bias_g: f64,
+    /// Whether the bias was fitted rather than measured.
+    pub bias_fitted: bool,
+    /// The largest bias-free reading in the window (g).
+    pub peak_data_g: f64,
+    /// The largest model value in the window (g).
+    pub peak_model_g: f64,
+    /// Samples compared.
+    pub samples: usize,
+    /// The fit window on the record's clock (s): `[t0 + from, t0 + to]`.
+    pub window_s: [f64; 2],
+}
+
+/// The bootstrap's summary.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BootstrapReport {
+    /// Resamples asked for.
+    pub resamples: usize,
+    /// Resamples whose refit failed (left out of the intervals).
+    pub failed: usize,
+}
+
+/// The whole report: `fit.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FitReport {
+    /// The experiment file.
+    pub experiment: String,
+    /// Whether the law's parameters were fitted (false for `--no-fit`: only the nuisances).
+    pub fitted: bool,
+    /// The free parameters, keyed by the dotted scenario field.
+    pub params: BTreeMap<String, ParamReport>,
+    /// Fields held fixed, with their values (the law's four fit values among them).
+    pub fixed: BTreeMap<String, f64>,
+    /// Correlation of the free parameters, from the classical covariance.
+    pub correlation: Correlation,
+    /// The same from the cluster-robust covariance.
+    pub correlation_cluster: Correlation,
+    /// RMS residual (g) over all samples of all trials in the fit window.
+    pub rms_g: f64,
+    /// Samples compared, all trials.
+    pub samples: usize,
+    /// Residual evaluations of the whole model (every trial once each), the Jacobians'
+    /// difference runs counted as evaluations too (one per global per side).
+    pub evaluations: usize,
+    /// Runs of the core (one trial each), all included.
+    pub runs: usize,
+    /// The optimiser's residual evaluations alone (each one run per trial).
+    pub residual_evaluations: usize,
+    /// Why the optimiser stopped.
+    pub termination: String,
+    /// Whether it converged.
+    pub converged: bool,
+    /// `"measured on the free fall"` or `"fitted"`.
+    pub bias: String,
+    /// How `ci95` was made.
+    pub ci95_method: String,
+    /// The bootstrap, if one ran.
+    pub bootstrap: Option<BootstrapReport>,
+    /// What a reader should know (a free bias, a parameter on a bound, no convergence).
+    pub warnings: Vec<String>,
+    /// Wall time of the whole calibration (s).
+    pub wall_time_s: f64,
+    /// Per trial.
+    pub trials: Vec<TrialReport>,
+}
+
+impl FitReport {
+    /// The report as pretty JSON (NaN and infinities as null).
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a report serialises")
+    }
+}
+
+/// `Some(v)` for a finite `v`.
+pub fn finite(v: f64) -> Option<f64> {
+    v.is_finite().then_some(v)
+}
