@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use gannet_fit::{Experiment, FitOptions, calibrate};
+use gannet_fit::{Experiment, FitOptions, calibrate_with_progress};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -32,7 +32,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ..FitOptions::default()
     };
     let started = Instant::now();
-    let fit = calibrate(&exp, &options)?;
+    let verbose = args.iter().any(|a| a == "--progress");
+    let fit = calibrate_with_progress(&exp, &options, &|p| {
+        if verbose {
+            eprintln!("evaluation {}: {} runs, RMS {:.5} g", p.evaluations, p.runs, p.rms_g);
+        }
+    })?;
     eprintln!(
         "{} trials, {} samples: RMS {:.4} g, {} evaluations ({} runs), {:.3} s wall on {} threads",
         fit.report.trials.len(),

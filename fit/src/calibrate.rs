@@ -149,8 +149,8 @@ fn check_fields(free: &[FreeParameter], fixed: &[(String, f64)]) -> Result<()> {
     Ok(())
 }
 
-/// Solve, re-choose each trial's window around its fitted contact, and refit until the windows
-/// stay put (at most [`RESELECTIONS`] times). Returns the whole-model evaluations too.
+/// Solve, re-choose the window of each trial whose fitted contact moved by more than a sample,
+/// and refit until the windows stay put (at most [`RESELECTIONS`] times). Returns the whole-model evaluations too.
 fn solve_settled(
     mut problem: Problem,
     start: Point,
@@ -161,7 +161,7 @@ fn solve_settled(
     for _ in 0..RESELECTIONS {
         let mut changed = false;
         for (t, t0) in problem.trials.iter_mut().zip(&solution.point.t0) {
-            changed |= t.select(*t0);
+            changed |= t.follow(*t0);
         }
         if !changed {
             break;

@@ -96,13 +96,24 @@ impl TrialModel {
                 out.push((0.0, 0.0));
                 continue;
             }
-            if t > sim.time() {
-                sim.advance_to(t, None)
-                    .map_err(|e| model(self.name.clone(), e))?;
-            }
+            advance(&mut sim, t).map_err(|e| model(self.name.clone(), e))?;
             let v = sim.state()[velocity];
             out.push((g * t - (v - u0), p.specific_force(sim.derivative(), self.sensor)));
         }
         Ok(out)
+    }
+}
+
+/// Advance `sim` to `t`. The core refuses a last step shorter than its underflow limit, which
+/// happens when an event it located (the law's kink at `S = L_p`) ends a step within a few
+/// ulps before `t`: the state there is the state at `t` to the solver's own precision, so it
+/// is taken as such.
+fn advance(sim: &mut Simulation, t: f64) -> gannet_core::Result<()> {
+    if t <= sim.time() {
+        return Ok(());
+    }
+    match sim.advance_to(t, None) {
+        Err(_) if t - sim.time() <= 1e-12 * t.abs().max(1e-3) => Ok(()),
+        other => other,
     }
 }

@@ -124,6 +124,7 @@ fn prepare_trial(
         reading_g,
         window,
         samples: (0, 0),
+        selected_for: t0,
     };
     trial.select(t0);
     if trial.samples.1 < 2 {

@@ -42,6 +42,8 @@ pub struct PreparedTrial {
     pub window: (f64, f64),
     /// The first sample compared and the number compared.
     pub samples: (usize, usize),
+    /// The contact time the samples were chosen for (s).
+    pub selected_for: f64,
 }
 
 impl PreparedTrial {
@@ -50,7 +52,17 @@ impl PreparedTrial {
         let s = window_samples(&self.clock, t0, self.window);
         let changed = s != self.samples;
         self.samples = s;
+        self.selected_for = t0;
         changed
+    }
+
+    /// Re-choose the samples if contact at `t0` is more than a sample interval from the one
+    /// they were chosen for (closer, the window's ends move by less than a sample); whether the
+    /// choice changed.
+    pub fn follow(&mut self, t0: f64) -> bool {
+        let n = self.clock.len();
+        let dt = (self.clock[n - 1] - self.clock[0]) / (n - 1) as f64;
+        (t0 - self.selected_for).abs() > dt && self.select(t0)
     }
 
     /// The compared samples' readings (g).
