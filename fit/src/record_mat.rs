@@ -132,6 +132,11 @@ fn column(
 /// Walk the top-level elements of a level-5 MAT-file and refuse one whose (inflated) size is
 /// above [`MAX_BYTES`], or a file that is not one.
 pub fn check_element_sizes(file: &str, bytes: &[u8]) -> Result<()> {
+    check_element_sizes_within(file, bytes, MAX_BYTES)
+}
+
+/// [`check_element_sizes`] with the limit `limit` (bytes).
+pub fn check_element_sizes_within(file: &str, bytes: &[u8], limit: u64) -> Result<()> {
     if bytes.len() < HEADER || !bytes.starts_with(b"MATLAB 5.0 MAT-file") {
         return Err(input(format!(
             "{file}: not a MATLAB 5 MAT-file (no \"MATLAB 5.0 MAT-file\" header)"
@@ -157,7 +162,7 @@ pub fn check_element_sizes(file: &str, bytes: &[u8]) -> Result<()> {
             )));
         }
         match kind {
-            MI_COMPRESSED => check_inflated(file, index, &bytes[body..body + size])?,
+            MI_COMPRESSED => check_inflated(file, index, &bytes[body..body + size], limit)?,
             MI_MATRIX => {}
             other => {
                 return Err(input(format!(
@@ -174,17 +179,17 @@ pub fn check_element_sizes(file: &str, bytes: &[u8]) -> Result<()> {
     Ok(())
 }
 
-/// Inflate a compressed element into a counter, refusing it past [`MAX_BYTES`].
-fn check_inflated(file: &str, index: usize, zlib: &[u8]) -> Result<()> {
-    let mut decoder = flate2::read::ZlibDecoder::new(zlib).take(MAX_BYTES + 1);
+/// Inflate a compressed element into a counter, refusing it past `limit` bytes.
+fn check_inflated(file: &str, index: usize, zlib: &[u8], limit: u64) -> Result<()> {
+    let mut decoder = flate2::read::ZlibDecoder::new(zlib).take(limit + 1);
     let n = std::io::copy(&mut decoder, &mut std::io::sink()).map_err(|e| {
         input(format!(
             "{file}: compressed element {index} does not inflate: {e}"
         ))
     })?;
-    if n > MAX_BYTES {
+    if n > limit {
         return Err(input(format!(
-            "{file}: compressed element {index} inflates past the limit of {MAX_BYTES} bytes"
+            "{file}: compressed element {index} inflates past the limit of {limit} bytes"
         )));
     }
     Ok(())
