@@ -20,6 +20,11 @@ use crate::problem::{Point, Problem};
 /// optimiser rejects the step that led there.
 const REFUSED_RESIDUAL: f64 = 1e3;
 
+/// Where every internal coordinate starts from (its `theta` or offset added to it). MINPACK
+/// sizes its first trust region by the scaled norm of the start, so a start at 0 (the middle
+/// of every bound, no offset yet) would give it none and stop it where it began.
+const ORIGIN: f64 = 1.0;
+
 /// A progress report during a solve.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Progress {
@@ -104,9 +109,9 @@ impl<'a> Internal<'a> {
             .iter()
             .map(|&(lo, hi)| Bounded { lo, hi })
             .collect();
-        let mut x = DVector::zeros(problem.unknowns());
+        let mut x = DVector::from_element(problem.unknowns(), ORIGIN);
         for (i, b) in bounds.iter().enumerate() {
-            x[i] = b.theta(start.globals[i]);
+            x[i] = ORIGIN + b.theta(start.globals[i]);
         }
         Internal {
             problem,
@@ -128,12 +133,12 @@ impl<'a> Internal<'a> {
         let n = self.problem.trials.len();
         let mut p = self.start.clone();
         for (i, b) in self.bounds.iter().enumerate() {
-            p.globals[i] = b.value(x[i]);
+            p.globals[i] = b.value(x[i] - ORIGIN);
         }
         for i in 0..n {
-            p.t0[i] = self.start.t0[i] + CONTACT_SCALE * x[g + i];
+            p.t0[i] = self.start.t0[i] + CONTACT_SCALE * (x[g + i] - ORIGIN);
             if self.problem.fit_bias {
-                p.bias[i] = self.start.bias[i] + BIAS_SCALE * x[g + n + i];
+                p.bias[i] = self.start.bias[i] + BIAS_SCALE * (x[g + n + i] - ORIGIN);
             }
         }
         p
@@ -143,7 +148,9 @@ impl<'a> Internal<'a> {
     fn scales(&self) -> Vec<f64> {
         let g = self.bounds.len();
         let n = self.problem.trials.len();
-        let mut s: Vec<f64> = (0..g).map(|i| self.bounds[i].slope(self.x[i])).collect();
+        let mut s: Vec<f64> = (0..g)
+            .map(|i| self.bounds[i].slope(self.x[i] - ORIGIN))
+            .collect();
         s.extend(std::iter::repeat_n(CONTACT_SCALE, n));
         if self.problem.fit_bias {
             s.extend(std::iter::repeat_n(BIAS_SCALE, n));

@@ -1,0 +1,191 @@
+//! Synthetic recovery: drops simulated with known law parameters, a bias, the records' noise
+//! (0.003 g) and a contact offset, sampled at 4032 Hz, are fitted back.
+
+mod common;
+
+use std::path::{Path, PathBuf};
+
+use gannet_core::scenario::ScenarioSpec;
+use gannet_fit::model::TrialModel;
+use gannet_fit::parameters::{appendix_a, set_field};
+use gannet_fit::{Calibration, Experiment, FitOptions, calibrate};
+
+const BASE: &str = "[base]\nprojectile.spring = \"rigid\"\nnose.beta_deg = 45\nwater.rho = 997\n";
+/// The true law: k, L_p/h, tau (the paper's 45 degree values are 0.664, 0.851, 1.40).
+const TRUE: [f64; 3] = [0.75, 0.92, 2.2];
+const BIAS: f64 = 0.012;
+const NOISE: f64 = 0.003;
+const RATE: f64 = 4032.0;
+
+/// A small deterministic Gaussian generator (Box-Muller on an LCG).
+struct Noise(u64);
+impl Noise {
+    fn uniform(&mut self) -> f64 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        ((self.0 >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    }
+    fn gauss(&mut self) -> f64 {
+        let (a, b) = (self.uniform(), self.uniform());
+        (-2.0 * a.ln()).sqrt() * (std::f64::consts::TAU * b).cos()
+    }
+}
+
+/// Simulate one trial's record at `height` with contact at `t0` and write it as CSV.
+fn write_record(path: &Path, height: f64, t0: f64, noise: &mut Noise) {
+    let mut table: toml::Table = toml::from_str(BASE).unwrap();
+    let mut table = table.remove("base").unwrap().as_table().unwrap().clone();
+    set_field(&mut table, "entry.height", height).unwrap();
+    let model = TrialModel {
+        table,
+        sensor: 0,
+        name: "synthetic".into(),
+    };
+    let fields: Vec<String> = appendix_a().into_iter().map(|p| p.field).collect();
+    let scenario = model.scenario(&fields, &TRUE).unwrap();
+    let clock: Vec<f64> = (0..=400).map(|k| -0.05 + k as f64 / RATE).collect();
+    let ends: Vec<f64> = clock.iter().map(|t| t - t0).collect();
+    let f = model.interval_forces(&scenario, &ends).unwrap();
+    let mut text = String::from("t_s,axial_g\n");
+    for (t, m) in clock.iter().zip(&f.mean_g) {
+        text += &format!("{t:.7},{:.6}\n", m + BIAS + NOISE * noise.gauss());
+    }
+    std::fs::write(path, text).unwrap();
+}
+
+/// Six synthetic trials (three heights, two each) and their true contact times.
+fn experiment(name: &str) -> (PathBuf, Vec<f64>) {
+    let dir = common::scratch(name);
+    let mut text = format!("{BASE}[record]\ntime = \"t_s\"\nforce = \"axial_g\"\n");
+    let mut noise = Noise(7);
+    let mut t0s = vec![];
+    for (i, h) in [0.25, 0.25, 0.75, 0.75, 1.5, 1.5].into_iter().enumerate() {
+        let t0 = 1e-3 * (0.4 * i as f64 - 0.9);
+        let file = format!("drop{i}.csv");
+        write_record(&dir.join(&file), h, t0, &mut noise);
+        text += &format!("[[trials]]\nfile = \"{file}\"\n\"entry.height\" = {h}\n");
+        t0s.push(t0);
+    }
+    let path = dir.join("experiment.toml");
+    std::fs::write(&path, text).unwrap();
+    (path, t0s)
+}
+
+fn check_recovery(fit: &Calibration, t0s: &[f64]) {
+    let r = &fit.report;
+    assert!(r.converged, "{}", r.termination);
+    assert!((r.rms_g - NOISE).abs() < 0.3 * NOISE, "rms {}", r.rms_g);
+    for (field, truth) in fit.problem.fields.iter().zip(TRUE) {
+        let p = &r.params[field];
+        let se = p.stderr.unwrap();
+        assert!(
+            (p.value - truth).abs() < 3.0 * se,
+            "{field}: {} +- {se}, true {truth}",
+            p.value
+        );
+        assert!(se < 0.05 * truth, "{field}: stderr {se}");
+    }
+    for (t, truth) in r.trials.iter().zip(t0s) {
+        let se = t.t0_stderr_s.unwrap();
+        assert!((t.t0_s - truth).abs() < 3.0 * se + 1e-6, "t0 {} +- {se}, true {truth}", t.t0_s);
+        assert!((t.bias_g - BIAS).abs() < 0.002, "bias {}", t.bias_g);
+    }
+}
+
+#[test]
+fn a_synthetic_drop_set_is_recovered_within_its_errors_from_the_paper_and_the_middle() {
+    let (path, t0s) = experiment("recovery");
+    let exp = Experiment::from_file(&path).unwrap();
+    let fit = calibrate(&exp, &FitOptions::default()).unwrap();
+    check_recovery(&fit, &t0s);
+    let middle: Vec<_> = appendix_a()
+        .into_iter()
+        .map(|mut p| {
+            p.initial = Some(p.middle());
+            p
+        })
+        .collect();
+    let options = FitOptions {
+        free: Some(middle),
+        ..FitOptions::default()
+    };
+    let from_middle = calibrate(&exp, &options).unwrap();
+    check_recovery(&from_middle, &t0s);
+    for (a, b) in fit.point.globals.iter().zip(&from_middle.point.globals) {
+        assert!((a - b).abs() < 1e-3 * a.abs(), "{a} vs {b}");
+    }
+}
+
+#[test]
+fn the_fragment_is_a_scenario_the_core_reads_with_the_fitted_law() {
+    let (path, _) = experiment("fragment");
+    let exp = Experiment::from_file(&path).unwrap();
+    let fit = calibrate(&exp, &FitOptions::default()).unwrap();
+    let out = path.parent().unwrap().join("out");
+    fit.write(&out).unwrap();
+    let text = std::fs::read_to_string(out.join("fit.toml")).unwrap();
+    let mut spec = ScenarioSpec::from_toml(&text).unwrap();
+    assert!(spec.entry.height.is_none() && spec.entry.speed.is_none(), "{text}");
+    spec.entry.speed = Some(3.0);
+    let s = spec.build().unwrap();
+    let f = s.projectile.law().fits();
+    let p = &fit.report.params;
+    assert_eq!(f.added_mass_coefficient, p["nose.fit.added_mass_coefficient"].value);
+    assert_eq!(f.peak_depth_ratio, p["nose.fit.peak_depth_ratio"].value);
+    assert_eq!(f.decay, p["nose.fit.decay"].value);
+    assert_eq!(f.drag_coefficient, fit.report.fixed["nose.fit.drag_coefficient"]);
+    assert_eq!(s.projectile.segments(), 1);
+    assert_eq!(s.projectile.law().water().rho, 997.0);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("fit.json")).unwrap()).unwrap();
+    for key in ["params", "correlation", "rms_g", "evaluations", "trials"] {
+        assert!(json.get(key).is_some(), "fit.json lacks {key}");
+    }
+    let p = &json["params"]["nose.fit.decay"];
+    assert!(p["value"].is_f64() && p["stderr"].is_f64() && p["ci95"][1].is_f64());
+    let t = &json["trials"][0];
+    for key in ["file", "variable", "rms_g", "t0_s", "bias_g", "peak_data_g", "peak_model_g"] {
+        assert!(t.get(key).is_some(), "a trial lacks {key}");
+    }
+    assert_eq!(json["correlation"]["fields"].as_array().unwrap().len(), 3);
+}
+
+#[test]
+fn no_fit_scores_the_paper_and_a_free_bias_warns() {
+    let (path, _) = experiment("nofit");
+    let exp = Experiment::from_file(&path).unwrap();
+    let options = FitOptions {
+        fit_law: false,
+        ..FitOptions::default()
+    };
+    let paper = calibrate(&exp, &options).unwrap();
+    assert!(paper.report.params.is_empty() && !paper.report.fitted);
+    assert!(paper.report.rms_g > 3.0 * NOISE, "{}", paper.report.rms_g);
+    let options = FitOptions {
+        fit_bias: true,
+        ..FitOptions::default()
+    };
+    let free = calibrate(&exp, &options).unwrap();
+    assert!(free.report.warnings.iter().any(|w| w.contains("bias is fitted")));
+    assert!(free.report.trials.iter().all(|t| t.bias_fitted));
+    assert!(free.report.rms_g < 1.3 * NOISE);
+}
+
+#[test]
+fn a_bootstrap_gives_intervals_around_the_fit() {
+    let (path, _) = experiment("bootstrap");
+    let exp = Experiment::from_file(&path).unwrap();
+    let options = FitOptions {
+        bootstrap: 8,
+        ..FitOptions::default()
+    };
+    let fit = calibrate(&exp, &options).unwrap();
+    let b = fit.report.bootstrap.as_ref().unwrap();
+    assert_eq!(b.resamples, 8);
+    assert!(b.failed <= 2, "{} failed", b.failed);
+    for p in fit.report.params.values() {
+        let [lo, hi] = p.ci95;
+        let (lo, hi) = (lo.unwrap(), hi.unwrap());
+        assert!(lo <= hi && lo < p.value + 1e-9 && hi > p.value - 1e-9, "{lo} {} {hi}", p.value);
+    }
+    assert!(fit.report.ci95_method.contains("bootstrap"));
+}
