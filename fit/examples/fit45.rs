@@ -35,7 +35,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let verbose = args.iter().any(|a| a == "--progress");
     let fit = calibrate_with_progress(&exp, &options, &|p| {
         if verbose {
-            eprintln!("evaluation {}: {} runs, RMS {:.5} g", p.evaluations, p.runs, p.rms_g);
+            eprintln!(
+                "evaluation {}: {} runs, RMS {:.5} g",
+                p.evaluations, p.runs, p.rms_g
+            );
         }
     })?;
     eprintln!(

@@ -130,7 +130,10 @@ impl Experiment {
     /// A name for trial `i` in messages: `experiment.toml: trials[i] (file[:variable])`.
     pub fn trial_name(&self, i: usize) -> String {
         let t = &self.trials[i];
-        let var = t.variable.as_ref().map_or(String::new(), |v| format!(":{v}"));
+        let var = t
+            .variable
+            .as_ref()
+            .map_or(String::new(), |v| format!(":{v}"));
         format!("{}: trials[{i}] ({}{var})", self.path.display(), t.file)
     }
 
@@ -221,7 +224,9 @@ fn trial(file: &str, dir: &Path, i: usize, v: &toml::Value) -> Result<TrialSpec>
         .as_table()
         .ok_or_else(|| input(format!("{file}: trials[{i}]: a table")))?;
     let record = t.get("file").and_then(|f| f.as_str()).ok_or_else(|| {
-        input(format!("{file}: trials[{i}].file: missing (the record's file)"))
+        input(format!(
+            "{file}: trials[{i}].file: missing (the record's file)"
+        ))
     })?;
     let variable = match t.get("variable") {
         None => None,

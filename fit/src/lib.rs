@@ -8,7 +8,7 @@
 //! accelerometer's bias: [`nuisance`]). The result carries standard errors, cluster-robust ones
 //! and a trial bootstrap ([`uncertainty`], [`bootstrap`]), a report that serialises to
 //! `fit.json` ([`report`], [`summary`]), a scenario fragment `fit.toml` the core reads back
-//! ([`fragment`]) and record-against-model traces for plots ([`trace`]). [`calibrate`] runs it
+//! ([`fragment`]) and record-against-model traces for plots ([`trace`]). [`calibrate()`] runs it
 //! all:
 //!
 //! ```no_run

@@ -98,7 +98,10 @@ impl TrialModel {
             }
             advance(&mut sim, t).map_err(|e| model(self.name.clone(), e))?;
             let v = sim.state()[velocity];
-            out.push((g * t - (v - u0), p.specific_force(sim.derivative(), self.sensor)));
+            out.push((
+                g * t - (v - u0),
+                p.specific_force(sim.derivative(), self.sensor),
+            ));
         }
         Ok(out)
     }

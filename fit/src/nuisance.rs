@@ -46,12 +46,16 @@ pub fn default_window(scenario: &Scenario) -> (f64, f64) {
 /// The time at which `values` first rise through half of their largest value, on the way up to
 /// it (linear between samples); `None` if the largest value is not positive.
 pub fn half_rise_time(times: &[f64], values: &[f64]) -> Option<f64> {
-    let (peak, top) = values
-        .iter()
-        .copied()
-        .enumerate()
-        .fold((0, f64::NEG_INFINITY), |b, (i, v)| if v > b.1 { (i, v) } else { b });
-    if !(top > 0.0) {
+    let (peak, top) =
+        values
+            .iter()
+            .copied()
+            .enumerate()
+            .fold(
+                (0, f64::NEG_INFINITY),
+                |b, (i, v)| if v > b.1 { (i, v) } else { b },
+            );
+    if top.is_nan() || top <= 0.0 {
         return None;
     }
     let half = 0.5 * top;
@@ -83,7 +87,9 @@ pub fn slam_half_rise(times: &[f64], values: &[f64], level: f64, span: f64) -> O
     let (onset, start) = (1..times.len())
         .filter(|&k| values[k] >= level && values[k - 1] < level)
         .find_map(|k| quiet_before(k).map(|j| (k, j)))?;
-    let end = times.partition_point(|t| *t <= times[onset] + span).max(onset + 1);
+    let end = times
+        .partition_point(|t| *t <= times[onset] + span)
+        .max(onset + 1);
     half_rise_time(&times[start..end], &values[start..end])
 }
 

@@ -42,7 +42,11 @@ impl FreeParameter {
 
     /// Parse the CLI's `FIELD=LO..HI`.
     pub fn parse(spec: &str) -> Result<Self> {
-        let bad = || input(format!("--vary {spec}: give FIELD=LO..HI, e.g. nose.fit.decay=0.5..4"));
+        let bad = || {
+            input(format!(
+                "--vary {spec}: give FIELD=LO..HI, e.g. nose.fit.decay=0.5..4"
+            ))
+        };
         let (field, range) = spec.split_once('=').ok_or_else(bad)?;
         let (lo, hi) = range.split_once("..").ok_or_else(bad)?;
         let lo: f64 = lo.trim().parse().map_err(|_| bad())?;
@@ -58,7 +62,11 @@ impl FreeParameter {
 
 /// Parse the CLI's `FIELD=VALUE`.
 pub fn parse_fixed(spec: &str) -> Result<(String, f64)> {
-    let bad = || input(format!("--fix {spec}: give FIELD=VALUE, e.g. nose.fit.drag_coefficient=0.5"));
+    let bad = || {
+        input(format!(
+            "--fix {spec}: give FIELD=VALUE, e.g. nose.fit.drag_coefficient=0.5"
+        ))
+    };
     let (field, value) = spec.split_once('=').ok_or_else(bad)?;
     let v: f64 = value.trim().parse().map_err(|_| bad())?;
     if !v.is_finite() {

@@ -38,7 +38,11 @@ pub fn read_mat(path: &Path, variable: &str, format: &RecordFormat) -> Result<Re
         let names: Vec<&str> = mat.arrays().iter().map(|a| a.name()).collect();
         input(format!(
             "{file}: no variable {variable:?} (trials.variable); the file holds {}",
-            if names.is_empty() { "none".to_string() } else { names.join(", ") }
+            if names.is_empty() {
+                "none".to_string()
+            } else {
+                names.join(", ")
+            }
         ))
     })?;
     let place = format!("{file}:{variable}");
@@ -104,7 +108,7 @@ fn column(
     column: &Column,
     field: &str,
 ) -> Result<Vec<f64>> {
-    let cols = if rows == 0 { 0 } else { data.len() / rows };
+    let cols = data.len().checked_div(rows).unwrap_or(0);
     let j = match column {
         Column::Index(j) => *j,
         Column::Header(h) => {
@@ -145,11 +149,19 @@ pub fn check_element_sizes_within(file: &str, bytes: &[u8], limit: u64) -> Resul
     let little = match &bytes[126..128] {
         b"IM" => true,
         b"MI" => false,
-        _ => return Err(input(format!("{file}: MAT-file header without its endian mark"))),
+        _ => {
+            return Err(input(format!(
+                "{file}: MAT-file header without its endian mark"
+            )));
+        }
     };
     let word = |at: usize| {
         let w: [u8; 4] = bytes[at..at + 4].try_into().expect("4 bytes");
-        if little { u32::from_le_bytes(w) } else { u32::from_be_bytes(w) }
+        if little {
+            u32::from_le_bytes(w)
+        } else {
+            u32::from_be_bytes(w)
+        }
     };
     let mut at = HEADER;
     let mut index = 0;

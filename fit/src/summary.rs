@@ -11,9 +11,7 @@ use crate::error::Result;
 use crate::model::IntervalForces;
 use crate::parameters::{FreeParameter, law_fit_value};
 use crate::problem::{Point, Problem};
-use crate::report::{
-    BootstrapReport, Correlation, FitReport, ParamReport, TrialReport, finite,
-};
+use crate::report::{BootstrapReport, Correlation, FitReport, ParamReport, TrialReport, finite};
 use crate::solve::Solution;
 use crate::uncertainty::{Covariances, correlation, standard_errors};
 
@@ -81,7 +79,10 @@ pub fn report(x: &ReportInputs<'_>) -> FitReport {
     let n = x.problem.trials.len().max(1);
     let mut warnings = warnings(x, &params);
     if !x.solution.converged {
-        warnings.push(format!("the optimiser did not converge: {}", x.solution.termination));
+        warnings.push(format!(
+            "the optimiser did not converge: {}",
+            x.solution.termination
+        ));
     }
     FitReport {
         experiment: x.experiment.clone(),
@@ -97,7 +98,12 @@ pub fn report(x: &ReportInputs<'_>) -> FitReport {
         residual_evaluations: x.evaluations,
         termination: x.solution.termination.clone(),
         converged: x.solution.converged,
-        bias: if x.options.fit_bias { "fitted" } else { "measured on the free fall" }.into(),
+        bias: if x.options.fit_bias {
+            "fitted"
+        } else {
+            "measured on the free fall"
+        }
+        .into(),
         ci95_method: match x.bootstrap {
             Some(_) => "bootstrap over trials, 2.5 and 97.5 percentiles".into(),
             None => "value +- 1.96 cluster-robust standard errors".into(),
@@ -131,7 +137,10 @@ fn params(x: &ReportInputs<'_>) -> BTreeMap<String, ParamReport> {
                 Some(b) => [finite(b.ci95[c][0]), finite(b.ci95[c][1])],
                 None => [finite(value - 1.96 * cr[c]), finite(value + 1.96 * cr[c])],
             };
-            let bounded = Bounded { lo: p.lower, hi: p.upper };
+            let bounded = Bounded {
+                lo: p.lower,
+                hi: p.upper,
+            };
             let report = ParamReport {
                 value,
                 stderr: finite(se[c]),
@@ -157,7 +166,10 @@ fn paper_fits(problem: &Problem) -> Option<Fits> {
 /// The paper's value of one of the law's fit fields.
 fn paper_value(field: &str, f: &Fits) -> Option<f64> {
     [
-        (crate::parameters::added_mass_coefficient(), f.added_mass_coefficient),
+        (
+            crate::parameters::added_mass_coefficient(),
+            f.added_mass_coefficient,
+        ),
         (crate::parameters::peak_depth_ratio(), f.peak_depth_ratio),
         (crate::parameters::decay(), f.decay),
         (crate::parameters::drag_coefficient(), f.drag_coefficient),
@@ -173,7 +185,10 @@ fn fixed(x: &ReportInputs<'_>) -> BTreeMap<String, f64> {
     let Some(trial) = x.problem.trials.first() else {
         return out;
     };
-    if let Ok(s) = trial.model.scenario(&x.problem.fields, &x.solution.point.globals) {
+    if let Ok(s) = trial
+        .model
+        .scenario(&x.problem.fields, &x.solution.point.globals)
+    {
         for f in [
             crate::parameters::added_mass_coefficient(),
             crate::parameters::peak_depth_ratio(),
@@ -210,7 +225,10 @@ fn warnings(x: &ReportInputs<'_>, params: &BTreeMap<String, ParamReport>) -> Vec
     }
     for (f, p) in params {
         if p.at_bound {
-            w.push(format!("{f} = {} is on a bound [{}, {}]: its errors mean little; widen the bounds", p.value, p.lower, p.upper));
+            w.push(format!(
+                "{f} = {} is on a bound [{}, {}]: its errors mean little; widen the bounds",
+                p.value, p.lower, p.upper
+            ));
         }
     }
     if x.problem.trials.len() < 2 {
@@ -231,8 +249,14 @@ fn trials(x: &ReportInputs<'_>) -> Vec<TrialReport> {
         .enumerate()
         .map(|(i, t)| {
             let r = &s.residuals[s.offsets[i]..s.offsets[i + 1]];
-            let peak_data = t.data().iter().fold(f64::NEG_INFINITY, |a, d| a.max(d - p.bias[i]));
-            let peak_model = s.forces[i].mean_g.iter().fold(f64::NEG_INFINITY, |a, v| a.max(*v));
+            let peak_data = t
+                .data()
+                .iter()
+                .fold(f64::NEG_INFINITY, |a, d| a.max(d - p.bias[i]));
+            let peak_model = s.forces[i]
+                .mean_g
+                .iter()
+                .fold(f64::NEG_INFINITY, |a, v| a.max(*v));
             TrialReport {
                 file: t.file.clone(),
                 variable: t.variable.clone(),

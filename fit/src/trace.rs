@@ -35,14 +35,22 @@ impl Calibration {
         let ends = t.interval_ends(t0);
         let forces = t.model.interval_forces(&scenario, &ends)?;
         let data_g: Vec<f64> = t.data().iter().map(|d| d - bias).collect();
-        let residual_g = forces.mean_g.iter().zip(&data_g).map(|(m, d)| m - d).collect();
+        let residual_g = forces
+            .mean_g
+            .iter()
+            .zip(&data_g)
+            .map(|(m, d)| m - d)
+            .collect();
         let (a, b) = t.window;
         let n = fine.max(2);
         let fine_time_s: Vec<f64> = (0..n)
             .map(|k| a + (b - a) * k as f64 / (n - 1) as f64)
             .collect();
         let fine_model_g = t.model.specific_force_g(&scenario, &fine_time_s)?;
-        let var = t.variable.as_ref().map_or(String::new(), |v| format!(":{v}"));
+        let var = t
+            .variable
+            .as_ref()
+            .map_or(String::new(), |v| format!(":{v}"));
         Ok(Trace {
             name: format!("{}{var}", t.file),
             time_s: ends[..ends.len() - 1].to_vec(),

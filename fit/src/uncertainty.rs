@@ -93,7 +93,9 @@ mod tests {
     fn a_straight_line_has_the_textbook_errors() {
         // y = a + b x + noise, two clusters.
         let x: Vec<f64> = (0..10).map(|i| i as f64).collect();
-        let r: Vec<f64> = (0..10).map(|i| if i % 2 == 0 { 0.1 } else { -0.1 }).collect();
+        let r: Vec<f64> = (0..10)
+            .map(|i| if i % 2 == 0 { 0.1 } else { -0.1 })
+            .collect();
         let j = DMatrix::from_fn(10, 2, |i, c| if c == 0 { 1.0 } else { x[i] });
         let cov = Covariances::new(&j, &r, &[0, 5, 10]);
         let s2 = 0.1 / 8.0;

@@ -47,14 +47,27 @@ fn the_default_fit_of_the_45_degree_records_reaches_their_noise_floor() {
     }
     // k and L_p/h trade off on these data: the report shows it.
     let c = &r.correlation;
-    let k = c.fields.iter().position(|f| f.ends_with("added_mass_coefficient")).unwrap();
-    let lp = c.fields.iter().position(|f| f.ends_with("peak_depth_ratio")).unwrap();
+    let k = c
+        .fields
+        .iter()
+        .position(|f| f.ends_with("added_mass_coefficient"))
+        .unwrap();
+    let lp = c
+        .fields
+        .iter()
+        .position(|f| f.ends_with("peak_depth_ratio"))
+        .unwrap();
     assert!(c.matrix[k][lp].unwrap() < -0.8, "{:?}", c.matrix);
     for t in &r.trials {
         // The README: contact within about a millisecond of the authors' t = 0, bias
         // 0.010-0.016 g.
         assert!(t.t0_s.abs() < 1.5e-3, "{} t0 {}", t.file, t.t0_s);
-        assert!((0.008..0.018).contains(&t.bias_g), "{} bias {}", t.file, t.bias_g);
+        assert!(
+            (0.008..0.018).contains(&t.bias_g),
+            "{} bias {}",
+            t.file,
+            t.bias_g
+        );
         assert!(t.rms_g < 0.3, "{} rms {}", t.file, t.rms_g);
     }
 }

@@ -37,14 +37,38 @@ fn a_good_experiment_is_read() {
 #[test]
 fn every_bad_field_is_named() {
     let cases: Vec<(String, Vec<&str>)> = vec![
-        (GOOD.replace("\"entry.height\" = 1.0", "\"entry.heigth\" = 1.0"), vec!["trials[0]", "a.csv", "heigth"]),
-        (GOOD.replace("nose.beta_deg = 45", "nose.beta_deg = 95"), vec!["nose.beta_deg", "95"]),
-        (GOOD.replace("water.rho = 997", "water.density = 997"), vec!["[base]", "density"]),
-        (GOOD.replace("sensor = 1", "sensor = 0"), vec!["record.sensor"]),
-        (GOOD.replace("unit = \"m/s2\"", "unit = \"furlong\""), vec!["record.unit", "m/s2"]),
-        (GOOD.replace("force = 1", "force = 1\ncolour = 2"), vec!["record.colour"]),
-        (GOOD.replace("variable = \"B2\"\n", ""), vec!["trials[1].variable", "b.mat"]),
-        (GOOD.replace("file = \"a.csv\"\n", ""), vec!["trials[0].file"]),
+        (
+            GOOD.replace("\"entry.height\" = 1.0", "\"entry.heigth\" = 1.0"),
+            vec!["trials[0]", "a.csv", "heigth"],
+        ),
+        (
+            GOOD.replace("nose.beta_deg = 45", "nose.beta_deg = 95"),
+            vec!["nose.beta_deg", "95"],
+        ),
+        (
+            GOOD.replace("water.rho = 997", "water.density = 997"),
+            vec!["[base]", "density"],
+        ),
+        (
+            GOOD.replace("sensor = 1", "sensor = 0"),
+            vec!["record.sensor"],
+        ),
+        (
+            GOOD.replace("unit = \"m/s2\"", "unit = \"furlong\""),
+            vec!["record.unit", "m/s2"],
+        ),
+        (
+            GOOD.replace("force = 1", "force = 1\ncolour = 2"),
+            vec!["record.colour"],
+        ),
+        (
+            GOOD.replace("variable = \"B2\"\n", ""),
+            vec!["trials[1].variable", "b.mat"],
+        ),
+        (
+            GOOD.replace("file = \"a.csv\"\n", ""),
+            vec!["trials[0].file"],
+        ),
         (format!("{GOOD}[extra]\nx = 1\n"), vec!["\"extra\""]),
         (GOOD.replace("[[trials]]", "[[trials]"), vec!["line"]),
         ("[base]\nnose.beta_deg = 45\n".into(), vec!["no [[trials]]"]),
@@ -64,7 +88,12 @@ fn a_missing_record_is_named_when_read() {
     std::fs::write(&p, GOOD).unwrap();
     let e = Experiment::from_file(&p).unwrap();
     let err = e.read_record(0).unwrap_err().to_string();
-    assert!(err.contains("a.csv") && err.contains("cannot read"), "{err}");
-    let err = Experiment::from_file(&d.join("none.toml")).unwrap_err().to_string();
+    assert!(
+        err.contains("a.csv") && err.contains("cannot read"),
+        "{err}"
+    );
+    let err = Experiment::from_file(&d.join("none.toml"))
+        .unwrap_err()
+        .to_string();
     assert!(err.contains("none.toml"), "{err}");
 }

@@ -21,7 +21,10 @@ const RATE: f64 = 4032.0;
 struct Noise(u64);
 impl Noise {
     fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         ((self.0 >> 11) as f64 + 0.5) / (1u64 << 53) as f64
     }
     fn gauss(&mut self) -> f64 {
@@ -86,7 +89,11 @@ fn check_recovery(fit: &Calibration, t0s: &[f64]) {
     }
     for (t, truth) in r.trials.iter().zip(t0s) {
         let se = t.t0_stderr_s.unwrap();
-        assert!((t.t0_s - truth).abs() < 3.0 * se + 1e-6, "t0 {} +- {se}, true {truth}", t.t0_s);
+        assert!(
+            (t.t0_s - truth).abs() < 3.0 * se + 1e-6,
+            "t0 {} +- {se}, true {truth}",
+            t.t0_s
+        );
         assert!((t.bias_g - BIAS).abs() < 0.002, "bias {}", t.bias_g);
     }
 }
@@ -124,15 +131,24 @@ fn the_fragment_is_a_scenario_the_core_reads_with_the_fitted_law() {
     fit.write(&out).unwrap();
     let text = std::fs::read_to_string(out.join("fit.toml")).unwrap();
     let mut spec = ScenarioSpec::from_toml(&text).unwrap();
-    assert!(spec.entry.height.is_none() && spec.entry.speed.is_none(), "{text}");
+    assert!(
+        spec.entry.height.is_none() && spec.entry.speed.is_none(),
+        "{text}"
+    );
     spec.entry.speed = Some(3.0);
     let s = spec.build().unwrap();
     let f = s.projectile.law().fits();
     let p = &fit.report.params;
-    assert_eq!(f.added_mass_coefficient, p["nose.fit.added_mass_coefficient"].value);
+    assert_eq!(
+        f.added_mass_coefficient,
+        p["nose.fit.added_mass_coefficient"].value
+    );
     assert_eq!(f.peak_depth_ratio, p["nose.fit.peak_depth_ratio"].value);
     assert_eq!(f.decay, p["nose.fit.decay"].value);
-    assert_eq!(f.drag_coefficient, fit.report.fixed["nose.fit.drag_coefficient"]);
+    assert_eq!(
+        f.drag_coefficient,
+        fit.report.fixed["nose.fit.drag_coefficient"]
+    );
     assert_eq!(s.projectile.segments(), 1);
     assert_eq!(s.projectile.law().water().rho, 997.0);
     let json: serde_json::Value =
@@ -143,7 +159,15 @@ fn the_fragment_is_a_scenario_the_core_reads_with_the_fitted_law() {
     let p = &json["params"]["nose.fit.decay"];
     assert!(p["value"].is_f64() && p["stderr"].is_f64() && p["ci95"][1].is_f64());
     let t = &json["trials"][0];
-    for key in ["file", "variable", "rms_g", "t0_s", "bias_g", "peak_data_g", "peak_model_g"] {
+    for key in [
+        "file",
+        "variable",
+        "rms_g",
+        "t0_s",
+        "bias_g",
+        "peak_data_g",
+        "peak_model_g",
+    ] {
         assert!(t.get(key).is_some(), "a trial lacks {key}");
     }
     assert_eq!(json["correlation"]["fields"].as_array().unwrap().len(), 3);
@@ -165,7 +189,12 @@ fn no_fit_scores_the_paper_and_a_free_bias_warns() {
         ..FitOptions::default()
     };
     let free = calibrate(&exp, &options).unwrap();
-    assert!(free.report.warnings.iter().any(|w| w.contains("bias is fitted")));
+    assert!(
+        free.report
+            .warnings
+            .iter()
+            .any(|w| w.contains("bias is fitted"))
+    );
     assert!(free.report.trials.iter().all(|t| t.bias_fitted));
     assert!(free.report.rms_g < 1.3 * NOISE);
 }
@@ -185,7 +214,11 @@ fn a_bootstrap_gives_intervals_around_the_fit() {
     for p in fit.report.params.values() {
         let [lo, hi] = p.ci95;
         let (lo, hi) = (lo.unwrap(), hi.unwrap());
-        assert!(lo <= hi && lo < p.value + 1e-9 && hi > p.value - 1e-9, "{lo} {} {hi}", p.value);
+        assert!(
+            lo <= hi && lo < p.value + 1e-9 && hi > p.value - 1e-9,
+            "{lo} {} {hi}",
+            p.value
+        );
     }
     assert!(fit.report.ci95_method.contains("bootstrap"));
 }

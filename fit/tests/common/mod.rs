@@ -67,9 +67,7 @@ pub fn mat_file(matrices: &[(&str, usize, usize, Vec<f64>)], compressed: bool) -
 pub fn drops_dir() -> Option<PathBuf> {
     let dir = std::env::var_os("GANNET_DROPS_DIR")
         .map(PathBuf::from)
-        .unwrap_or_else(|| {
-            Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/drops")
-        });
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/data/drops"));
     if dir.join("SR45100.mat").is_file() {
         return Some(dir);
     }
