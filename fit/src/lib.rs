@@ -23,6 +23,8 @@
 //!
 //! The physics is the core's alone: this crate sets scenario fields and reads the core's runs.
 
+#![warn(missing_docs)]
+
 pub mod bootstrap;
 pub mod bounded;
 pub mod calibrate;
@@ -31,6 +33,7 @@ pub mod experiment;
 pub mod fragment;
 pub mod model;
 pub mod nuisance;
+pub mod options;
 pub mod parameters;
 pub mod prepare;
 pub mod problem;
@@ -43,7 +46,8 @@ pub mod summary;
 pub mod trace;
 pub mod uncertainty;
 
-pub use calibrate::{Calibration, FitOptions, calibrate, calibrate_with_progress};
+pub use calibrate::{Calibration, calibrate, calibrate_with_progress};
 pub use error::{FitError, Result};
 pub use experiment::Experiment;
+pub use options::FitOptions;
 pub use report::FitReport;

@@ -6,9 +6,9 @@ use gannet_core::fits::Fits;
 
 use crate::bootstrap::Bootstrap;
 use crate::bounded::Bounded;
-use crate::calibrate::FitOptions;
 use crate::error::Result;
 use crate::model::IntervalForces;
+use crate::options::FitOptions;
 use crate::parameters::{FreeParameter, law_fit_value};
 use crate::problem::{Point, Problem};
 use crate::report::{BootstrapReport, Correlation, FitReport, ParamReport, TrialReport, finite};
