@@ -12,7 +12,7 @@
 //! all:
 //!
 //! ```no_run
-//! use gannet_fit::{calibrate::{FitOptions, calibrate}, experiment::Experiment};
+//! use gannet_fit::{Experiment, FitOptions, calibrate};
 //!
 //! let exp = Experiment::from_file("drops/45deg.toml".as_ref())?;
 //! let fit = calibrate(&exp, &FitOptions::default())?;
