@@ -121,3 +121,39 @@ pub fn window_samples(clock: &[f64], t0: f64, window: (f64, f64)) -> (usize, usi
     let end = clock.partition_point(|t| *t <= t0 + window.1);
     (first, end.saturating_sub(first))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_slam_is_the_first_rise_after_quiet_free_fall() {
+        // Held at rest (1 g), released, 30 ms of free fall, a slam to 2 g, later a 10 g knock.
+        let dt = 2.5e-4;
+        let times: Vec<f64> = (0..2000).map(|k| -0.3 + k as f64 * dt).collect();
+        let values: Vec<f64> = times
+            .iter()
+            .map(|&t| match t {
+                t if t < -0.03 => 1.0,
+                t if t < 0.0 => 0.01,
+                t if t < 0.004 => 0.01 + 2.0 * t / 0.004,
+                t if t < 0.2 => 0.5,
+                t if t < 0.201 => 10.0,
+                _ => 0.5,
+            })
+            .collect();
+        let t = slam_half_rise(&times, &values, 0.6, 0.03).unwrap();
+        // Half of the 2.01 g peak is reached at 2 ms.
+        assert!((t - 0.002).abs() < dt, "{t}");
+        // Without free fall before it, nothing is a slam.
+        assert!(slam_half_rise(&times[..1000], &values[..1000], 0.6, 0.03).is_none());
+        let (first, n) = window_samples(&times, 0.0, (-0.002, 0.01));
+        // Samples 2 ms before to 10 ms after contact (to a sample at either end).
+        assert!(
+            (times[first] + 0.002).abs() <= 1.01 * dt,
+            "{}",
+            times[first]
+        );
+        assert!((47..=49).contains(&n), "{n}");
+    }
+}

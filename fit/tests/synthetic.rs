@@ -7,7 +7,7 @@ use std::path::{Path, PathBuf};
 
 use gannet_core::scenario::ScenarioSpec;
 use gannet_fit::model::TrialModel;
-use gannet_fit::parameters::{appendix_a, set_field};
+use gannet_fit::parameters::{FreeParameter, appendix_a, set_field};
 use gannet_fit::{Calibration, Experiment, FitOptions, calibrate};
 
 const BASE: &str = "[base]\nprojectile.spring = \"rigid\"\nnose.beta_deg = 45\nwater.rho = 997\n";
@@ -33,9 +33,17 @@ impl Noise {
     }
 }
 
-/// Simulate one trial's record at `height` with contact at `t0` and write it as CSV.
-fn write_record(path: &Path, height: f64, t0: f64, noise: &mut Noise) {
-    let mut table: toml::Table = toml::from_str(BASE).unwrap();
+/// Simulate one trial's record of the scenario `base` (an experiment's `[base]` text) with
+/// `fields` at `values`, dropped from `height` with contact at `t0`, and write it as CSV.
+fn write_record(
+    path: &Path,
+    base: &str,
+    truth: (&[String], &[f64]),
+    height: f64,
+    t0: f64,
+    noise: &mut Noise,
+) {
+    let mut table: toml::Table = toml::from_str(base).unwrap();
     let mut table = table.remove("base").unwrap().as_table().unwrap().clone();
     set_field(&mut table, "entry.height", height).unwrap();
     let model = TrialModel {
@@ -43,8 +51,7 @@ fn write_record(path: &Path, height: f64, t0: f64, noise: &mut Noise) {
         sensor: 0,
         name: "synthetic".into(),
     };
-    let fields: Vec<String> = appendix_a().into_iter().map(|p| p.field).collect();
-    let scenario = model.scenario(&fields, &TRUE).unwrap();
+    let scenario = model.scenario(truth.0, truth.1).unwrap();
     let clock: Vec<f64> = (0..=400).map(|k| -0.05 + k as f64 / RATE).collect();
     let ends: Vec<f64> = clock.iter().map(|t| t - t0).collect();
     let f = model.interval_forces(&scenario, &ends).unwrap();
@@ -55,16 +62,23 @@ fn write_record(path: &Path, height: f64, t0: f64, noise: &mut Noise) {
     std::fs::write(path, text).unwrap();
 }
 
-/// Six synthetic trials (three heights, two each) and their true contact times.
+/// Six synthetic trials (three heights, two each) of the rigid cone and the true law, and
+/// their true contact times.
 fn experiment(name: &str) -> (PathBuf, Vec<f64>) {
+    let fields: Vec<String> = appendix_a().into_iter().map(|p| p.field).collect();
+    experiment_of(name, BASE, (&fields, &TRUE))
+}
+
+/// Six synthetic trials of `base` with `truth` (fields and values).
+fn experiment_of(name: &str, base: &str, truth: (&[String], &[f64])) -> (PathBuf, Vec<f64>) {
     let dir = common::scratch(name);
-    let mut text = format!("{BASE}[record]\ntime = \"t_s\"\nforce = \"axial_g\"\n");
+    let mut text = format!("{base}[record]\ntime = \"t_s\"\nforce = \"axial_g\"\n");
     let mut noise = Noise(7);
     let mut t0s = vec![];
     for (i, h) in [0.25, 0.25, 0.75, 0.75, 1.5, 1.5].into_iter().enumerate() {
         let t0 = 1e-3 * (0.4 * i as f64 - 0.9);
         let file = format!("drop{i}.csv");
-        write_record(&dir.join(&file), h, t0, &mut noise);
+        write_record(&dir.join(&file), base, truth, h, t0, &mut noise);
         text += &format!("[[trials]]\nfile = \"{file}\"\n\"entry.height\" = {h}\n");
         t0s.push(t0);
     }
@@ -221,4 +235,43 @@ fn a_bootstrap_gives_intervals_around_the_fit() {
         );
     }
     assert!(fit.report.ci95_method.contains("bootstrap"));
+}
+
+#[test]
+fn the_spring_of_a_sprung_body_is_recovered_from_its_rear_body() {
+    let base = "[base]\nprojectile.spring = \"firm\"\nnose.beta_deg = 45\nwater.rho = 997\n";
+    let fields = vec![
+        "projectile.spring".to_string(),
+        "nose.fit.added_mass_coefficient".into(),
+    ];
+    let truth = [5000.0, 0.75];
+    let (path, _) = experiment_of("sprung", base, (&fields, &truth));
+    let exp = Experiment::from_file(&path).unwrap();
+    let free = vec![
+        FreeParameter::parse("projectile.spring=2000..20000").unwrap(),
+        FreeParameter::parse("nose.fit.added_mass_coefficient=0.1..3").unwrap(),
+    ];
+    let options = FitOptions {
+        free: Some(free),
+        ..FitOptions::default()
+    };
+    let fit = calibrate(&exp, &options).unwrap();
+    let r = &fit.report;
+    assert!(r.converged, "{}", r.termination);
+    // The sprung body's default window runs to 40 ms at least.
+    assert!(
+        r.trials
+            .iter()
+            .all(|t| t.window_s[1] - t.t0_s >= 0.04 - 1e-12)
+    );
+    for (field, t) in fields.iter().zip(truth) {
+        let p = &r.params[field];
+        let se = p.stderr.unwrap();
+        assert!(
+            (p.value - t).abs() < 3.0 * se,
+            "{field}: {} +- {se}, true {t}",
+            p.value
+        );
+    }
+    assert!((r.rms_g - NOISE).abs() < 0.3 * NOISE, "rms {}", r.rms_g);
 }
