@@ -131,6 +131,28 @@ impl FitReport {
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a report serialises")
     }
+
+    /// The RMS residual (g) of the trials grouped by their value of setting `key` (say
+    /// `entry.height`), with each group's sample count, in order of first appearance; trials
+    /// without the setting are grouped under null.
+    pub fn rms_by_setting(&self, key: &str) -> Vec<(serde_json::Value, f64, usize)> {
+        let mut groups: Vec<(serde_json::Value, f64, usize)> = vec![];
+        for t in &self.trials {
+            let v = t.settings.get(key).cloned().unwrap_or_default();
+            let sq = t.rms_g * t.rms_g * t.samples as f64;
+            match groups.iter_mut().find(|g| g.0 == v) {
+                Some(g) => {
+                    g.1 += sq;
+                    g.2 += t.samples;
+                }
+                None => groups.push((v, sq, t.samples)),
+            }
+        }
+        for g in &mut groups {
+            g.1 = (g.1 / g.2 as f64).sqrt();
+        }
+        groups
+    }
 }
 
 /// `Some(v)` for a finite `v`.

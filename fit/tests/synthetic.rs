@@ -118,6 +118,31 @@ fn a_synthetic_drop_set_is_recovered_within_its_errors_from_the_paper_and_the_mi
     let exp = Experiment::from_file(&path).unwrap();
     let fit = calibrate(&exp, &FitOptions::default()).unwrap();
     check_recovery(&fit, &t0s);
+    let by_height = fit.report.rms_by_setting("entry.height");
+    assert_eq!(by_height.len(), 3);
+    assert_eq!(
+        by_height.iter().map(|g| g.2).sum::<usize>(),
+        fit.report.samples
+    );
+    assert!(by_height.iter().all(|g| (g.1 - NOISE).abs() < 0.5 * NOISE));
+    let trace = fit.trace(4, 300).unwrap();
+    assert_eq!(trace.time_s.len(), fit.report.trials[4].samples);
+    assert_eq!(trace.fine_model_g.len(), 300);
+    for ((m, d), r) in trace
+        .model_g
+        .iter()
+        .zip(&trace.data_g)
+        .zip(&trace.residual_g)
+    {
+        assert!((m - d - r).abs() < 1e-12);
+    }
+    let peak = trace.fine_model_g.iter().copied().fold(0.0, f64::max);
+    // An interval's mean is below the instantaneous peak it straddles, though not far.
+    let mean_peak = fit.report.trials[4].peak_model_g;
+    assert!(
+        mean_peak <= peak && mean_peak > 0.8 * peak,
+        "{mean_peak} {peak}"
+    );
     let middle: Vec<_> = appendix_a()
         .into_iter()
         .map(|mut p| {
