@@ -93,12 +93,13 @@ pub fn drag_coefficient() -> &'static str {
 }
 
 /// The paper's appendix A set, with the fit's own default bounds: `k` in [0.1, 3], `L_p/h` in
-/// [0.4, 1.6], `tau` in [0.1, 6] (wide around the paper's values at every angle it tested:
-/// 0.21-1.31, 0.82-1.06 and 0.88-2.83).
+/// [0.4, 1.5], `tau` in [0.1, 6] (wide around the paper's values at every angle it tested:
+/// 0.21-1.31, 0.82-1.06 and 0.88-2.83; the middle of `L_p/h` is not 1, where the law's two
+/// kinks `S = L_p` and `S = h` coincide).
 pub fn appendix_a() -> Vec<FreeParameter> {
     [
         (added_mass_coefficient(), 0.1, 3.0),
-        (peak_depth_ratio(), 0.4, 1.6),
+        (peak_depth_ratio(), 0.4, 1.5),
         (decay(), 0.1, 6.0),
     ]
     .into_iter()

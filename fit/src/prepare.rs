@@ -27,11 +27,31 @@ pub struct Preparation<'a> {
     pub fit_bias: bool,
 }
 
-/// Every trial's model: the base, the trial's settings and the fixed fields.
+/// The solver tolerances a fit runs the core at, unless the experiment's scenario gives its
+/// own `run.rtol` / `run.atol`. An interval mean differences the sensor's velocity over one
+/// sample interval, `(v_k+1 - v_k) / (g dt)`, which amplifies the solver's velocity error by
+/// `1 / (g dt)`, about 400 at 4032 Hz: at the core's everyday tolerances that is 1e-4 g of
+/// noise, enough to make the difference Jacobian wrong by tens of per cent; at these it is
+/// about 1e-6 g. (Tighter still, 1e-10 and 1e-13, the core fails with a step-size underflow
+/// where the law's two kinks coincide, `L_p = h`.)
+pub const FIT_TOLERANCES: [(&str, f64); 2] = [("run.rtol", 1e-9), ("run.atol", 1e-12)];
+
+/// Every trial's model: the base, the trial's settings, the fit's tolerances and the fixed
+/// fields.
 pub fn trial_models(exp: &Experiment, fixed: &[(String, f64)]) -> Result<Vec<TrialModel>> {
     (0..exp.trials.len())
         .map(|i| {
             let mut table = exp.trial_table(i)?;
+            let run = table.get("run").and_then(|r| r.as_table());
+            let given: Vec<bool> = FIT_TOLERANCES
+                .iter()
+                .map(|(k, _)| run.is_some_and(|r| r.contains_key(&k[4..])))
+                .collect();
+            for ((field, v), given) in FIT_TOLERANCES.iter().zip(given) {
+                if !given {
+                    set_field(&mut table, field, *v)?;
+                }
+            }
             for (f, v) in fixed {
                 set_field(&mut table, f, *v)
                     .map_err(|e| input(format!("{}: --fix {e}", exp.trial_name(i))))?;

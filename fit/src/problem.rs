@@ -16,11 +16,12 @@ use crate::error::Result;
 use crate::model::{IntervalForces, TrialModel};
 use crate::nuisance::window_samples;
 
-/// The relative step of the central differences over the global parameters. The core's
-/// solution is accurate to its `run.rtol` (1e-7 by default) and varies smoothly with the
-/// parameters for a fixed sample grid; central differences err by `h^2` (truncation) plus
-/// `rtol / h` (the solution's error), both about 1e-6..1e-4 at `h = 1e-3`, well inside the few
-/// per cent a standard error needs.
+/// The relative step of the central differences over the global parameters. Central
+/// differences err by `h^2` (truncation: the law's kink at `S = L_p` makes the response
+/// non-smooth at the scale of a per cent) plus the model's own noise over `h` (its interval
+/// means are accurate to about 1e-6 g at the fit's tolerances,
+/// [`crate::prepare::FIT_TOLERANCES`]). Measured at the 45 degree fit: columns at `h = 1e-3`
+/// and `1e-4` agree to 0.2 %, at `1e-2` they are off by 5 to 30 %.
 pub const DIFFERENCE_STEP: f64 = 1e-3;
 
 /// A trial ready for the fit: its model, its record on the sample clock and its samples.
