@@ -20,8 +20,9 @@ use crate::nuisance::window_samples;
 /// differences err by `h^2` (truncation: the law's kink at `S = L_p` makes the response
 /// non-smooth at the scale of a per cent) plus the model's own noise over `h` (its interval
 /// means are accurate to about 1e-6 g at the fit's tolerances,
-/// [`crate::prepare::FIT_TOLERANCES`]). Measured at the 45 degree fit: columns at `h = 1e-3`
-/// and `1e-4` agree to 0.2 %, at `1e-2` they are off by 5 to 30 %.
+/// [`crate::prepare::FIT_TOLERANCES`]). Measured at the 45 degree fit's solution: the columns
+/// at `h = 1e-3` agree with those at `1e-4` to 0.5 % (the smaller step's noise) and with those
+/// at `1e-2` to 0.1 %, but for `L_p/h`'s (7 %: the kink).
 pub const DIFFERENCE_STEP: f64 = 1e-3;
 
 /// A trial ready for the fit: its model, its record on the sample clock and its samples.
