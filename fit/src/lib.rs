@@ -8,7 +8,8 @@
 //! accelerometer's bias: [`nuisance`]). The result carries standard errors, cluster-robust ones
 //! and a trial bootstrap ([`uncertainty`], [`bootstrap`]), a report that serialises to
 //! `fit.json` ([`report`], [`summary`]), a scenario fragment `fit.toml` the core reads back
-//! ([`fragment`]) and record-against-model traces for plots ([`trace`]). [`calibrate()`] runs it
+//! ([`fragment`]) and record-against-model traces for plots ([`trace`]); [`family`] fits the
+//! paper's polynomials in the cone angle through several cones' reports. [`calibrate()`] runs it
 //! all:
 //!
 //! ```no_run
@@ -30,6 +31,7 @@ pub mod bounded;
 pub mod calibrate;
 pub mod error;
 pub mod experiment;
+pub mod family;
 pub mod fragment;
 pub mod model;
 pub mod nuisance;
