@@ -89,34 +89,15 @@ impl TrialModel {
         };
         let mut sim = Simulation::for_run(p, Entry::Speed(u0), &run)
             .map_err(|e| model(self.name.clone(), e))?;
-        let velocity = p.segments() + self.sensor;
-        let mut out = Vec::with_capacity(times.len());
-        for &t in times {
-            if t <= 0.0 {
-                out.push((0.0, 0.0));
-                continue;
-            }
-            advance(&mut sim, t).map_err(|e| model(self.name.clone(), e))?;
-            let v = sim.state()[velocity];
-            out.push((
-                g * t - (v - u0),
-                p.specific_force(sim.derivative(), self.sensor),
-            ));
-        }
+        // Before contact the body falls freely: no impulse, no reading.
+        let after = times.partition_point(|&t| t <= 0.0);
+        let mut out = vec![(0.0, 0.0); after];
+        out.reserve(times.len() - after);
+        sim.advance_through(&times[after..], &mut |s| {
+            let v = p.segment_velocity(s.y, self.sensor);
+            out.push((g * s.t - (v - u0), p.specific_force(s.dy, self.sensor)));
+        })
+        .map_err(|e| model(self.name.clone(), e))?;
         Ok(out)
-    }
-}
-
-/// Advance `sim` to `t`. The core refuses a last step shorter than its underflow limit, which
-/// happens when an event it located (the law's kink at `S = L_p`) ends a step within a few
-/// ulps before `t`: the state there is the state at `t` to the solver's own precision, so it
-/// is taken as such.
-fn advance(sim: &mut Simulation, t: f64) -> gannet_core::Result<()> {
-    if t <= sim.time() {
-        return Ok(());
-    }
-    match sim.advance_to(t, None) {
-        Err(_) if t - sim.time() <= 1e-12 * t.abs().max(1e-3) => Ok(()),
-        other => other,
     }
 }

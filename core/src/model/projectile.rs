@@ -139,6 +139,13 @@ impl Projectile {
         y[2 * self.segments() - 1]
     }
 
+    /// Velocity `v_i = dx_i/dt` of segment `i` (m/s, down positive; 0 = rear body, N - 1 =
+    /// nose) from the state.
+    #[inline]
+    pub fn segment_velocity(&self, y: &[f64], i: usize) -> f64 {
+        y[self.segments() + i]
+    }
+
     /// Compression `-e_j = x_j - x_{j+1}` of link `j` (m), the shortening of its spring:
     /// positive when shortened (the sign of `max_compression`).
     #[inline]
@@ -149,7 +156,7 @@ impl Projectile {
     /// Kinetic energy `0.5 m_i v_i^2` of segment `i` (J).
     #[inline]
     pub fn segment_kinetic_energy(&self, y: &[f64], i: usize) -> f64 {
-        let v = y[self.segments() + i];
+        let v = self.segment_velocity(y, i);
         0.5 * self.chain.masses[i] * v * v
     }
 

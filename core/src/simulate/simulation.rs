@@ -14,7 +14,7 @@ use crate::simulate::peaks::{PEAK_PROMINENCE, first_peak_floor};
 use crate::simulate::solver::{Integrator, RunSpan, SolverChoice};
 use crate::simulate::trackers::{Level, Observable, PeakTracker, ShorteningTracker};
 use crate::solve::root::brent_root;
-use crate::solve::stepper::Stats;
+use crate::solve::stepper::{Stats, underflow_limit};
 use crate::solve::system::{OdeSystem, Tolerances};
 
 /// An event located on the solution.
@@ -187,6 +187,67 @@ impl Simulation {
     /// Advance to `t_end`, stopping exactly on every event; `sink` gets the solution every
     /// `every` seconds on the grid `k * every` (from the start time), interpolated.
     pub fn advance_to(&mut self, t_end: f64, mut output: Option<SampleOutput<'_>>) -> Result<()> {
+        self.run_to(t_end, &mut |sim, t_before| {
+            if let Some((every, sink)) = output.as_mut() {
+                sim.emit(t_before, *every, &mut **sink);
+            }
+        })
+    }
+
+    /// Advance to the last of `times` (s, 0 at impact, sorted, none before [`Self::time`]),
+    /// handing `sink` the solution at each of them. The steps are the solver's own, stopped
+    /// only on events; the samples come from each step's dense output (the state at a step's
+    /// end from the step itself), so a dense grid of times costs no more steps than the run.
+    pub fn advance_through(&mut self, times: &[f64], sink: &mut dyn FnMut(&Sample)) -> Result<()> {
+        if let Some(t) = times.iter().find(|t| !t.is_finite()) {
+            return Err(Error::Solver(format!("cannot sample at t = {t}")));
+        }
+        if let Some(w) = times.windows(2).find(|w| w[0] > w[1]) {
+            return Err(Error::Solver(format!(
+                "sample times must increase: {} then {}",
+                w[0], w[1]
+            )));
+        }
+        let Some(&last) = times.last() else {
+            return Ok(());
+        };
+        if times[0] < self.time() {
+            return Err(Error::Solver(format!(
+                "sample time {} s is before the run's time {} s",
+                times[0],
+                self.time()
+            )));
+        }
+        let mut next = self.emit_through(times, 0, sink);
+        self.run_to(last, &mut |sim, _| {
+            next = sim.emit_through(times, next, sink)
+        })
+    }
+
+    /// Hand `sink` the solution at `times[from..]` up to the current time, from the last
+    /// step's dense output (at the current time, the step's end itself); the index of the
+    /// first time not reached.
+    fn emit_through(&mut self, times: &[f64], from: usize, sink: &mut dyn FnMut(&Sample)) -> usize {
+        let now = self.solver.t();
+        let mut k = from;
+        while let Some(&t) = times.get(k).filter(|&&t| t <= now) {
+            let (y, dy) = match self.solver.last_step() {
+                Some(step) if t < now => {
+                    step.eval(t, &mut self.buf_y);
+                    self.p.rhs(t, &self.buf_y, &mut self.buf_dy);
+                    (&self.buf_y[..], &self.buf_dy[..])
+                }
+                _ => (self.solver.y(), self.solver.dy()),
+            };
+            sink(&Sample { t, y, dy });
+            k += 1;
+        }
+        k
+    }
+
+    /// Advance to `t_end`, stopping exactly on every event, the end of the impulse window and
+    /// `t_end`; `after_step` is called after each step with the step's start time.
+    fn run_to(&mut self, t_end: f64, after_step: &mut dyn FnMut(&mut Self, f64)) -> Result<()> {
         if !t_end.is_finite() {
             return Err(Error::Solver(format!("cannot advance to t = {t_end}")));
         }
@@ -205,9 +266,7 @@ impl Simulation {
             let t_before = self.solver.t();
             self.solver.step(&self.p, limit)?;
             self.locate_events();
-            if let Some((every, sink)) = output.as_mut() {
-                self.emit(t_before, *every, &mut **sink);
-            }
+            after_step(self, t_before);
             self.observe_point();
         }
         Ok(())
@@ -262,7 +321,9 @@ impl Simulation {
         let Some((te, k, side)) = earliest else {
             return;
         };
-        if te > t0 && te < t1 {
+        // An event within the underflow limit of the step's end is taken at the end: cut
+        // there, the step would leave a sliver to its limit too short to step.
+        if te > t0 && t1 - te > underflow_limit(t1) {
             self.solver.truncate_last_step(&self.p, te);
         }
         self.levels[k].side = side;

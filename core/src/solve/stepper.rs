@@ -159,6 +159,19 @@ pub const SAFETY: f64 = 0.9;
 /// A rejected step shrinks at most this many times.
 pub const MAX_SHRINK: f64 = 5.0;
 
+/// The shortest step the stepper takes at time `t` (s): a step of this size or less
+/// underflows, since `t + h` can no longer be told from `t` to the ~1e-14 the solution is
+/// worth (2^-46 ~ 1.4e-14 of t is 64 ulps). Below 1 ms it stays at 1e-17 s.
+pub fn underflow_limit(t: f64) -> f64 {
+    1e-14 * t.abs().max(1e-3)
+}
+
+/// A step redone onto an event restarts at no less than this many times
+/// [`underflow_limit`]: a sliver onto a second event just behind the first (the law's two
+/// kinks coincide when `L_p = h`, and two located times differ by the dense output's
+/// rounding, ~1e-14 s) would otherwise hand its own size on to the next step and underflow.
+pub const RESTART_FLOOR: f64 = 1e3;
+
 /// An embedded one-step method `M` with error control, dense output over the last two steps and
 /// the redo of the last step onto an event. Cloning (or serializing) it snapshots the solve;
 /// the serialized form lists the shared state's fields and the method's side by side.
@@ -268,8 +281,11 @@ impl<M> Stepper<M> {
         false
     }
 
-    /// Accept the trial step of size `h`: move to its end and build its dense output.
-    fn accept<S: OdeSystem + ?Sized>(&mut self, h: f64)
+    /// Accept the trial step of size `h`, ending at `t_end` (`t + h` up to rounding): move to
+    /// its end and build its dense output. The end is taken as given rather than summed, so
+    /// that a step cut to land on a limit lands on it exactly (`t + (limit - t)` can round an
+    /// ulp short of `limit`, which left a sliver below [`underflow_limit`] to step).
+    fn accept<S: OdeSystem + ?Sized>(&mut self, h: f64, t_end: f64)
     where
         M: Method<S>,
     {
@@ -290,7 +306,7 @@ impl<M> Stepper<M> {
         self.method.dense_output(step, &mut st.cur.r[..5 * n]);
         st.cur.t0 = st.t;
         st.cur.h = h;
-        st.t += h;
+        st.t = t_end;
         std::mem::swap(&mut st.y, &mut st.ynew);
         std::mem::swap(&mut st.dy, &mut st.dynew);
         st.stats.accepted += 1;
@@ -318,10 +334,11 @@ impl<M> Stepper<M> {
             let t = self.st.t;
             let mut h = self.st.h.min(self.st.tol.max_step);
             // Land on t_limit rather than leave a sliver.
-            if h >= span * (1.0 - 1e-12) || t + 1.01 * h >= t_limit {
+            let lands = h >= span * (1.0 - 1e-12) || t + 1.01 * h >= t_limit;
+            if lands {
                 h = span;
             }
-            if h <= 1e-14 * t.abs().max(1e-3) {
+            if h <= underflow_limit(t) {
                 return Err(Error::Solver(format!(
                     "step size {h:e} s underflowed at t = {t} s (the solution is not smooth or not finite there)"
                 )));
@@ -336,7 +353,7 @@ impl<M> Stepper<M> {
                     if reject {
                         hnew = hnew.min(h);
                     }
-                    self.accept(h);
+                    self.accept(h, if lands { t_limit } else { t + h });
                     self.st.h = hnew;
                     return Ok(());
                 }
@@ -388,10 +405,13 @@ impl<M> Stepper<M> {
             st.stats.accepted += 1;
             return;
         }
-        self.accept(h);
+        self.accept(h, t_end);
         self.st.has_prev = keep_prev;
         // The solution is not smooth across the event: start again with a cautious step.
-        self.st.h = h.min(self.st.h).max(1e-3 * h);
+        self.st.h = h
+            .min(self.st.h)
+            .max(1e-3 * h)
+            .max(RESTART_FLOOR * underflow_limit(t_end));
         self.method.reset();
     }
 }
