@@ -26,6 +26,15 @@ fn document() -> String {
             c.description
         );
     }
+    d += "\n## Fit tables\n\n\
+          The law's fit values as polynomials of the cone angle, in the form of the paper's Table 4 \
+          (eqs. A 1-A 4), in place of the paper's: a scenario gives one inline as \
+          `[nose.fit_polynomials]`, or names a file whose whole content is that table with \
+          `nose.fit_table = \"FILE\"` (relative to the scenario file; `gannet fit --family` \
+          writes one). Coefficients come highest power first. Values in `[nose.fit]` still win \
+          over the table's, and each value the table gives at the scenario's `nose.beta_deg` must \
+          lie in the range of its `nose.fit.*` input above.\n\n";
+    d += &markdown_table(parameters::FIT_TABLE);
     d += "\n## Switches\n\nOn/off options of the FMUs (Boolean parameters).\n\n| name | default | meaning |\n|---|---|---|\n";
     for s in parameters::SWITCHES {
         d += &format!("| `{}` | {} | {} |\n", s.name, s.default, s.description);

@@ -80,6 +80,74 @@ pub static DECAY: Quantity = Quantity {
     default: None,
 };
 
+/// A fit table's polynomial ([`crate::model::fits::FitPolynomials`]): its coefficients, each
+/// finite, highest power first, in the variable the paper's Table 4 uses for that value.
+const fn fit_polynomial(
+    key: &'static str,
+    name: &'static str,
+    symbol: &'static str,
+    description: &'static str,
+) -> Quantity {
+    Quantity {
+        key,
+        name,
+        symbol,
+        unit: "1",
+        description,
+        range: Range::FINITE,
+        default: None,
+    }
+}
+
+/// `C_ds` of a fit table as a polynomial of `b` in radians (paper's A 1, a cubic).
+pub static FIT_POLY_DRAG_COEFFICIENT: Quantity = fit_polynomial(
+    "nose.fit_polynomials.drag_coefficient",
+    "C_ds_polynomial",
+    "C_ds(b)",
+    "coefficients of C_ds in the half-angle b in radians, highest power first (the paper's A 1 a cubic); optional, the paper's when absent",
+);
+/// `L_p/h` of a fit table as a polynomial of `B` in degrees (paper's A 2, a quadratic).
+pub static FIT_POLY_PEAK_DEPTH_RATIO: Quantity = fit_polynomial(
+    "nose.fit_polynomials.peak_depth_ratio",
+    "Lp_over_h_polynomial",
+    "L_p/h(B)",
+    "coefficients of L_p/h in the half-angle B in degrees, highest power first (the paper's A 2 a quadratic)",
+);
+/// `k` of a fit table as a polynomial of `B` in degrees (paper's A 3, a quadratic).
+pub static FIT_POLY_ADDED_MASS_COEFFICIENT: Quantity = fit_polynomial(
+    "nose.fit_polynomials.added_mass_coefficient",
+    "k_added_mass_polynomial",
+    "k(B)",
+    "coefficients of k in the half-angle B in degrees, highest power first (the paper's A 3 a quadratic)",
+);
+/// `tau` of a fit table as a polynomial of `B` in degrees (paper's A 4, a quadratic).
+pub static FIT_POLY_DECAY: Quantity = fit_polynomial(
+    "nose.fit_polynomials.decay",
+    "tau_polynomial",
+    "tau(B)",
+    "coefficients of tau in the half-angle B in degrees, highest power first (the paper's A 4 a quadratic)",
+);
+/// The cone angles a fit table was fitted on, `[low, high]`: a scenario outside them is warned.
+pub static FIT_POLY_BETA_RANGE: Quantity = Quantity {
+    key: "nose.fit_polynomials.beta_range_deg",
+    name: "fit_beta_range_deg",
+    symbol: "[B_lo, B_hi]",
+    unit: "deg",
+    description: "optional: the cone half-angles the table was fitted on, low first; outside them a scenario is warned that the polynomials extrapolate",
+    range: Range::between(Bound::Open(0.0), Bound::Open(90.0)),
+    default: None,
+};
+
+/// Every field of a fit table (`[nose.fit_polynomials]`, inline or in the file that
+/// `nose.fit_table` names), for docs/quantities.md.
+pub static FIT_TABLE: [&Quantity; 5] = [
+    &FIT_POLY_PEAK_DEPTH_RATIO,
+    &FIT_POLY_ADDED_MASS_COEFFICIENT,
+    &FIT_POLY_DECAY,
+    &FIT_POLY_DRAG_COEFFICIENT,
+    &FIT_POLY_BETA_RANGE,
+];
+
 /// Water density `rho`.
 pub static DENSITY: Quantity = Quantity {
     key: "water.rho",
@@ -425,7 +493,8 @@ mod tests {
 
     #[test]
     fn defaults_are_allowed_and_names_unique() {
-        let p = crate::declare::quantity::declaration_problems(ALL);
+        let p =
+            crate::declare::quantity::declaration_problems(ALL.iter().chain(&FIT_TABLE).copied());
         assert!(p.is_empty(), "{p:?}");
         for c in CHOICES {
             assert!(c.values.contains(&c.default), "{}", c.key);

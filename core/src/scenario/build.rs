@@ -5,7 +5,6 @@ use crate::declare::error::{Result, invalid};
 use crate::declare::parameters::{DURATION, MAX_SAMPLES, OUTPUT_INTERVAL};
 use crate::declare::quantity::number;
 use crate::model::chain::Chain;
-use crate::model::fits::Fits;
 use crate::model::law::{Water, WaterEntryLaw};
 use crate::model::nose::Nose;
 use crate::model::projectile::Projectile;
@@ -85,7 +84,7 @@ impl ScenarioSpec {
             rho: self.water.rho,
             g: self.water.g,
         };
-        let law = WaterEntryLaw::new(nose, Fits::paper_with(beta, &n.fit), water)?;
+        let law = WaterEntryLaw::new(nose, self.fits(beta)?, water)?;
         let (chain, spring) = self.chain(beta)?;
         let projectile = Projectile::new(chain, law)?;
         let entry = match (self.entry.speed, self.entry.height) {

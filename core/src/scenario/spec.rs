@@ -9,7 +9,7 @@ use crate::declare::parameters::{
     ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, DURATION, GRAVITY, MAX_SAMPLES, MAX_STEP,
     OUTPUT_INTERVAL, RTOL, SOLVER, SPEED,
 };
-use crate::model::fits::FitOverrides;
+use crate::model::fits::{FitOverrides, FitPolynomials, Fits};
 use crate::paper::presets::Spring;
 use crate::scenario::neck::NeckSpec;
 use crate::scenario::per_link::PerLink;
@@ -43,9 +43,16 @@ pub struct NoseSpec {
     /// Cylindrical body length behind the cone (m); 0.25 by default.
     #[serde(default = "default_body_length")]
     pub h_body: f64,
-    /// Your own fit values, replacing the paper's polynomials.
+    /// Your own fit values, replacing the paper's polynomials (and a fit table's).
     #[serde(default)]
     pub fit: FitOverrides,
+    /// A fit table in place of the paper's polynomials (`[nose.fit_polynomials]`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit_polynomials: Option<FitPolynomials>,
+    /// A file holding a fit table (`nose.fit_table`), relative to the scenario file; read
+    /// into [`Self::fit_polynomials`] when the scenario is read ([`super::fit_table`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fit_table: Option<String>,
 }
 
 impl Default for NoseSpec {
@@ -55,6 +62,8 @@ impl Default for NoseSpec {
             diameter: default_diameter(),
             h_body: default_body_length(),
             fit: FitOverrides::default(),
+            fit_polynomials: None,
+            fit_table: None,
         }
     }
 }
@@ -193,15 +202,16 @@ pub(super) fn toml_error(text: &str, e: toml::de::Error) -> Error {
 }
 
 impl ScenarioSpec {
-    /// Parse TOML text.
+    /// Parse TOML text that comes from no file: a fit table it names (`nose.fit_table`)
+    /// must be an absolute path ([`Self::from_file`] reads one relative to its file).
     pub fn from_toml(text: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| toml_error(text, e))
+        Self::from_toml_in(text, None)
     }
 
     /// Parse a TOML table (after a sweep set some of its fields).
     pub fn from_table(t: toml::Table) -> Result<Self> {
         // The error's text names the field (`in projectile.neck...`): kept, on one line.
-        Self::deserialize(toml::Value::Table(t)).map_err(|e| {
+        let mut spec = Self::deserialize(toml::Value::Table(t)).map_err(|e| {
             let lines: Vec<String> = e
                 .to_string()
                 .lines()
@@ -214,7 +224,26 @@ impl ScenarioSpec {
                     .collect::<Vec<_>>()
                     .join("; "),
             )
-        })
+        })?;
+        spec.read_fit_table(None)?;
+        Ok(spec)
+    }
+
+    /// The fits this scenario's nose gets at `beta_deg`: its fit table's (the paper's when it
+    /// has none) with its own `[nose.fit]` values in place, checked.
+    pub fn fits(&self, beta_deg: f64) -> Result<Fits> {
+        let n = &self.nose;
+        Fits::from_table_with(beta_deg, n.fit_polynomials.as_ref(), &n.fit)
+    }
+
+    /// What the scenario asks that the model can do but a user should know: a fit table used
+    /// outside the angles it was fitted on.
+    pub fn warnings(&self) -> Vec<String> {
+        let table = self.nose.fit_polynomials.as_ref();
+        match (table, self.nose.beta_deg) {
+            (Some(t), Some(beta)) => t.range_warning(beta).into_iter().collect(),
+            _ => vec![],
+        }
     }
 
     /// The paper's prototype of cone `beta_deg` with `spring`, hitting the water at `speed`.

@@ -1,0 +1,101 @@
+//! Fit tables a scenario names: `nose.fit_table = "FILE"`, a file whose whole content is a
+//! `[nose.fit_polynomials]` table ([`FitPolynomials`]), read once where the scenario is read
+//! and put in the scenario inline, so that everything after (building, sweeping, packaging
+//! an FMU) sees one self-contained scenario.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::declare::error::{Error, Result, invalid};
+use crate::model::fits::FitPolynomials;
+use crate::scenario::spec::{ScenarioSpec, toml_error};
+
+/// Where a scenario names its fit table file.
+pub const FIT_TABLE_KEY: &str = "nose.fit_table";
+
+/// A fit table file: `[nose.fit_polynomials]` and nothing else.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TableFile {
+    nose: TableNose,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TableNose {
+    fit_polynomials: FitPolynomials,
+}
+
+impl ScenarioSpec {
+    /// Read the scenario file `path`: parsed, with a fit table it names
+    /// (`nose.fit_table`) read relative to the file's folder. An error names the file.
+    pub fn from_file(path: &Path) -> Result<Self> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| Error::Parse(format!("cannot read {}: {e}", path.display())))?;
+        let dir = path.parent().unwrap_or(Path::new(""));
+        Self::from_toml_in(&text, Some(dir))
+            .map_err(|e| Error::Parse(format!("in {}: {e}", path.display())))
+    }
+
+    /// Parse TOML text read from a file in the folder `dir` (`None` for text that comes from
+    /// no file, where a relative `nose.fit_table` is an error): the fit table it names, if
+    /// any, is read and put inline as `[nose.fit_polynomials]`.
+    pub fn from_toml_in(text: &str, dir: Option<&Path>) -> Result<Self> {
+        let mut spec: Self = toml::from_str(text).map_err(|e| toml_error(text, e))?;
+        spec.read_fit_table(dir)?;
+        Ok(spec)
+    }
+
+    /// Replace `nose.fit_table` by the table the file it names holds (relative to `dir`).
+    pub(super) fn read_fit_table(&mut self, dir: Option<&Path>) -> Result<()> {
+        let Some(name) = self.nose.fit_table.take() else {
+            return Ok(());
+        };
+        if self.nose.fit_polynomials.is_some() {
+            return Err(invalid(
+                FIT_TABLE_KEY,
+                format!("{name:?}"),
+                "absent when [nose.fit_polynomials] is given: one fit table per scenario",
+            ));
+        }
+        let path = table_path(&name, dir)?;
+        self.nose.fit_polynomials = Some(read_table(&name, &path)?);
+        Ok(())
+    }
+}
+
+/// The file `name` means, from a scenario read in `dir`.
+fn table_path(name: &str, dir: Option<&Path>) -> Result<PathBuf> {
+    let p = Path::new(name);
+    match dir {
+        _ if p.is_absolute() => Ok(p.to_path_buf()),
+        Some(d) => Ok(d.join(p)),
+        None => Err(invalid(
+            FIT_TABLE_KEY,
+            format!("{name:?}"),
+            "an absolute path here: this scenario was not read from a file, so a path relative to it means nothing",
+        )),
+    }
+}
+
+/// The fit table in the file at `path` (named `name` in the scenario), checked.
+fn read_table(name: &str, path: &Path) -> Result<FitPolynomials> {
+    let text = std::fs::read_to_string(path).map_err(|e| {
+        invalid(
+            FIT_TABLE_KEY,
+            format!("{name:?}"),
+            format!("a readable fit table file ({}: {e})", path.display()),
+        )
+    })?;
+    let file: TableFile = toml::from_str(&text).map_err(|e| {
+        Error::Parse(format!(
+            "fit table {} ({FIT_TABLE_KEY}): {}",
+            path.display(),
+            toml_error(&text, e)
+        ))
+    })?;
+    let table = file.nose.fit_polynomials;
+    table.validate()?;
+    Ok(table)
+}
