@@ -169,3 +169,29 @@ fn bad_tables_are_refused_naming_the_field() {
     let e = error(45.0, "fit_table = \"x.toml\"", &[("x.toml", &extra)]);
     assert!(e.contains("x.toml") && e.contains("water"), "{e}");
 }
+
+#[test]
+fn a_sweep_reads_its_bases_table_once_relative_to_its_file() {
+    use gannet_core::scenario::SweepSpec;
+    let d = folder("sweep");
+    let table = "[nose.fit_polynomials]\npeak_depth_ratio = [0.9]\n\
+                 added_mass_coefficient = [0.7]\ndecay = [2.5]\n";
+    std::fs::write(d.join("fits.toml"), table).unwrap();
+    let text = "[base]\nnose = { beta_deg = 45, fit_table = \"fits.toml\" }\n\
+                entry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 60]\n";
+    let sweep = SweepSpec::from_toml_in(text, Some(&d)).unwrap();
+    // The file is gone before the runs are made: they do not read it again.
+    std::fs::remove_dir_all(&d).unwrap();
+    let runs = sweep.expand().unwrap();
+    for r in &runs {
+        assert_eq!(
+            r.scenario.projectile.law().fits().added_mass_coefficient,
+            0.7
+        );
+    }
+    let e = SweepSpec::from_toml(text).unwrap_err().to_string();
+    assert!(
+        e.contains("nose.fit_table") && e.contains("absolute"),
+        "{e}"
+    );
+}

@@ -81,22 +81,15 @@ pub static DECAY: Quantity = Quantity {
 };
 
 /// A fit table's polynomial ([`crate::model::fits::FitPolynomials`]): its coefficients, each
-/// finite, highest power first, in the variable the paper's Table 4 uses for that value.
+/// finite (the range of [`Quantity::output`]), highest power first, in the variable the
+/// paper's Table 4 uses for that value; no default.
 const fn fit_polynomial(
     key: &'static str,
     name: &'static str,
     symbol: &'static str,
     description: &'static str,
 ) -> Quantity {
-    Quantity {
-        key,
-        name,
-        symbol,
-        unit: "1",
-        description,
-        range: Range::FINITE,
-        default: None,
-    }
+    Quantity::output(key, name, symbol, "1", description)
 }
 
 /// `C_ds` of a fit table as a polynomial of `b` in radians (paper's A 1, a cubic).

@@ -53,16 +53,44 @@ impl ScenarioSpec {
             return Ok(());
         };
         if self.nose.fit_polynomials.is_some() {
-            return Err(invalid(
-                FIT_TABLE_KEY,
-                format!("{name:?}"),
-                "absent when [nose.fit_polynomials] is given: one fit table per scenario",
-            ));
+            return Err(one_table(&name));
         }
         let path = table_path(&name, dir)?;
         self.nose.fit_polynomials = Some(read_table(&name, &path)?);
         Ok(())
     }
+}
+
+/// In a scenario's TOML table (a sweep's or an experiment's `[base]`, read from a file in the
+/// folder `dir`), replace `nose.fit_table` by the `[nose.fit_polynomials]` its file holds, so
+/// that every scenario made from the table has it inline and none reads the file again.
+pub fn inline_fit_table(table: &mut toml::Table, dir: Option<&Path>) -> Result<()> {
+    let Some(toml::Value::Table(nose)) = table.get_mut("nose") else {
+        return Ok(());
+    };
+    let Some(value) = nose.remove("fit_table") else {
+        return Ok(());
+    };
+    let name = value
+        .as_str()
+        .ok_or_else(|| invalid(FIT_TABLE_KEY, &value, "a file name in quotes"))?;
+    if nose.contains_key("fit_polynomials") {
+        return Err(one_table(name));
+    }
+    let read = read_table(name, &table_path(name, dir)?)?;
+    let inline =
+        toml::Value::try_from(read).map_err(|e| Error::Parse(format!("{FIT_TABLE_KEY}: {e}")))?;
+    nose.insert("fit_polynomials".into(), inline);
+    Ok(())
+}
+
+/// The error of a scenario that names a fit table file `name` and gives one inline too.
+fn one_table(name: &str) -> Error {
+    invalid(
+        FIT_TABLE_KEY,
+        format!("{name:?}"),
+        "absent when [nose.fit_polynomials] is given: one fit table per scenario",
+    )
 }
 
 /// The file `name` means, from a scenario read in `dir`.

@@ -2,11 +2,13 @@
 //! (`nose.beta_deg`, `projectile.spring`, `entry.speed`), expanded into checked scenarios.
 
 use std::collections::BTreeMap;
+use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
 use crate::declare::error::{Error, Result, invalid};
 use crate::scenario::build::Scenario;
+use crate::scenario::fit_table::inline_fit_table;
 use crate::scenario::spec::{ScenarioSpec, toml_error};
 
 /// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
@@ -125,8 +127,18 @@ pub struct SweepRun {
 pub const MAX_SWEEP_RUNS: usize = 100_000;
 
 impl SweepSpec {
+    /// Parse a sweep file's text that comes from no file: its base's `nose.fit_table`, if
+    /// any, must be an absolute path.
     pub fn from_toml(text: &str) -> Result<Self> {
-        toml::from_str(text).map_err(|e| toml_error(text, e))
+        Self::from_toml_in(text, None)
+    }
+
+    /// Parse a sweep file's text read in the folder `dir`: the fit table file its base names
+    /// (`nose.fit_table`, relative to `dir`) is read once into the base.
+    pub fn from_toml_in(text: &str, dir: Option<&Path>) -> Result<Self> {
+        let mut spec: Self = toml::from_str(text).map_err(|e| toml_error(text, e))?;
+        inline_fit_table(&mut spec.base, dir)?;
+        Ok(spec)
     }
 
     /// How many runs [`Self::expand`] makes: the product of the grid's lengths, times the cases.
