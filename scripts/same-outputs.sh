@@ -50,7 +50,7 @@ run_all() {
   "$g" optimize --scenario examples/optimize_80deg.toml \
     --vary projectile.stiffness=2000..30000 --vary projectile.damping=0..100 \
     --minimize c_global_max_body --subject-to "max_compression<=0.005" --json \
-    >"$out/optimize.json"
+    --out "$out/optimize-first" >"$out/optimize.json"
   "$g" optimize --scenario examples/optimize_80deg.toml \
     --vary projectile.stiffness=2000..30000 --vary projectile.damping=0..100 \
     --minimize c_global_max_body --subject-to "c_max_body>=0.5" \
