@@ -50,7 +50,13 @@ pub struct DropArgs {
 /// names the file.
 pub fn read_scenario(f: &Path) -> Result<ScenarioSpec> {
     let text = crate::output::paths::read_input("--scenario", f)?;
-    ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))
+    // A fit table the file names (`nose.fit_table`) is read relative to the file.
+    let spec = ScenarioSpec::from_toml_in(&text, f.parent())
+        .with_context(|| format!("in {}", f.display()))?;
+    for w in spec.warnings() {
+        eprintln!("warning: {}: {w}", f.display());
+    }
+    Ok(spec)
 }
 
 impl DropArgs {

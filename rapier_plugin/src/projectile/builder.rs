@@ -17,6 +17,8 @@ use crate::quantities::{
 use crate::wetted::{Buoyancy, ForceLaw, WettedBody};
 use gannet_core::chain::Chain;
 use gannet_core::error::invalid;
+use gannet_core::fits::{FitOverrides, Fits};
+use gannet_core::law::WaterEntryLaw;
 use gannet_core::nose::Nose;
 use gannet_core::parameters::{BODY_LENGTH, DAMPING, DIAMETER, MASS, STIFFNESS};
 use gannet_core::presets::{self, PAPER_DAMPING, Spring};
@@ -61,6 +63,8 @@ pub struct SegmentedProjectileBuilder {
     velocity: Vector,
     cross_flow_drag: f64,
     buoyancy: Buoyancy,
+    /// The core's law's fitted values in place of the paper's polynomials (a scenario's).
+    fits: FitOverrides,
     /// The nose's forces, `None`: the core's law.
     law: Option<SharedLaw>,
 }
@@ -105,6 +109,7 @@ impl SegmentedProjectileBuilder {
         let nose = p.law().nose();
         let chain = p.chain();
         let mut b = Self::new(nose.beta_deg, nose.diameter);
+        b.fits = own_fits(p.law());
         let body_length = if nose.body_length > 0.0 {
             nose.body_length
         } else {
@@ -167,6 +172,7 @@ impl SegmentedProjectileBuilder {
             velocity: Vector::ZERO,
             cross_flow_drag: CROSS_FLOW_DRAG.default_value(),
             buoyancy: Buoyancy::Geometry,
+            fits: FitOverrides::default(),
             law: None,
         }
     }
@@ -177,6 +183,13 @@ impl SegmentedProjectileBuilder {
     /// none.
     pub fn buoyancy(mut self, b: Buoyancy) -> Self {
         self.buoyancy = b;
+        self
+    }
+
+    /// The nose's fitted law values in place of the paper's polynomials (calibrated ones, say:
+    /// `gannet fit`'s), as [`WettedBody::fits`] takes them.
+    pub fn fits(mut self, f: FitOverrides) -> Self {
+        self.fits = f;
         self
     }
 
@@ -373,5 +386,21 @@ impl SegmentedProjectileBuilder {
             .body_length(nose.body_length)
             .cross_flow_drag(self.cross_flow_drag)
             .buoyancy(self.buoyancy)
+            .fits(self.fits)
+    }
+}
+
+/// The fitted values of a scenario's law (its `[nose.fit]` overrides or fit table applied) as
+/// overrides of the paper's polynomials; none where they are the paper's.
+fn own_fits(law: &WaterEntryLaw) -> FitOverrides {
+    let f = *law.fits();
+    if f == Fits::paper(law.nose().beta_deg) {
+        return FitOverrides::default();
+    }
+    FitOverrides {
+        drag_coefficient: Some(f.drag_coefficient),
+        peak_depth_ratio: Some(f.peak_depth_ratio),
+        added_mass_coefficient: Some(f.added_mass_coefficient),
+        decay: Some(f.decay),
     }
 }

@@ -59,8 +59,13 @@ pub struct OptimizeArgs {
 fn problem(a: &OptimizeArgs, bar: ProgressBar) -> Result<Problem> {
     let text = crate::output::paths::read_input("--scenario", &a.scenario)?;
     // Parsed once through the checked reader, so that its errors name the file.
-    ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.scenario.display()))?;
-    let base: toml::Table = toml::from_str(&text)?;
+    let dir = a.scenario.parent();
+    ScenarioSpec::from_toml_in(&text, dir)
+        .with_context(|| format!("in {}", a.scenario.display()))?;
+    let mut base: toml::Table = toml::from_str(&text)?;
+    // The designs are built from the table without its file: a fit table it names, inline.
+    gannet_core::scenario::fit_table::inline_fit_table(&mut base, dir)
+        .with_context(|| format!("in {}", a.scenario.display()))?;
     for &u in &a.speeds {
         gannet_core::parameters::SPEED
             .check(u)

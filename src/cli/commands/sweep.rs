@@ -67,7 +67,8 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
     let mut spec = match &a.file {
         Some(f) => {
             let text = crate::output::paths::read_input("sweep FILE", f)?;
-            SweepSpec::from_toml(&text).with_context(|| format!("in {}", f.display()))?
+            SweepSpec::from_toml_in(&text, f.parent())
+                .with_context(|| format!("in {}", f.display()))?
         }
         None => SweepSpec {
             base: toml::Table::try_from(ScenarioSpec::paper_default())?,

@@ -123,7 +123,10 @@ impl Design {
                 u
             }
         };
-        let fits = (spec.nose.fit != FitOverrides::default()).then_some(*law.fits());
+        // Fits other than the paper's (overrides or a fit table) are carried as start values.
+        let own_fits =
+            spec.nose.fit != FitOverrides::default() || spec.nose.fit_polynomials.is_some();
+        let fits = own_fits.then_some(*law.fits());
         let r = &spec.run;
         notes.extend(run_notes(r));
         let design = Design {
