@@ -10,8 +10,9 @@
 //! force = "axial_g"                 # the sensor's specific force (g - a), down positive
 //! unit = "g"                        # or "m/s2"
 //! sensor = 1                        # 1 = rear body (the default), N = nose
+//! folder = "records"                # optional: the records' folder, relative to this file
 //! [[trials]]
-//! file = "SR45100_1.csv"            # relative to the experiment file
+//! file = "SR45100_1.csv"            # relative to the folder (default: the experiment file's)
 //! "entry.height" = 1.0              # scenario keys that differ for this trial, dotted
 //! [[trials]]
 //! file = "SR45100.mat"
@@ -82,12 +83,15 @@ impl Experiment {
         };
         ScenarioSpec::from_table(base.clone())
             .map_err(|e| input(format!("{file}: [base]: {}", core_message(&e))))?;
-        let record = match top.get("record") {
-            Some(toml::Value::Table(t)) => record_format(&file, t)?,
+        let mut record_table = match top.get("record") {
+            Some(toml::Value::Table(t)) => t.clone(),
             Some(_) => return Err(input(format!("{file}: record: a table"))),
-            None => RecordFormat::default(),
+            None => toml::Table::new(),
         };
-        let dir = path.parent().unwrap_or(Path::new("."));
+        let folder = record_table.remove("folder");
+        let record = record_format(&file, &record_table)?;
+        let here = path.parent().unwrap_or(Path::new("."));
+        let dir = &records_folder(&file, here, folder.as_ref())?;
         let trials = match top.get("trials") {
             Some(toml::Value::Array(list)) if !list.is_empty() => list
                 .iter()
@@ -173,7 +177,35 @@ fn toml_error(file: &str, text: &str, e: toml::de::Error) -> crate::error::FitEr
     input(format!("{file}:{at} {}", one_line(e.message())))
 }
 
-/// `[record]`: time, force, unit, sensor; nothing else.
+/// Where the authors' own records can be had, for the message about a missing folder.
+pub const AUTHORS_DATA: &str = "the rigid cones' drops of Boom, Truscott, Fish & Habtour (2025), \
+\"Dataset: Tuning body shape and stiffness to reduce water slamming forces\", v1.0.0, \
+github.com/Illimited-Lab/TwoBodyConeImpactData";
+
+/// The records' folder: `[record] folder`, relative to the experiment file's folder `here`, or
+/// `here` itself. A folder that is not there is refused at once (every trial would fail),
+/// naming it and where the authors' data can be downloaded.
+fn records_folder(file: &str, here: &Path, folder: Option<&toml::Value>) -> Result<PathBuf> {
+    let Some(v) = folder else {
+        return Ok(here.to_path_buf());
+    };
+    let name = v.as_str().ok_or_else(|| {
+        input(format!(
+            "{file}: record.folder = {v}: a folder (string), relative to the experiment file"
+        ))
+    })?;
+    let dir = here.join(name);
+    if !dir.is_dir() {
+        return Err(input(format!(
+            "{file}: record.folder = {name:?}: {} is not a folder (no such folder); put the records there \
+             (for the authors' measured drops: download {AUTHORS_DATA})",
+            dir.display()
+        )));
+    }
+    Ok(dir)
+}
+
+/// `[record]`: time, force, unit, sensor (`folder` is taken out before); nothing else.
 fn record_format(file: &str, t: &toml::Table) -> Result<RecordFormat> {
     let mut f = RecordFormat::default();
     for (k, v) in t {
@@ -199,7 +231,7 @@ fn record_format(file: &str, t: &toml::Table) -> Result<RecordFormat> {
             }
             _ => {
                 return Err(input(format!(
-                    "{file}: unknown field {field} (allowed: time, force, unit, sensor)"
+                    "{file}: unknown field {field} (allowed: time, force, unit, sensor, folder)"
                 )));
             }
         }

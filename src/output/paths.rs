@@ -47,6 +47,17 @@ pub fn output_file(flag: &str, path: &Path, ext: Option<&str>) -> Result<()> {
 /// Make the output folder the user named with `flag`: created if missing, in a folder that
 /// exists (its parents are not created).
 pub fn output_folder(flag: &str, path: &Path) -> Result<()> {
+    if path.is_dir() {
+        return Ok(());
+    }
+    check_output_folder(flag, path)?;
+    std::fs::create_dir(path).map_err(|e| anyhow::anyhow!("creating {}: {e}", path.display()))
+}
+
+/// Check, without creating anything, that [`output_folder`] could make the folder the user named
+/// with `flag`: a command that must write nothing when it fails checks first and makes the
+/// folder only once it has something to write.
+pub fn check_output_folder(flag: &str, path: &Path) -> Result<()> {
     let shown = path.display();
     if path.is_dir() {
         return Ok(());
@@ -61,7 +72,7 @@ pub fn output_folder(flag: &str, path: &Path) -> Result<()> {
             dir.display()
         );
     }
-    std::fs::create_dir(path).map_err(|e| anyhow::anyhow!("creating {shown}: {e}"))
+    Ok(())
 }
 
 /// The output folder of a program with a default: the one the user named with `flag`, made in a
