@@ -90,7 +90,9 @@ mod tests {
 
     #[test]
     fn the_law_s_polynomials_are_written_under_their_short_keys() {
-        let k = through(added_mass_coefficient(), |b| (8.17e-5 * b + 8.38e-3) * b + 0.121);
+        let k = through(added_mass_coefficient(), |b| {
+            (8.17e-5 * b + 8.38e-3) * b + 0.121
+        });
         let other = through("projectile.stiffness", |b| 1e4 + b);
         let text = fit_table(&[k, other], &["made in a test".into()]).unwrap();
         assert!(text.starts_with("# made in a test\n"), "{text}");
@@ -105,7 +107,11 @@ mod tests {
         for (c, want) in c.iter().zip([8.17e-5, 8.38e-3, 0.121]) {
             assert!((c - want).abs() < 1e-9, "{c} {want}");
         }
-        assert_eq!(table.len(), 2, "only the law's fields and the range: {text}");
+        assert_eq!(
+            table.len(),
+            2,
+            "only the law's fields and the range: {text}"
+        );
         assert_eq!(table["beta_range_deg"].as_array().unwrap().len(), 2);
         let none = fit_table(&[through("projectile.stiffness", |b| b)], &[]).unwrap_err();
         assert!(none.to_string().contains("no fit table"), "{none}");

@@ -136,23 +136,56 @@ impl FitReport {
     /// `entry.height`), with each group's sample count, in order of first appearance; trials
     /// without the setting are grouped under null.
     pub fn rms_by_setting(&self, key: &str) -> Vec<(serde_json::Value, f64, usize)> {
-        let mut groups: Vec<(serde_json::Value, f64, usize)> = vec![];
-        for t in &self.trials {
-            let v = t.settings.get(key).cloned().unwrap_or_default();
+        self.group_by(|t| t.settings.get(key).cloned().unwrap_or_default())
+            .into_iter()
+            .map(|g| (g.key, g.rms_g, g.samples))
+            .collect()
+    }
+
+    /// The trials grouped by all their settings at once (the trials of one drop height, when
+    /// the height is all that differs), in order of first appearance.
+    pub fn settings_groups(&self) -> Vec<TrialGroup<BTreeMap<String, serde_json::Value>>> {
+        self.group_by(|t| t.settings.clone())
+    }
+
+    /// The trials grouped by `key_of`, each group's RMS pooled over its samples.
+    fn group_by<K: PartialEq>(&self, key_of: impl Fn(&TrialReport) -> K) -> Vec<TrialGroup<K>> {
+        let mut groups: Vec<TrialGroup<K>> = vec![];
+        for (i, t) in self.trials.iter().enumerate() {
+            let key = key_of(t);
             let sq = t.rms_g * t.rms_g * t.samples as f64;
-            match groups.iter_mut().find(|g| g.0 == v) {
+            match groups.iter_mut().find(|g| g.key == key) {
                 Some(g) => {
-                    g.1 += sq;
-                    g.2 += t.samples;
+                    g.trials.push(i);
+                    g.rms_g += sq;
+                    g.samples += t.samples;
                 }
-                None => groups.push((v, sq, t.samples)),
+                None => groups.push(TrialGroup {
+                    key,
+                    trials: vec![i],
+                    rms_g: sq,
+                    samples: t.samples,
+                }),
             }
         }
         for g in &mut groups {
-            g.1 = (g.1 / g.2 as f64).sqrt();
+            g.rms_g = (g.rms_g / g.samples.max(1) as f64).sqrt();
         }
         groups
     }
+}
+
+/// Trials that share a key (a setting's value, or all their settings).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TrialGroup<K> {
+    /// What they share.
+    pub key: K,
+    /// Their indices in [`FitReport::trials`].
+    pub trials: Vec<usize>,
+    /// Their RMS residual (g), over all their samples.
+    pub rms_g: f64,
+    /// Their samples.
+    pub samples: usize,
 }
 
 /// `Some(v)` for a finite `v`.

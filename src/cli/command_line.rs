@@ -33,6 +33,8 @@ enum Command {
     Paper(commands::paper::PaperArgs),
     /// Minimise a metric of a drop over design fields, subject to bounds on other metrics.
     Optimize(commands::optimize::OptimizeArgs),
+    /// Calibrate the entry law on measured drops (the paper's appendix A): fit.toml, fit.json, plots.
+    Fit(commands::fit::FitArgs),
 }
 
 /// The commands print through [`stdout::print`], which ends quietly on a closed pipe; anything
@@ -72,6 +74,7 @@ pub fn main() -> ExitCode {
         Command::Law(a) => commands::law::run(a),
         Command::Paper(a) => commands::paper::run(a),
         Command::Optimize(a) => commands::optimize::run(a),
+        Command::Fit(a) => commands::fit::run(a),
     };
     match r {
         Ok(()) => ExitCode::SUCCESS,

@@ -1,3 +1,4 @@
+pub mod fit;
 pub mod fmu;
 pub mod law;
 pub mod optimize;
