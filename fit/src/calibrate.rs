@@ -158,8 +158,13 @@ impl Calibration {
                 self.report.trials.len()
             ),
             "all four [nose.fit] values are given: the paper's polynomials are not used".into(),
+            format!(
+                "[entry] is the first trial's ({}): give your own drop's (simulate --height)",
+                trial.file
+            ),
         ];
-        crate::fragment::fragment(&self.base, &fields, &scenario, &header)
+        let entry = trial.model.table.get("entry");
+        crate::fragment::fragment(&self.base, entry, &fields, &scenario, &header)
     }
 
     /// Write `fit.toml` and `fit.json` into `dir` (created if needed); nothing is written if

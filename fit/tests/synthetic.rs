@@ -170,11 +170,15 @@ fn the_fragment_is_a_scenario_the_core_reads_with_the_fitted_law() {
     fit.write(&out).unwrap();
     let text = std::fs::read_to_string(out.join("fit.toml")).unwrap();
     let mut spec = ScenarioSpec::from_toml(&text).unwrap();
+    // The first trial's entry, so that the fragment runs (and packages) as is.
     assert!(
-        spec.entry.height.is_none() && spec.entry.speed.is_none(),
+        spec.entry.height == Some(0.25) && spec.entry.speed.is_none(),
         "{text}"
     );
-    spec.entry.speed = Some(3.0);
+    spec.entry = gannet_core::scenario::EntrySpec {
+        speed: Some(3.0),
+        height: None,
+    };
     let s = spec.build().unwrap();
     let f = s.projectile.law().fits();
     let p = &fit.report.params;

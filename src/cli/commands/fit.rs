@@ -44,7 +44,13 @@ pub struct FitArgs {
     pub json: bool,
     /// Bootstrap the trials N times (in parallel) for the 95 % intervals [default: 0, none:
     /// the intervals are then +- 1.96 cluster-robust standard errors].
-    #[arg(long, value_name = "N", default_value_t = 0, value_parser = resamples)]
+    #[arg(
+        long,
+        value_name = "N",
+        default_value_t = 0,
+        value_parser = resamples,
+        allow_hyphen_values = true
+    )]
     pub bootstrap: usize,
     /// The bootstrap's seed.
     #[arg(long, value_name = "SEED", default_value_t = FitOptions::default().seed)]
@@ -71,11 +77,12 @@ pub struct FitArgs {
 /// What `--help` adds after the flags: how the outputs are used.
 const AFTER_HELP: &str = "\
 Outputs in DIR:
-  fit.toml   the experiment's [base] scenario without its [entry], with the fitted fields and all
-             four [nose.fit] values (the paper's polynomials are then not used). Run it as is with
-             a drop of your own: `gannet simulate --scenario DIR/fit.toml --height 1.0`, package it
-             with `gannet fmu --scenario DIR/fit.toml`, or copy its [nose.fit] table into your
-             own scenario (or the rapier plugin's) for the same body and cone.
+  fit.toml   the experiment's [base] scenario with the fitted fields and all four [nose.fit]
+             values (the paper's polynomials are then not used), and the first trial's [entry].
+             Run it as is, with a drop of your own: `gannet simulate --scenario DIR/fit.toml
+             --height 1.0`; sweep or optimise from it; package it with `gannet fmu --scenario
+             DIR/fit.toml`; or copy its [nose.fit] table into your own scenario (or the rapier
+             plugin's) of the same body and cone.
   fit.json   params (value, stderr, stderr_cluster, ci95, the paper's value), correlation,
              rms_g, evaluations, trials (file, variable, rms_g, t0_s, bias_g, peak_data_g,
              peak_model_g, ...), warnings.
@@ -156,6 +163,9 @@ pub fn run(a: &FitArgs) -> Result<()> {
         .iter()
         .map(|f| read_experiment(f))
         .collect::<Result<Vec<_>>>()?;
+    for e in &experiments {
+        check_fields(e, a)?;
+    }
     if a.family {
         return family::run(&experiments, &a.options(), &a.out, a.json);
     }
@@ -171,4 +181,38 @@ pub fn run(a: &FitArgs) -> Result<()> {
 fn read_experiment(f: &Path) -> Result<Experiment> {
     crate::output::paths::read_input("EXPERIMENT.toml", f)?;
     Ok(Experiment::from_file(f)?)
+}
+
+/// Check the fields of --vary and --fix as the core checks a scenario's, before any fit: each
+/// set on the first trial's scenario (a free field at the middle of its bounds) must give a
+/// scenario the core builds, and no field may be one the trials set each their own way.
+fn check_fields(exp: &Experiment, a: &FitArgs) -> Result<()> {
+    let given = a.vary.iter().map(|p| {
+        let shown = format!("--vary {}={}..{}", p.field, p.lower, p.upper);
+        (shown, &p.field, p.middle())
+    });
+    let fixed = a.fix.iter().map(|(f, v)| (format!("--fix {f}={v}"), f, *v));
+    for (flag, field, value) in given.chain(fixed) {
+        let per_trial = exp.trials.iter().any(|t| {
+            t.settings
+                .iter()
+                .any(|(k, _)| k == field || k.starts_with(&format!("{field}.")))
+        });
+        if per_trial {
+            bail!(
+                "{flag}: {} sets {field} for each trial (allowed: a field the trials share)",
+                exp.path.display()
+            );
+        }
+        let mut table = exp.trial_table(0)?;
+        gannet_fit::parameters::set_field(&mut table, field, value)
+            .map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
+        gannet_core::scenario::ScenarioSpec::from_table(table)
+            .and_then(|s| s.build())
+            .map_err(|e| {
+                let why = gannet_fit::experiment::core_message(&e);
+                anyhow::anyhow!("{flag}: {why}")
+            })?;
+    }
+    Ok(())
 }

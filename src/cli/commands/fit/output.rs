@@ -58,7 +58,7 @@ pub fn write_fit(fit: &Calibration, dir: &Path) -> Result<Vec<PathBuf>> {
             .map(|&i| fit.trace(i, FINE_POINTS))
             .collect::<gannet_fit::Result<Vec<_>>>()?;
         let name = setting_name(&g.key);
-        let file = dir.join(format!("fit_{}.png", file_name(&name)));
+        let file = dir.join(format!("fit_{}.png", file_name(&g.key)));
         figures.push((
             SettingTraces {
                 setting: name,
@@ -84,23 +84,38 @@ pub fn setting_name(settings: &BTreeMap<String, serde_json::Value>) -> String {
     }
     settings
         .iter()
-        .map(|(k, v)| format!("{k} = {v}"))
+        .map(|(k, v)| format!("{k} = {v}{}", unit_of(k)))
         .collect::<Vec<_>>()
         .join(", ")
 }
 
-/// `setting` as a file name: `entry.height = 0.25` gives `entry.height-0.25`.
-fn file_name(setting: &str) -> String {
+/// ` m` for a field declared in metres (`entry.height`), nothing for a field undeclared or
+/// without a unit.
+fn unit_of(field: &str) -> String {
+    gannet_core::parameters::ALL
+        .iter()
+        .find(|q| q.key == field && !q.unit.is_empty() && q.unit != "-")
+        .map_or(String::new(), |q| format!(" {}", q.unit))
+}
+
+/// The settings as a file name: `entry.height = 0.25` gives `entry.height-0.25`, `all` for
+/// none.
+fn file_name(settings: &BTreeMap<String, serde_json::Value>) -> String {
     let mut name = String::new();
-    for c in setting.chars() {
-        let c = if c.is_ascii_alphanumeric() || c == '.' {
-            c
-        } else {
-            '-'
-        };
-        if !(c == '-' && name.ends_with('-')) {
-            name.push(c);
+    for (k, v) in settings {
+        for c in format!("-{k}-{v}").chars() {
+            let c = if c.is_ascii_alphanumeric() || c == '.' {
+                c
+            } else {
+                '-'
+            };
+            if !(c == '-' && name.ends_with('-')) {
+                name.push(c);
+            }
         }
     }
-    name.trim_matches('-').to_string()
+    match name.trim_matches('-') {
+        "" => "all".into(),
+        n => n.to_string(),
+    }
 }
