@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 
 use gannet_core::scenario::{ScenarioSpec, set_path};
 
-use crate::error::{Result, input, one_line};
+use crate::error::{Result, input, io_message, one_line};
 use crate::record::{Column, ForceUnit, Record, RecordFormat};
 
 /// One trial: its record and the scenario keys that differ from the base.
@@ -59,8 +59,13 @@ pub struct Experiment {
 impl Experiment {
     /// Read and check an experiment file.
     pub fn from_file(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| input(format!("{}: cannot read: {e}", path.display())))?;
+        let text = std::fs::read_to_string(path).map_err(|e| {
+            input(format!(
+                "{}: cannot read: {}",
+                path.display(),
+                io_message(&e)
+            ))
+        })?;
         Self::from_toml(&text, path)
     }
 
@@ -148,6 +153,7 @@ impl Experiment {
             Some(v) => crate::record_mat::read_mat(&t.path, v, &self.record),
             None => crate::record_csv::read_csv(&t.path, &self.record),
         }
+        .map_err(|e| input(format!("{}: {e}", self.trial_name(i))))
     }
 
     /// Check that trial `i`'s scenario builds (its keys are known and in range).

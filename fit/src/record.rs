@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::error::{Result, input};
+use crate::error::{Result, input, io_message};
 
 /// Where a column of a record is: by its header (CSV files) or by its 0-based index.
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
@@ -157,8 +157,13 @@ pub fn check_length(place: &str, n: usize) -> Result<()> {
 
 /// Refuse a file larger than [`MAX_BYTES`] before reading it.
 pub fn check_file_size(path: &std::path::Path) -> Result<()> {
-    let meta = std::fs::metadata(path)
-        .map_err(|e| input(format!("{}: cannot read: {e}", path.display())))?;
+    let meta = std::fs::metadata(path).map_err(|e| {
+        input(format!(
+            "{}: cannot read: {}",
+            path.display(),
+            io_message(&e)
+        ))
+    })?;
     if meta.len() > MAX_BYTES {
         return Err(input(format!(
             "{}: {} bytes, above the limit of {MAX_BYTES} for a record file",

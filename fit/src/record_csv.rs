@@ -5,7 +5,7 @@
 
 use std::path::Path;
 
-use crate::error::{Result, input};
+use crate::error::{Result, input, io_message};
 use crate::record::{
     Column, Record, RecordFormat, check_file_size, check_length, first_non_increasing,
 };
@@ -19,7 +19,7 @@ pub fn read_csv(path: &Path, format: &RecordFormat) -> Result<Record> {
         .flexible(true)
         .trim(csv::Trim::All)
         .from_path(path)
-        .map_err(|e| input(format!("{file}: cannot read: {e}")))?;
+        .map_err(|e| input(format!("{file}: cannot read: {}", csv_message(&e))))?;
     let mut rows = reader.records();
     let mut time = vec![];
     let mut reading = vec![];
@@ -103,5 +103,13 @@ fn cell(file: &str, row: &csv::StringRecord, line: u64, i: usize, field: &str) -
         _ => Err(input(format!(
             "{file}: line {line}: {text:?} in column {i} is not a finite number ({field})"
         ))),
+    }
+}
+
+/// A CSV reader's error as a user reads it (an I/O error without the OS's number).
+fn csv_message(e: &csv::Error) -> String {
+    match e.kind() {
+        csv::ErrorKind::Io(io) => io_message(io),
+        _ => e.to_string(),
     }
 }
