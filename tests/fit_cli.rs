@@ -25,20 +25,17 @@ const RATE: f64 = 4032.0;
 const BIAS: f64 = 0.013;
 const NOISE: f64 = 0.003;
 
+/// Run `gannet args`.
 fn gannet(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gannet"))
-        .args(args)
-        .output()
-        .expect("gannet runs")
+    let bin = env!("CARGO_BIN_EXE_gannet");
+    Command::new(bin).args(args).output().expect("gannet runs")
 }
 
+/// Run `gannet args`, which must succeed; its stdout.
 fn ok(args: &[&str]) -> String {
     let o = gannet(args);
-    assert!(
-        o.status.success(),
-        "gannet {args:?} failed: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
+    let why = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "gannet {args:?}: {why}");
     String::from_utf8(o.stdout).unwrap()
 }
 

@@ -39,7 +39,6 @@ pub fn record_against_model(s: &SettingTraces, path: &Path) -> Result<()> {
     let Some(first) = s.traces.first() else {
         anyhow::bail!("{}: no trial to draw for {}", path.display(), s.setting);
     };
-    let colour = |i: usize| Colour::Palette(i % plot::COLOURS);
     let mut records: Vec<Series> = s
         .traces
         .iter()
@@ -69,23 +68,26 @@ pub fn record_against_model(s: &SettingTraces, path: &Path) -> Result<()> {
         x_range,
         ..Default::default()
     };
-    let residuals = s
+    let bottom = residuals(s, x_range);
+    plot::draw(path, &[top, bottom], 2, 1)
+}
+
+/// The residuals of every trial of `s`, in the records' colours, over `x_range` (ms).
+fn residuals(s: &SettingTraces, x_range: Option<(f64, f64)>) -> Panel {
+    let series = s
         .traces
         .iter()
         .enumerate()
         .map(|(i, t)| {
-            Series::new(
-                &t.name,
-                in_ms(&t.time_s, &t.residual_g),
-                Look::line(colour(i)),
-            )
+            let points = in_ms(&t.time_s, &t.residual_g);
+            Series::new(&t.name, points, Look::line(colour(i)))
         })
         .collect();
-    let bottom = Panel {
+    Panel {
         title: format!("Residuals, RMS {:.4} g", s.rms_g),
         x_label: TIME_AXIS.into(),
         y_label: "model - record (g)".into(),
-        series: residuals,
+        series,
         hlines: vec![Rule {
             label: "zero".into(),
             at: 0.0,
@@ -93,6 +95,10 @@ pub fn record_against_model(s: &SettingTraces, path: &Path) -> Result<()> {
         }],
         x_range,
         ..Default::default()
-    };
-    plot::draw(path, &[top, bottom], 2, 1)
+    }
+}
+
+/// Trial `i`'s colour, the same in both panels.
+fn colour(i: usize) -> Colour {
+    Colour::Palette(i % plot::COLOURS)
 }
