@@ -166,7 +166,15 @@ fn the_text_summary_and_the_fragment_in_simulate_and_fmu() {
     let d = scratch("fit-text");
     let exp = synthetic_cone(&d, "cone45", 45.0, TRUTH_45, &[0.5, 1.25]);
     let out = d.join("out");
-    let text = ok(&["fit", path(&exp), "--out", path(&out), "--fit-bias"]);
+    let text = ok(&[
+        "fit",
+        path(&exp),
+        "--out",
+        path(&out),
+        "--fit-bias",
+        "--bootstrap",
+        "12",
+    ]);
     for s in [
         "nose.fit.added_mass_coefficient",
         "cluster",
@@ -177,6 +185,7 @@ fn the_text_summary_and_the_fragment_in_simulate_and_fmu() {
         "entry.height = 1.25 m",
         "evaluations",
         "warning: the bias is fitted",
+        "bootstrap over trials",
         "wrote ",
     ] {
         assert!(text.contains(s), "{s:?} missing from:\n{text}");
@@ -185,6 +194,8 @@ fn the_text_summary_and_the_fragment_in_simulate_and_fmu() {
     let fragment = out.join("fit.toml");
     let report: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("fit.json")).unwrap()).unwrap();
+    assert_eq!(report["bootstrap"]["resamples"], 12);
+    assert_eq!(report["bias"], "fitted");
     let fitted = json(&[
         "simulate",
         "--scenario",

@@ -28,10 +28,14 @@ pub struct FitArgs {
     /// file per cone angle.
     #[arg(value_name = "EXPERIMENT.toml", required = true)]
     pub experiments: Vec<PathBuf>,
-    /// Free a numeric scenario field within bounds, FIELD=LO..HI (repeatable); replaces the
-    /// default free set (nose.fit.added_mass_coefficient=0.1..3, nose.fit.peak_depth_ratio=0.4..1.5,
-    /// nose.fit.decay=0.1..6, the paper's appendix A) by the fields given.
-    #[arg(long, value_name = "FIELD=LO..HI", value_parser = vary, allow_hyphen_values = true)]
+    /// Free a numeric scenario field within bounds, FIELD=LO..HI (repeatable).
+    #[arg(
+        long,
+        value_name = "FIELD=LO..HI",
+        value_parser = vary,
+        allow_hyphen_values = true,
+        long_help = vary_help()
+    )]
     pub vary: Vec<FreeParameter>,
     /// Hold a numeric scenario field at a value, FIELD=VALUE (repeatable).
     #[arg(long, value_name = "FIELD=VALUE", value_parser = fix, allow_hyphen_values = true)]
@@ -42,12 +46,12 @@ pub struct FitArgs {
     /// Print fit.json (with --family, family.json) instead of the text summary.
     #[arg(long)]
     pub json: bool,
-    /// Bootstrap the trials N times (in parallel) for the 95 % intervals [default: 0, none:
-    /// the intervals are then +- 1.96 cluster-robust standard errors].
+    /// Bootstrap the trials N times (in parallel) for the 95 % intervals; 0: none, the
+    /// intervals are then +- 1.96 cluster-robust standard errors.
     #[arg(
         long,
         value_name = "N",
-        default_value_t = 0,
+        default_value_t = FitOptions::default().bootstrap,
         value_parser = resamples,
         allow_hyphen_values = true
     )]
@@ -63,9 +67,14 @@ pub struct FitArgs {
     /// contact (a warning: a free bias soaks up the model's misfit after the peak).
     #[arg(long)]
     pub fit_bias: bool,
-    /// The fit window FROM..TO in seconds from contact, e.g. -0.002..0.03 [default: -2 ms to
-    /// 3 h/U0 for a rigid body, to at least 40 ms for a sprung one].
-    #[arg(long, value_name = "FROM..TO", value_parser = window, allow_hyphen_values = true)]
+    /// The fit window FROM..TO in seconds from contact, e.g. -0.002..0.03.
+    #[arg(
+        long,
+        value_name = "FROM..TO",
+        value_parser = window,
+        allow_hyphen_values = true,
+        long_help = window_help()
+    )]
     pub window: Option<(f64, f64)>,
     /// Fit every experiment file (one per cone angle), then the paper's polynomials in the cone
     /// angle through them: DIR/fit_table.toml (a table a scenario names with nose.fit_table),
@@ -76,6 +85,22 @@ pub struct FitArgs {
 
 /// What `--help` adds after the flags: how the outputs are used.
 const AFTER_HELP: &str = "\
+An experiment file (see examples/fit45.toml):
+  [base]                        # an ordinary scenario: the body, the cone, the spring, the water
+  projectile.spring = \"rigid\"
+  nose.beta_deg = 45
+  [record]
+  folder = \"drops\"              # optional: the records' folder, relative to this file
+  time = \"t_s\"                  # column header, or 0-based index (MAT-files: index)
+  force = \"axial_g\"             # the sensor's specific force (g - a), down positive
+  unit = \"g\"                    # or \"m/s2\"
+  sensor = 1                    # the segment carrying the sensor: 1 = rear body, N = nose
+  [[trials]]
+  file = \"SR45100_1.csv\"        # CSV, or a MATLAB 5 MAT-file with variable = \"SR451001\"
+  \"entry.height\" = 1.0          # the scenario keys that differ for this trial, dotted
+Per trial the contact time is fitted and the accelerometer's bias measured on the free fall
+before contact (see --fit-bias); the model is compared with each sample interval's mean.
+
 Outputs in DIR:
   fit.toml   the experiment's [base] scenario with the fitted fields and all four [nose.fit]
              values (the paper's polynomials are then not used), and the first trial's [entry].
@@ -94,6 +119,36 @@ degrees, C_ds in radians as the paper's A 1) and family.json.
 The authors' measured drops (Boom, Truscott, Fish & Habtour 2025, \"Dataset: Tuning body shape
 and stiffness to reduce water slamming forces\", v1.0.0, github.com/Illimited-Lab/TwoBodyConeImpactData)
 fit with examples/fit45.toml once its [record] folder holds the 45 degree records.";
+
+/// `--vary`'s help, with the default free set.
+fn vary_help() -> String {
+    let set: Vec<String> = gannet_fit::parameters::appendix_a()
+        .iter()
+        .map(|p| format!("{}={}..{}", p.field, p.lower, p.upper))
+        .collect();
+    format!(
+        "Free a numeric scenario field within bounds, FIELD=LO..HI (repeatable), e.g. the \
+         stiffness of a sprung body, projectile.spring=2000..30000. The fields given replace the \
+         default free set, the paper's appendix A: {} (the drag coefficient held at the paper's \
+         cubic, A 1).",
+        set.join(", ")
+    )
+}
+
+/// `--window`'s help, with the fit crate's defaults.
+fn window_help() -> String {
+    use gannet_fit::nuisance::{FREE_FALL, SPRUNG_WINDOW_END, WINDOW_START, WINDOW_TRANSITS};
+    let ms = |s: f64| format!("{} ms", 1e3 * s);
+    format!(
+        "The fit window FROM..TO in seconds from contact, e.g. -0.002..0.03 [default: {} to \
+         {WINDOW_TRANSITS} h/U0 for a rigid body, to at least {} for a sprung one, whose rear \
+         body peaks later]. The bias is measured on the free fall from {} to {}.",
+        ms(WINDOW_START),
+        ms(SPRUNG_WINDOW_END),
+        ms(FREE_FALL.0),
+        ms(FREE_FALL.1)
+    )
+}
 
 /// `--vary FIELD=LO..HI`.
 fn vary(s: &str) -> Result<FreeParameter, String> {
