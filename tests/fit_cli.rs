@@ -398,7 +398,7 @@ fn bad_experiments_are_refused_in_one_line_naming_file_place_and_field() {
         ),
         (
             edited(&d, &exp, "column", swap("axial_g\"", "axial\"")),
-            vec!["cone45_0.csv", "axial"],
+            vec!["cone45_", "axial", "record.force"],
         ),
         (
             edited(&d, &exp, "cell", swap("cone45_0.csv", "text.csv")),

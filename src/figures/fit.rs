@@ -63,7 +63,7 @@ pub fn record_against_model(s: &SettingTraces, path: &Path) -> Result<()> {
     let top = Panel {
         title: format!("Records against the model, {}", s.setting),
         x_label: TIME_AXIS.into(),
-        y_label: "specific force (g - a)/g (g)".into(),
+        y_label: "specific force g - a (g)".into(),
         series: records,
         x_range,
         ..Default::default()
