@@ -36,7 +36,9 @@ fn fails(args: &[&str]) -> String {
 
 #[test]
 fn every_subcommand_has_help() {
-    for sub in ["simulate", "table", "sweep", "paper", "fmu", "law"] {
+    for sub in [
+        "simulate", "table", "sweep", "paper", "fmu", "law", "optimize", "fit",
+    ] {
         let out = ok(&[sub, "--help"]);
         assert!(out.contains("Usage: gannet"), "{sub}: {out}");
     }

@@ -39,6 +39,8 @@ const CORE: &[&str] = &["core/src/lib.rs"];
 const FMU: &[&str] = &["fmu/src/lib.rs"];
 /// The crate roots of gannet-rapier.
 const RAPIER: &[&str] = &["rapier_plugin/src/lib.rs"];
+/// The crate roots of gannet-fit.
+const FIT: &[&str] = &["fit/src/lib.rs"];
 /// The crate roots of the root package: the library the examples share, and the binary.
 const CLI: &[&str] = &["src/lib.rs", "src/main.rs"];
 
@@ -70,6 +72,16 @@ fn rapier_functions_are_short() {
 #[test]
 fn rapier_has_no_import_circles() {
     assert_no_import_circles(RAPIER);
+}
+
+#[test]
+fn fit_functions_are_short() {
+    assert_functions_are_short(FIT);
+}
+
+#[test]
+fn fit_has_no_import_circles() {
+    assert_no_import_circles(FIT);
 }
 
 #[test]

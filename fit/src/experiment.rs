@@ -25,6 +25,7 @@
 
 use std::path::{Path, PathBuf};
 
+use gannet_core::scenario::fit_table::inline_fit_table;
 use gannet_core::scenario::{ScenarioSpec, set_path};
 
 use crate::error::{Result, input, io_message, one_line};
@@ -81,11 +82,14 @@ impl Experiment {
                 "{file}: unknown table {k:?} (an experiment has [base], [record] and [[trials]])"
             )));
         }
-        let base = match top.get("base") {
+        let mut base = match top.get("base") {
             Some(toml::Value::Table(t)) => t.clone(),
             Some(_) => return Err(input(format!("{file}: base: a table of scenario keys"))),
             None => toml::Table::new(),
         };
+        // A fit table the base names (`nose.fit_table`) is read relative to the experiment.
+        inline_fit_table(&mut base, path.parent())
+            .map_err(|e| input(format!("{file}: [base]: {}", core_message(&e))))?;
         ScenarioSpec::from_table(base.clone())
             .map_err(|e| input(format!("{file}: [base]: {}", core_message(&e))))?;
         let mut record_table = match top.get("record") {

@@ -9,7 +9,7 @@
 //! and a trial bootstrap ([`uncertainty`], [`bootstrap`]), a report that serialises to
 //! `fit.json` ([`report`], [`summary`]), a scenario fragment `fit.toml` the core reads back
 //! ([`fragment`]) and record-against-model traces for plots ([`trace`]); [`family`] fits the
-//! paper's polynomials in the cone angle through several cones' reports, which [`fit_table`]
+//! paper's polynomials in the cone angle through several cones' reports, which [`family::fit_table`]
 //! writes as a table a scenario can name. [`calibrate()`] runs it all:
 //!
 //! ```no_run
@@ -32,7 +32,6 @@ pub mod calibrate;
 pub mod error;
 pub mod experiment;
 pub mod family;
-pub mod fit_table;
 pub mod fragment;
 pub mod model;
 pub mod nuisance;

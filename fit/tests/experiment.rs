@@ -97,3 +97,36 @@ fn a_missing_record_is_named_when_read() {
         .to_string();
     assert!(err.contains("none.toml"), "{err}");
 }
+
+/// A base that names a fit table reads it relative to the experiment file, so that every trial
+/// is built with the table's law; a missing table is named.
+#[test]
+fn a_base_reads_its_fit_table_relative_to_the_experiment() {
+    let dir = std::env::temp_dir().join(format!("gannet-fit-table-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("tables")).unwrap();
+    let decay = [3.67e-4, -5.19e-3, 1.2];
+    std::fs::write(
+        dir.join("tables/fits.toml"),
+        format!(
+            "[nose.fit_polynomials]\npeak_depth_ratio = [7.80e-5, -3.77e-3, 8.63e-1]\n\
+             added_mass_coefficient = [8.17e-5, 8.38e-3, 1.21e-1]\ndecay = {decay:?}\n"
+        ),
+    )
+    .unwrap();
+    let text = GOOD.replace(
+        "nose.beta_deg = 45\n",
+        "nose.beta_deg = 45\nnose.fit_table = \"tables/fits.toml\"\n",
+    );
+    let e = Experiment::from_toml(&text, &dir.join("exp.toml")).unwrap();
+    let spec = gannet_core::scenario::ScenarioSpec::from_table(e.trial_table(0).unwrap()).unwrap();
+    let law = *spec.build().unwrap().projectile.law().fits();
+    assert_eq!(law.decay, gannet_core::fits::polynomial(&decay, 45.0));
+    let missing = text.replace("tables/fits.toml", "tables/none.toml");
+    let err = Experiment::from_toml(&missing, &dir.join("exp.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        err.contains("nose.fit_table") && err.contains("none.toml"),
+        "{err}"
+    );
+}

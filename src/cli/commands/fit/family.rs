@@ -7,7 +7,6 @@ use anyhow::{Result, anyhow, bail};
 use serde::Serialize;
 
 use gannet_fit::family::{Polynomial, family};
-use gannet_fit::fit_table::fit_table;
 use gannet_fit::{Calibration, Experiment, FitOptions, FitReport};
 
 use super::output::{calibrate, write_fit};
@@ -75,7 +74,10 @@ pub fn run(experiments: &[Experiment], options: &FitOptions, out: &Path, json: b
         "coefficients highest power first; beta in degrees (C_ds: radians, as the paper's A 1)"
             .into(),
     ];
-    let table = fit_table(&polynomials, &header)?;
+    // The table as the core reads it (checked there), with the header as comment lines.
+    let typed = gannet_fit::family::fit_table(&polynomials)?;
+    let mut table: String = header.iter().map(|h| format!("# {h}\n")).collect();
+    table.push_str(&gannet_fit::family::fit_table_toml(&typed)?);
     let report = FamilyReport {
         angles: experiments
             .iter()
