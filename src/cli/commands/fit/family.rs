@@ -69,7 +69,7 @@ pub fn run(experiments: &[Experiment], options: &FitOptions, out: &Path, json: b
         .zip(fits.iter().map(|f| &f.report))
         .collect();
     let polynomials = family(&reports)?;
-    let header = vec![
+    let header: [String; 2] = [
         format!("gannet fit --family over the cones at {angles:?} degrees"),
         "coefficients highest power first; beta in degrees (C_ds: radians, as the paper's A 1)"
             .into(),
