@@ -20,14 +20,9 @@ pub struct Bootstrap {
 
 /// `n` resamples of `problem`'s trials, each refitted from `best`; seeded by `seed`.
 pub fn bootstrap(problem: &Problem, best: &Point, n: usize, seed: u64) -> Bootstrap {
-    let refits: Vec<Option<Vec<f64>>> = (0..n)
+    let refits: Vec<Option<Vec<f64>>> = resamples(problem.trials.len(), n, seed)
         .into_par_iter()
-        .map(|b| {
-            let mut rng = SplitMix64(seed ^ (b as u64).wrapping_mul(0x9E37_79B9_7F4A_7C15));
-            let count = problem.trials.len();
-            let picks: Vec<usize> = (0..count).map(|_| rng.below(count)).collect();
-            refit(problem, best, &picks)
-        })
+        .map(|picks| refit(problem, best, &picks))
         .collect();
     let samples: Vec<Vec<f64>> = refits.iter().flatten().cloned().collect();
     let failed = n - samples.len();
@@ -43,6 +38,16 @@ pub fn bootstrap(problem: &Problem, best: &Point, n: usize, seed: u64) -> Bootst
         failed,
         ci95,
     }
+}
+
+/// `n` resamples of `count` trials, drawn with replacement one after the other from one
+/// generator seeded by `seed` (so that each resample is independent of the others: streams
+/// seeded per resample from nearby seeds would be shifted copies of each other).
+fn resamples(count: usize, n: usize, seed: u64) -> Vec<Vec<usize>> {
+    let mut rng = SplitMix64(seed);
+    (0..n)
+        .map(|_| (0..count).map(|_| rng.below(count)).collect())
+        .collect()
 }
 
 /// The globals refitted on the trials `picks` (with repeats), or `None` if that failed.
@@ -98,6 +103,22 @@ impl SplitMix64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// With the default seed (16: few bits set) and others, no two of 200 resamples of 35 trials
+    /// agree in more than 8 of their 35 draws (independent draws agree in 1 on average; the
+    /// chance of 9 or more in a pair is below 1e-6).
+    #[test]
+    fn resamples_are_independent_of_each_other() {
+        for seed in [16, 0, 1, 12345] {
+            let r = resamples(35, 200, seed);
+            for (i, a) in r.iter().enumerate() {
+                for b in &r[i + 1..] {
+                    let same = a.iter().zip(b).filter(|(x, y)| x == y).count();
+                    assert!(same <= 8, "seed {seed}: {same} of 35 draws alike");
+                }
+            }
+        }
+    }
 
     #[test]
     fn percentiles_interpolate() {

@@ -76,10 +76,17 @@ pub fn polynomial_through(
     degree: usize,
     unit: AngleUnit,
 ) -> Result<Polynomial> {
-    if points.len() <= degree {
+    // The polynomial is only determined by as many different angles as it has coefficients:
+    // repeated angles add no information about the shape in the angle.
+    let mut angles: Vec<f64> = points.iter().map(|q| q.beta_deg).collect();
+    angles.sort_by(f64::total_cmp);
+    angles.dedup();
+    if angles.len() <= degree {
         return Err(FitError::Fit(format!(
-            "{field}: {} cones for a polynomial of degree {degree}: fit at least {}",
+            "{field}: {} cones at {} different angles ({angles:?} deg) for a polynomial of degree \
+             {degree} in the angle: fit cones of at least {} different angles",
             points.len(),
+            angles.len(),
             degree + 1
         )));
     }
@@ -223,6 +230,26 @@ pub fn fit_table_toml(table: &FitPolynomials) -> Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Three cones at two angles do not make a quadratic in the angle: refused, naming them.
+    #[test]
+    fn repeated_angles_do_not_count_twice() {
+        let points: Vec<AngleFit> = [30.0, 45.0, 45.0]
+            .iter()
+            .map(|&b| AngleFit {
+                beta_deg: b,
+                value: 0.6,
+                stderr: Some(0.01),
+            })
+            .collect();
+        let e = polynomial_through("nose.fit.decay", &points, 2, AngleUnit::Degrees)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("2 different angles") && e.contains("at least 3"),
+            "{e}"
+        );
+    }
 
     #[test]
     fn a_quadratic_through_exact_points_is_recovered() {

@@ -41,7 +41,8 @@ pub struct FitArgs {
     #[arg(long, value_name = "FIELD=VALUE", value_parser = fix, allow_hyphen_values = true)]
     pub fix: Vec<(String, f64)>,
     /// Folder for fit.toml, fit.json and the figures (made if missing, in an existing folder).
-    #[arg(long, value_name = "DIR", default_value = "fit")]
+    /// Not `fit`: in the repository that is the gannet-fit crate's folder.
+    #[arg(long, value_name = "DIR", default_value = "fit-report")]
     pub out: PathBuf,
     /// Print fit.json (with --family, family.json) instead of the text summary.
     #[arg(long)]
