@@ -68,15 +68,17 @@ run_all "$base_bin" "$work/out-base"
 run_all "$new_bin" "$work/out-new"
 # What may differ, and how it is made the same before comparing:
 # - the outputs name their own folder in places (paths printed, the report's links);
-# - the printed logs give wall-clock times ("in 0.006 s", "Total 0.93 s") and the path of the
-#   FMU library shipped;
+# - the printed logs give wall-clock times ("in 0.006 s", "Total 0.93 s"), the path of the
+#   FMU library shipped, and a warning when that library is not the portable one (whether a
+#   portable build lies beside a binary depends on what was built there, not on the code);
 # - an FMU's binaries/ hold the library built from each tree's code, which a move of code changes
 #   byte for byte: an FMU is compared by its list of entries and every entry but the binaries.
 normalise() {
   case $1 in
     *.fmu) fmu_text "$1" ;;
     *.txt | *.err)
-      sed -E "s|$work/out-base|OUT|g; s|$work/out-new|OUT|g; s/ in [0-9.]+ (s|ms)\b/ in TIME/g;
+      sed -E "/is not portable \(the FMUs load only/,/to ship the portable library/d;
+        s|$work/out-base|OUT|g; s|$work/out-new|OUT|g; s/ in [0-9.]+ (s|ms)\b/ in TIME/g;
         s/^Total [0-9.]+ s\./Total TIME./; s|^warning: [^ ]*libgannet_fmu[^ ]* |warning: LIBRARY |" "$1" ;;
     *) sed "s|$work/out-base|OUT|g; s|$work/out-new|OUT|g" "$1" ;;
   esac

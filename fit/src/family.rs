@@ -68,28 +68,33 @@ impl Polynomial {
     }
 }
 
-/// The polynomial of `degree` in `unit` through `points` (at least `degree + 1` cones), by
-/// least squares weighted by `1 / stderr^2` when every point has an error.
+/// A polynomial of `degree` is only determined by as many different angles as it has
+/// coefficients: repeated angles add nothing about its shape in the angle.
+fn enough_angles(field: &str, points: &[AngleFit], degree: usize) -> Result<()> {
+    let mut angles: Vec<f64> = points.iter().map(|q| q.beta_deg).collect();
+    angles.sort_by(f64::total_cmp);
+    angles.dedup();
+    if angles.len() > degree {
+        return Ok(());
+    }
+    Err(FitError::Fit(format!(
+        "{field}: {} cones at {} different angles ({angles:?} deg) for a polynomial of degree \
+         {degree} in the angle: fit cones of at least {} different angles",
+        points.len(),
+        angles.len(),
+        degree + 1
+    )))
+}
+
+/// The polynomial of `degree` in `unit` through `points` (cones of at least `degree + 1`
+/// different angles), by least squares weighted by `1 / stderr^2` when every point has an error.
 pub fn polynomial_through(
     field: &str,
     points: &[AngleFit],
     degree: usize,
     unit: AngleUnit,
 ) -> Result<Polynomial> {
-    // The polynomial is only determined by as many different angles as it has coefficients:
-    // repeated angles add no information about the shape in the angle.
-    let mut angles: Vec<f64> = points.iter().map(|q| q.beta_deg).collect();
-    angles.sort_by(f64::total_cmp);
-    angles.dedup();
-    if angles.len() <= degree {
-        return Err(FitError::Fit(format!(
-            "{field}: {} cones at {} different angles ({angles:?} deg) for a polynomial of degree \
-             {degree} in the angle: fit cones of at least {} different angles",
-            points.len(),
-            angles.len(),
-            degree + 1
-        )));
-    }
+    enough_angles(field, points, degree)?;
     let mut p = Polynomial {
         field: field.to_string(),
         unit,
