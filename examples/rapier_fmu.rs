@@ -12,7 +12,7 @@ use fmi::fmi2::instance::{Common, InstanceCS};
 use fmi::traits::FmiImport;
 use gannet_core::law::HydroForces;
 use gannet_core::presets::{self, Spring};
-use gannet_rapier::drop::vertical_drop;
+use gannet_rapier::drop::{DropResult, vertical_drop};
 use gannet_rapier::prelude::SegmentedProjectileBuilder;
 use gannet_rapier::wetted::ForceLaw;
 
@@ -78,7 +78,9 @@ fn main() -> std::process::ExitCode {
     }
 }
 
-fn run(a: Args) -> anyhow::Result<()> {
+/// The law of the FMU `a.fmu` for the cone `a.cone`: instantiated for co-simulation and
+/// initialised, with the value references the hook reads and writes.
+fn fmu_law(a: &Args) -> anyhow::Result<FmuLaw> {
     if !a.fmu.is_file() {
         // The hint names a folder of the project's, never one derived from a path that may be
         // the filesystem's root.
@@ -104,7 +106,7 @@ fn run(a: Args) -> anyhow::Result<()> {
     instance.enter_initialization_mode()?;
     instance.set_real(&[vr("beta_deg")?], &[a.cone])?;
     instance.exit_initialization_mode()?;
-    let law = FmuLaw {
+    Ok(FmuLaw {
         inputs: [vr("depth")?, vr("velocity")?],
         outputs: [
             vr("added_mass")?,
@@ -116,7 +118,11 @@ fn run(a: Args) -> anyhow::Result<()> {
             vr("wetted_area")?,
         ],
         instance,
-    };
+    })
+}
+
+fn run(a: Args) -> anyhow::Result<()> {
+    let law = fmu_law(&a)?;
     let spring = Spring::parse("--spring", &a.spring)?;
     let chain = presets::prototype(a.cone, spring, presets::PAPER_DAMPING)?;
     let build = || SegmentedProjectileBuilder::paper(a.cone, spring);
@@ -129,9 +135,15 @@ fn run(a: Args) -> anyhow::Result<()> {
         0.03,
     )?;
     let native = vertical_drop(build()?, a.cone, &chain.masses, a.speed, a.dt, 0.03)?;
+    print_peaks(&fmu, &native, a.json);
+    Ok(())
+}
+
+/// The FMU's body peak beside the native hook's, as text or one JSON object.
+fn print_peaks(fmu: &DropResult, native: &DropResult, json: bool) {
     let dev = (fmu.c_max_body.unwrap_or(f64::NAN) - native.c_max_body.unwrap_or(f64::NAN))
         / native.c_max_body.unwrap_or(f64::NAN);
-    if a.json {
+    if json {
         println!(
             "{}",
             serde_json::json!({
@@ -146,5 +158,4 @@ fn run(a: Args) -> anyhow::Result<()> {
             fmu.c_max_body, native.c_max_body, dev
         );
     }
-    Ok(())
 }

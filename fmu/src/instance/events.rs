@@ -168,9 +168,7 @@ pub unsafe fn get_derivatives(
     let want = inst.model.info().derivatives.len();
     let dx = unsafe { host_reals(inst, function, dx, names, want)? };
     inst.refresh_derivatives().map_err(Fail::Why)?;
-    for (o, &vr) in dx.iter_mut().zip(&inst.model.info().derivatives) {
-        *o = inst.values[vr];
-    }
+    read_values(&inst.values, &inst.model.info().derivatives, dx);
     Ok(Status::Ok)
 }
 
@@ -202,10 +200,15 @@ pub unsafe fn get_continuous_states(
 ) -> Checked<Status> {
     let want = inst.model.info().states.len();
     let x = unsafe { host_reals(inst, function, x, names, want)? };
-    for (o, &vr) in x.iter_mut().zip(&inst.model.info().states) {
-        *o = inst.values[vr];
-    }
+    read_values(&inst.values, &inst.model.info().states, x);
     Ok(Status::Ok)
+}
+
+/// `out[i]` = the value of `vrs[i]`: the model's states or derivatives in the host's order.
+fn read_values(values: &[f64], vrs: &[usize], out: &mut [f64]) {
+    for (o, &vr) in out.iter_mut().zip(vrs) {
+        *o = values[vr];
+    }
 }
 
 /// fmiGetNominalsOfContinuousStates: every nominal is 1.
