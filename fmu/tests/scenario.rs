@@ -301,10 +301,28 @@ fn resource_locations_read_as_hosts_write_them() {
         ("file://localhost/tmp/x/", Some("/tmp/x/")),
         ("file:/tmp/x", Some("/tmp/x")),
         ("/tmp/x/resources/", Some("/tmp/x/resources/")),
+        ("file://LOCALHOST/tmp/x", Some("/tmp/x")),
         ("http://example.invalid/x", None),
+        // Another machine's folder is no local folder on Unix.
+        ("file://server/share/x", None),
+        ("file:relative/x", None),
         ("", None),
     ] {
         assert_eq!(resource_folder(uri), path.map(PathBuf::from), "{uri}");
+    }
+}
+
+#[test]
+fn resource_locations_on_windows_read_as_windows_hosts_write_them() {
+    use gannet_fmu::models::resources::windows_path;
+    // (host, decoded path) as resource_folder splits a file: URI, and the Windows path.
+    for (host, path, windows) in [
+        ("", "/C:/Users/a b/resources", r"C:\Users\a b\resources"),
+        ("", "/z:/tmp/x/", r"z:\tmp\x\"),
+        ("server", "/share/x", r"\\server\share\x"),
+        ("", "/tmp/x", r"\tmp\x"),
+    ] {
+        assert_eq!(windows_path(host, path), windows, "{host} {path}");
     }
 }
 

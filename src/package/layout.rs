@@ -1,18 +1,21 @@
 //! What differs between the FMI versions' archives, as data: the folder of the shared library,
 //! where the checked-in descriptions go, and how the description and the documentation are
-//! written from a model's declaration. FMI 2.0 ships `binaries/linux64`; FMI 3.0 the same
-//! shared library in `binaries/x86_64-linux/`, its own modelDescription.xml, and one archive per
-//! model that offers model exchange and co-simulation. The archive is written by
-//! [`super::archive::package_models`] for both.
+//! written from a model's declaration. FMI 2.0 ships `binaries/linux64` (and, for other
+//! platforms, the folders of [`super::platform`]); FMI 3.0 the same shared library in
+//! `binaries/x86_64-linux/` (and the other platform tuples), its own modelDescription.xml, and
+//! one archive per model that offers model exchange and co-simulation. The archive is written
+//! by [`super::archive::package_models`] for both.
 
 use gannet_fmu::description3;
 use gannet_fmu::models::Package;
 
+use super::platform::Platform;
+
 /// What differs between the FMI versions' archives: the folder of the binary and how the
 /// description and the documentation are written from a model's declaration.
 pub struct Layout {
-    /// The folder of `<id>.so` inside the archive.
-    pub binaries: &'static str,
+    /// The folder below `binaries/` of a platform's `<id>.<ext>`.
+    pub folder: fn(&Platform) -> &'static str,
     /// Where the checked-in descriptions of this version go below the descriptions folder.
     pub descriptions: &'static str,
     /// The modelDescription.xml of a model.
@@ -21,9 +24,10 @@ pub struct Layout {
     pub documentation: fn(&Package) -> String,
 }
 
-/// FMI 2.0: `binaries/linux64`, [`Package::model_description`].
+/// FMI 2.0: `binaries/linux64` (and the other FMI 2.0 folders of [`Platform`]),
+/// [`Package::model_description`].
 pub const FMI2: Layout = Layout {
-    binaries: "binaries/linux64",
+    folder: |p| p.fmi2,
     descriptions: "",
     description: Package::model_description,
     documentation: Package::documentation,
@@ -40,10 +44,11 @@ fn documentation3(m: &Package) -> String {
     )
 }
 
-/// FMI 3.0: `binaries/x86_64-linux`, [`description3::model_description`]; the checked-in
+/// FMI 3.0: `binaries/x86_64-linux` (and the other platform tuples),
+/// [`description3::model_description`]; the checked-in
 /// descriptions in `fmi3/`.
 pub const FMI3: Layout = Layout {
-    binaries: "binaries/x86_64-linux",
+    folder: |p| p.fmi3,
     descriptions: "fmi3",
     description: description3,
     documentation: documentation3,

@@ -5,7 +5,8 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 
-use super::portable::{Problem, Requirements};
+use super::platform::Platform;
+use super::portable::Problem;
 
 /// Where `scripts/portable-fmu.sh` (`cargo zigbuild --target x86_64-unknown-linux-gnu.2.17`)
 /// puts the portable library, inside the cargo target dir.
@@ -100,19 +101,29 @@ pub fn newer_sources(library: &Path) -> Vec<PathBuf> {
     sources
 }
 
-/// Check a library before it is shipped: refuse what is no x86_64 shared object or needs a
-/// library outside [`super::portable::ALLOWED_LIBRARIES`]; otherwise, when it is not portable, refuse
-/// it if `require_portable`, else warn on stderr.
-pub fn check_library(library: &Path, so: &[u8], require_portable: bool) -> Result<Requirements> {
-    let r = Requirements::read(so).with_context(|| {
+/// Check a library before it is shipped in `binaries/` for `platform`: refuse what its platform
+/// does not load ([`super::binary::check`]: the format, the machine) or, on Linux, needs a
+/// library outside [`super::portable::ALLOWED_LIBRARIES`]; otherwise, when a Linux library is
+/// not portable, refuse it if `require_portable`, else warn on stderr.
+pub fn check_library(
+    platform: &Platform,
+    library: &Path,
+    so: &[u8],
+    require_portable: bool,
+) -> Result<()> {
+    let checked = super::binary::check(platform, so).with_context(|| {
         format!(
-            "{} cannot be shipped in binaries/linux64",
-            library.display()
+            "{} cannot be shipped in binaries/{}",
+            library.display(),
+            platform.fmi2
         )
     })?;
+    let Some(r) = checked else {
+        return Ok(());
+    };
     let problems = r.problems();
     if problems.is_empty() {
-        return Ok(r);
+        return Ok(());
     }
     let list: String = problems.iter().map(|p| format!("\n  - it {p}")).collect();
     if problems.iter().any(Problem::is_fatal) {
@@ -137,5 +148,5 @@ pub fn check_library(library: &Path, so: &[u8], require_portable: bool) -> Resul
         bail!("{message}");
     }
     eprintln!("warning: {message}");
-    Ok(r)
+    Ok(())
 }

@@ -4,10 +4,10 @@
 //!
 //! The loader refuses a library that requires a symbol version its libraries do not define
 //! (`version 'GLIBC_2.34' not found`), a library it cannot find, and, since glibc 2.41, a
-//! library whose `PT_GNU_STACK` asks for an executable stack. Portable here means: an x86_64 ELF
-//! shared object that needs no `GLIBC_*` version newer than 2.17 (RHEL 7, Ubuntu 16.04 and
-//! later), no `GCC_*` version (libgcc_s) newer than 4.8.0 (RHEL 7's GCC), no other versioned
-//! interface, only the libraries of [`ALLOWED_LIBRARIES`], and no executable stack.
+//! library whose `PT_GNU_STACK` asks for an executable stack. Portable here means: an x86_64 (for
+//! ARM Linux, aarch64) ELF shared object that needs no `GLIBC_*` version newer than 2.17 (RHEL 7,
+//! Ubuntu 16.04 and later; aarch64's first glibc), no `GCC_*` version (libgcc_s) newer than 4.8.0
+//! (RHEL 7's GCC), no other versioned interface, only the libraries of [`ALLOWED_LIBRARIES`], and no executable stack.
 
 use std::collections::BTreeMap;
 use std::fmt;
@@ -30,6 +30,7 @@ pub const ALLOWED_LIBRARIES: &[&str] = &[
     "librt.so.1",
     "libgcc_s.so.1",
     "ld-linux-x86-64.so.2",
+    "ld-linux-aarch64.so.1",
 ];
 
 /// One symbol version the library requires of one of its libraries (an `SHT_GNU_VERNEED`
@@ -138,19 +139,20 @@ fn parse_version(name: &str) -> Option<(&str, Vec<u32>)> {
     Some((prefix, numbers))
 }
 
-/// The ELF header of an x86_64 shared object, and its byte order; an error naming what the file
-/// is otherwise.
-fn shared_object_header(data: &[u8]) -> Result<(&Header, Endianness)> {
+/// The ELF header of a shared object for `machine` (`EM_X86_64`, `EM_AARCH64`), and its byte
+/// order; an error naming what the file is otherwise.
+fn shared_object_header(data: &[u8], machine: elf::Machine) -> Result<(&Header, Endianness)> {
+    let name = machine_name(machine);
     match FileKind::parse(data) {
         Ok(FileKind::Elf64) => {}
-        Ok(FileKind::Elf32) => bail!("a 32-bit ELF file, not an x86_64 one"),
+        Ok(FileKind::Elf32) => bail!("a 32-bit ELF file, not an {name} one"),
         _ => bail!("not an ELF file"),
     }
     let header = Header::parse(data)?;
     let endian = header.endian()?;
-    if header.e_machine(endian) != elf::EM_X86_64 {
+    if header.e_machine(endian) != machine {
         bail!(
-            "an ELF file for machine {:#x}, not x86_64",
+            "an ELF file for machine {:#x}, not {name}",
             header.e_machine(endian).0
         );
     }
@@ -158,6 +160,14 @@ fn shared_object_header(data: &[u8]) -> Result<(&Header, Endianness)> {
         bail!("an ELF file that is not a shared object");
     }
     Ok((header, endian))
+}
+
+/// The name of an ELF `e_machine` the FMUs carry.
+fn machine_name(machine: elf::Machine) -> &'static str {
+    match machine {
+        elf::EM_AARCH64 => "aarch64",
+        _ => "x86_64",
+    }
 }
 
 /// Whether the library asks for an executable stack (no PT_GNU_STACK header asks for one too).
@@ -258,7 +268,13 @@ impl Requirements {
     /// Read the requirements of an ELF file; an error unless it is a 64-bit little-endian
     /// x86_64 shared object (what `binaries/linux64` must hold).
     pub fn read(data: &[u8]) -> Result<Requirements> {
-        let (header, endian) = shared_object_header(data)?;
+        Self::read_for(data, elf::EM_X86_64)
+    }
+
+    /// Read the requirements of an ELF file; an error unless it is a 64-bit shared object for
+    /// `machine` (`EM_X86_64`, or `EM_AARCH64` for `binaries/aarch64-linux`).
+    pub fn read_for(data: &[u8], machine: elf::Machine) -> Result<Requirements> {
+        let (header, endian) = shared_object_header(data, machine)?;
         let executable_stack = executable_stack(header, endian, data)?;
         let sections = header.sections(endian, data)?;
         let needed = needed_libraries(&sections, endian, data)?;

@@ -8,7 +8,7 @@ use clap::Args;
 use gannet_core::quantity::number;
 use gannet_fmu::models::{Design, Package, design_package};
 
-use crate::package::{archive, check, layout, library};
+use crate::package::{archive, check, cross, layout, library, platform};
 
 #[derive(Debug, Args)]
 pub struct FmuArgs {
@@ -30,6 +30,13 @@ pub struct FmuArgs {
     /// needs glibc newer than 2.17 is shipped with a warning.
     #[arg(long, value_name = "PATH")]
     pub library: Option<PathBuf>,
+    /// Also carry the library of these platforms, each cross-built from gannet's source tree:
+    /// `all`, or a list such as `linux64,win64,darwin64,aarch64-linux` (FMI 2.0 folders;
+    /// `darwin64` is both Macs) or of FMI 3.0 platform tuples (`x86_64-windows`,
+    /// `aarch64-darwin`, ...). What cross-building needs is installed by
+    /// `bash scripts/install-cross.sh` [default: the x86_64 Linux library alone, not rebuilt].
+    #[arg(long, value_name = "LIST", conflicts_with_all = ["library", "check", "descriptions"])]
+    pub platforms: Option<String>,
     /// Refuse, instead of warning about, a library that is not portable (it needs a glibc symbol
     /// version newer than 2.17 or asks for an executable stack).
     #[arg(long)]
@@ -63,19 +70,23 @@ pub fn run(a: &FmuArgs) -> Result<()> {
     let scenario = a.scenario.as_deref().map(scenario_package).transpose()?;
     // A wrong segment count is the user's to fix before anything about the library is said.
     gannet_fmu::models::packages(a.segments).map_err(anyhow::Error::msg)?;
-    let lib = match &a.library {
-        Some(l) => l.clone(),
-        None => library::default_library()?,
+    let libraries = match (&a.platforms, &a.library) {
+        (Some(list), _) => cross::build(&platform::parse(list)?)?,
+        (None, Some(l)) => archive::host_only(l),
+        (None, None) => archive::host_only(&library::default_library()?),
     };
+    // The cross-built Linux libraries are linked to be portable: one that is not is refused.
+    let require_portable = a.require_portable || a.platforms.is_some();
     let layout = layout::for_version(a.fmi_version);
     let Some((package, notes)) = scenario else {
-        let written = archive::package(&a.out, a.segments, layout, &lib, a.require_portable)?;
+        let written = archive::package(&a.out, a.segments, layout, &libraries, require_portable)?;
         for f in written {
             crate::out!("wrote {}", f.display());
         }
         return Ok(());
     };
-    let written = archive::package_models(&a.out, &[package], layout, &lib, a.require_portable)?;
+    let written =
+        archive::package_models(&a.out, &[package], layout, &libraries, require_portable)?;
     for f in written {
         crate::out!("wrote {}", f.display());
     }

@@ -203,7 +203,13 @@ fn rapier(out: &Path) -> Result<String> {
 /// The FMUs (FMI 2.0), for fmpy and other FMI tools, into fmu/; their lines of the summary.
 fn fmus(out: &Path, summary: &mut String) -> Result<()> {
     let library = library::default_library()?;
-    let fmus = archive::package(&out.join("fmu"), 2, &FMI2, &library, false)?;
+    let fmus = archive::package(
+        &out.join("fmu"),
+        2,
+        &FMI2,
+        &archive::host_only(&library),
+        false,
+    )?;
     let _ = writeln!(
         summary,
         "\nFMUs (FMI 2.0, model exchange and co-simulation):"
