@@ -121,7 +121,6 @@ fn exported_fmi_functions(data: &[u8]) -> BTreeSet<String> {
     let file = object::File::parse(data).unwrap();
     file.exports()
         .unwrap()
-        .into_iter()
         .filter_map(|e| Some(String::from_utf8_lossy(e.unwrap().name().name()?).into_owned()))
         .map(|n| n.strip_prefix('_').map(str::to_string).unwrap_or(n))
         .filter(|n| n.starts_with("fmi2") || n.starts_with("fmi3"))
