@@ -59,6 +59,16 @@ EOF
   "${as_root[@]}" env DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >/dev/null
 fi
 
+# --- FMUs for other platforms (issue 17) -------------------------------------------------------
+# tests/platforms.rs cross-builds the FMU library for Windows, macOS and ARM Linux and runs the
+# Windows one under wine and the ARM one under qemu-user; scripts/install-cross.sh installs what
+# that needs (Rust targets, cargo-zigbuild and zig from PyPI, mingw-w64, gcc-aarch64-linux-gnu,
+# wine, qemu-user), before the Rust tests.
+cross_start=$SECONDS
+bash scripts/install-cross.sh
+echo "cross tools: installed or found in $((SECONDS - cross_start)) s"
+# --- end of issue 17's first block -------------------------------------------------------------
+
 # One feature set for the lints, the docs, the tests and fmpy, so that they share one build
 # (the feature `fmi-import` changes the features of shared dependencies, and with them every
 # crate built on those).
@@ -106,5 +116,14 @@ done
 "$gannet" fmu --check "$target_dir"/fmu-test/n{1,2,5}/*.fmu "$target_dir"/fmu-test/fmi3/n{1,2,5}/*.fmu \
   "$target_dir"/fmu-test/scenario/*/*.fmu "$target_dir"/fmu-test/fmi3/scenario/*/*.fmu
 echo "portable FMU library: built, packaged and checked in $((SECONDS - portable_start)) s"
+
+# --- FMUs for other platforms (issue 17), for tests/fmpy/test_platforms.py ---------------------
+# The libraries are the ones tests/platforms.rs built (cargo finds them up to date).
+platforms_start=$SECONDS
+for v in 2 3; do
+  "$gannet" fmu --platforms all --fmi-version "$v" --out "$target_dir/fmu-test/platforms/fmi$v" >/dev/null
+done
+echo "FMUs of every platform: packaged in $((SECONDS - platforms_start)) s"
+# --- end of issue 17's second block ------------------------------------------------------------
 GANNET_BIN="$gannet" GANNET_FMU_DIR="$target_dir/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider

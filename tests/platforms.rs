@@ -392,6 +392,8 @@ struct MachOLoads {
     dylibs: Vec<String>,
     macos: Option<(u32, u32)>,
     ordinals: Vec<(String, u8)>,
+    /// The code signature's bytes (LC_CODE_SIGNATURE), if any.
+    signature: Option<Vec<u8>>,
 }
 
 /// Read the load commands and symbol table of a thin 64-bit Mach-O dynamic library for `cpu`.
@@ -406,6 +408,7 @@ fn mach_o_loads(data: &[u8], cpu: CpuType) -> MachOLoads {
         dylibs: vec![],
         macos: None,
         ordinals: vec![],
+        signature: None,
     };
     let mut commands = h.load_commands(e, data, 0).unwrap();
     while let Some(c) = commands.next().unwrap() {
@@ -413,6 +416,10 @@ fn mach_o_loads(data: &[u8], cpu: CpuType) -> MachOLoads {
             LoadCommandVariant::Dylib(d) if c.cmd() != macho::LC_ID_DYLIB => loads
                 .dylibs
                 .push(String::from_utf8_lossy(c.string(e, d.dylib.name).unwrap()).into()),
+            LoadCommandVariant::LinkeditData(l) if c.cmd() == macho::LC_CODE_SIGNATURE => {
+                let at = l.dataoff.get(e) as usize;
+                loads.signature = Some(data[at..at + l.datasize.get(e) as usize].to_vec());
+            }
             LoadCommandVariant::BuildVersion(b, _) => loads.macos = Some(version(b.minos.get(e))),
             LoadCommandVariant::VersionMin(v) if c.cmd() == macho::LC_VERSION_MIN_MACOSX => {
                 loads.macos = Some(version(v.version.get(e)))
@@ -436,7 +443,8 @@ fn mach_o_loads(data: &[u8], cpu: CpuType) -> MachOLoads {
 /// universal file of the two FMI 3.0 libraries; each is a dynamic library for its CPU that
 /// loads only libSystem (every undefined symbol bound to it) and states the oldest macOS it
 /// loads on: 10.12 for Intel Macs, 11.0 for Apple silicon (rustc's defaults for the targets;
-/// docs/fmu.md). Its exports are checked with the other platforms' above.
+/// docs/fmu.md); the Apple silicon one is signed. Its exports are checked with the other
+/// platforms' above.
 #[test]
 fn the_macos_libraries_are_dylibs_that_need_only_libsystem_and_state_their_oldest_macos() {
     let universal = entry(
