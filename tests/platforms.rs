@@ -483,3 +483,35 @@ fn the_macos_libraries_are_dylibs_that_need_only_libsystem_and_state_their_oldes
         );
     }
 }
+
+/// A platform gannet does not know, and a machine without the cross tools, are one-line
+/// errors: the first names the allowed platforms, the second the tools and the command that
+/// installs them.
+#[test]
+fn an_unknown_platform_or_a_missing_tool_is_a_one_line_error() {
+    let gannet = |platforms: &str, path: Option<&str>| {
+        let mut c = Command::new(env!("CARGO_BIN_EXE_gannet"));
+        c.args(["fmu", "--platforms", platforms, "--out"])
+            .arg(scratch().join("never"));
+        if let Some(p) = path {
+            c.env("PATH", p);
+        }
+        let out = c.output().unwrap();
+        assert!(!out.status.success());
+        String::from_utf8(out.stderr).unwrap()
+    };
+    let e = gannet("linux64,win32", None);
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert!(
+        e.contains("`win32` is not a platform: allowed all, linux64"),
+        "{e}"
+    );
+    // Without rustc's targets or mingw-w64 on PATH (cargo-zigbuild would come from .venv-zig).
+    let e = gannet("win64", Some("/nonexistent"));
+    assert_eq!(e.lines().count(), 1, "{e}");
+    assert!(
+        e.contains("x86_64-w64-mingw32-gcc (mingw-w64)") && e.contains(INSTALL),
+        "{e}"
+    );
+    assert!(!scratch().join("never").exists());
+}
