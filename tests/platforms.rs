@@ -41,6 +41,16 @@ fn fmu_dir() -> &'static Path {
                 "gannet fmu --platforms all --fmi-version {v} failed (the tools come with `{INSTALL}`): {}",
                 String::from_utf8_lossy(&out.stderr)
             );
+            // A scenario's projectile, whose design the library reads from resources/.
+            let out = Command::new(env!("CARGO_BIN_EXE_gannet"))
+                .args(["fmu", "--platforms", "linux64,win64,aarch64-linux", "--fmi-version", v])
+                .arg("--scenario")
+                .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/neck.toml"))
+                .arg("--out")
+                .arg(dir.join(format!("scenario/fmi{v}")))
+                .output()
+                .unwrap();
+            assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
         }
         dir
     })
@@ -291,48 +301,80 @@ fn attribute(xml: &str, name: &str) -> String {
     xml[at..at + xml[at..].find('"').unwrap()].to_string()
 }
 
-/// What the host of `r` prints for SegmentedProjectile (N = 2) in FMI 2.0 and 3.0, model
-/// exchange and co-simulation: [peak C_body, its time, last C_body] each.
+/// The resource location of the folder `resources` as the host of `r` names it: for FMI 2.0 a
+/// `file:` URI (percent-encoded), for 3.0 a path ending in the separator; under wine the
+/// folder is on drive Z:, which is `/`.
+fn resource_location(r: &Runner, version: u8, resources: &Path) -> String {
+    let path = resources.to_str().unwrap();
+    match (r.extension == "dll", version) {
+        (false, 2) => format!("file://{}", path.replace(' ', "%20")),
+        (false, _) => format!("{path}/"),
+        (true, 2) => format!("file:///Z:{}", path.replace(' ', "%20")),
+        (true, _) => format!("Z:{}\\", path.replace('/', "\\")),
+    }
+}
+
+/// What the host of `r` (the program `exe` in `dir`) prints for the SegmentedProjectile FMU
+/// `fmu` of FMI `v`, model exchange and co-simulation: [peak C_body, its time, last C_body]
+/// each. A scenario's FMU gets its resources/ folder, unpacked into a folder with a space.
+fn run_host(r: &Runner, exe: &Path, dir: &Path, fmu: &str, v: u8) -> Vec<(String, [f64; 3])> {
+    let folder = if v == 2 { r.fmi2 } else { r.fmi3 };
+    let token = if v == 2 { "guid" } else { "instantiationToken" };
+    let xml = String::from_utf8(entry(fmu, "modelDescription.xml")).unwrap();
+    let library = dir.join(format!("{}.{}", fmu.replace('/', "-"), r.extension));
+    let binary = format!("binaries/{folder}/SegmentedProjectile.{}", r.extension);
+    std::fs::write(&library, entry(fmu, &binary)).unwrap();
+    let resources = fmu.starts_with("scenario/").then(|| {
+        let folder = dir
+            .join(format!("unpacked {}", fmu.replace('/', "-")))
+            .join("resources");
+        std::fs::create_dir_all(&folder).unwrap();
+        std::fs::write(
+            folder.join("design.json"),
+            entry(fmu, "resources/design.json"),
+        )
+        .unwrap();
+        resource_location(r, v, &folder)
+    });
+    let states = xml.matches("name=\"der(").count().to_string();
+    let mut results = vec![];
+    for interface in ["me", "cs"] {
+        let mut c = match r.run.split_first() {
+            Some((program, args)) => {
+                let mut c = Command::new(program);
+                c.args(args).arg(exe);
+                c
+            }
+            None => Command::new(exe),
+        };
+        c.arg(&library)
+            .args([&v.to_string(), interface, &attribute(&xml, token)]);
+        c.args([
+            &states,
+            &value_reference(&xml, "U0"),
+            &value_reference(&xml, "C_body"),
+        ]);
+        // The drop at 3.1 m/s, 20 ms (the firm spring's peak near 8.6 ms) in 1e-5 s steps.
+        c.args(["3.1", "0.02", "1e-5"]).args(resources.iter());
+        c.env("WINEPREFIX", scratch().join("wine"))
+            .env("WINEDEBUG", "-all");
+        let out = run_tool(&mut c, &format!("{} host, {fmu} {interface}", r.fmi3));
+        let numbers: Vec<f64> = out.split_whitespace().map(|n| n.parse().unwrap()).collect();
+        results.push((format!("{fmu} {interface}"), numbers.try_into().unwrap()));
+    }
+    results
+}
+
+/// What the host of `r` prints for SegmentedProjectile (N = 2, and the design of
+/// examples/neck.toml from its resources) in FMI 2.0 and 3.0, model exchange and
+/// co-simulation.
 fn host_results(r: &Runner) -> Vec<(String, [f64; 3])> {
     let dir = scratch().join(r.fmi3);
     let exe = compile_host(r, &dir);
     let mut results = vec![];
-    for (v, folder, token) in [(2, r.fmi2, "guid"), (3, r.fmi3, "instantiationToken")] {
-        let fmu = format!("fmi{v}/SegmentedProjectile.fmu");
-        let xml = String::from_utf8(entry(&fmu, "modelDescription.xml")).unwrap();
-        let library = format!("SegmentedProjectile{v}.{}", r.extension);
-        let bytes = entry(
-            &fmu,
-            &format!("binaries/{folder}/SegmentedProjectile.{}", r.extension),
-        );
-        std::fs::write(dir.join(&library), bytes).unwrap();
-        let states = xml.matches("name=\"der(").count().to_string();
-        for interface in ["me", "cs"] {
-            let (program, before) = r
-                .run
-                .split_first()
-                .map_or((exe.as_os_str(), &[][..]), |(p, a)| {
-                    (std::ffi::OsStr::new(*p), a)
-                });
-            let mut c = Command::new(program);
-            c.args(before);
-            if !r.run.is_empty() {
-                c.arg(&exe);
-            }
-            c.arg(dir.join(&library))
-                .args([&v.to_string(), interface, &attribute(&xml, token)]);
-            c.args([
-                &states,
-                &value_reference(&xml, "U0"),
-                &value_reference(&xml, "C_body"),
-            ]);
-            // The paper's firm-spring drop at 3.1 m/s, 20 ms (the peak near 8.6 ms) in 1e-5 s steps.
-            c.args(["3.1", "0.02", "1e-5"]);
-            c.env("WINEPREFIX", scratch().join("wine"))
-                .env("WINEDEBUG", "-all");
-            let out = run_tool(&mut c, &format!("{} host, FMI {v} {interface}", r.fmi3));
-            let numbers: Vec<f64> = out.split_whitespace().map(|n| n.parse().unwrap()).collect();
-            results.push((format!("FMI {v} {interface}"), numbers.try_into().unwrap()));
+    for v in [2, 3] {
+        for fmu in ["", "scenario/"].map(|s| format!("{s}fmi{v}/SegmentedProjectile.fmu")) {
+            results.extend(run_host(r, &exe, &dir, &fmu, v));
         }
     }
     results
@@ -353,7 +395,7 @@ fn reference() -> &'static [(String, [f64; 3])] {
 fn agrees_with_linux64(r: &Runner) {
     let reference = reference();
     let results = host_results(r);
-    assert_eq!(results.len(), 4);
+    assert_eq!(results.len(), 8);
     for ((what, got), (_, want)) in results.iter().zip(reference) {
         let worst = got
             .iter()
@@ -371,8 +413,15 @@ fn agrees_with_linux64(r: &Runner) {
                 r.fmi3
             );
         }
-        // The firm spring's first peak at 3.1 m/s (docs/fmu.md: native 1.8181).
-        assert!((got[0] - 1.818).abs() < 0.01, "{what}: peak {}", got[0]);
+        // The firm spring's first peak at 3.1 m/s (docs/fmu.md: native 1.8181); the neck's
+        // design, another.
+        let firm = (got[0] - 1.818).abs() < 0.01;
+        assert_eq!(
+            firm,
+            !what.starts_with("scenario/"),
+            "{what}: peak {}",
+            got[0]
+        );
     }
 }
 

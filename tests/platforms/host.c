@@ -6,7 +6,8 @@
  * indicators are not used, as the comparison is of one platform against another), and prints
  * the peak of C_body, its time and the last C_body, each to 17 significant digits.
  *
- * usage: host LIBRARY 2|3 me|cs TOKEN NX VR_U0 VR_C_BODY U0 STOP STEP
+ * usage: host LIBRARY 2|3 me|cs TOKEN NX VR_U0 VR_C_BODY U0 STOP STEP [RESOURCES]
+ * (RESOURCES: the fmuResourceLocation URI for FMI 2.0, the resourcePath for 3.0.)
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -78,7 +79,7 @@ static void record(struct peak *p, double t, double c) {
 }
 
 struct run {
-    const char *token;
+    const char *token, *resources;
     int me;
     size_t nx;
     unsigned vr_u0, vr_c;
@@ -88,7 +89,7 @@ struct run {
 static struct peak run2(const struct run *r) {
     fmi2CallbackFunctions cb = {logger2, calloc, free, NULL, NULL};
     fmi2Component c = ((fmi2InstantiateTYPE *)get("fmi2Instantiate"))(
-        "host", r->me ? fmi2ModelExchange : fmi2CoSimulation, r->token, NULL, &cb, fmi2False,
+        "host", r->me ? fmi2ModelExchange : fmi2CoSimulation, r->token, r->resources, &cb, fmi2False,
         fmi2False);
     if (!c) {
         fprintf(stderr, "host: fmi2Instantiate returned NULL\n");
@@ -133,9 +134,9 @@ static struct peak run2(const struct run *r) {
 static fmi3Instance instantiate3(const struct run *r) {
     fmi3Instance c =
         r->me ? ((fmi3InstantiateModelExchangeTYPE *)get("fmi3InstantiateModelExchange"))(
-                    "host", r->token, NULL, fmi3False, fmi3False, NULL, logger3)
+                    "host", r->token, r->resources, fmi3False, fmi3False, NULL, logger3)
               : ((fmi3InstantiateCoSimulationTYPE *)get("fmi3InstantiateCoSimulation"))(
-                    "host", r->token, NULL, fmi3False, fmi3False, fmi3False, fmi3False, NULL, 0,
+                    "host", r->token, r->resources, fmi3False, fmi3False, fmi3False, fmi3False, NULL, 0,
                     NULL, logger3, NULL);
     if (!c) {
         fprintf(stderr, "host: fmi3Instantiate returned NULL\n");
@@ -188,15 +189,16 @@ static struct peak run3(const struct run *r) {
 }
 
 int main(int argc, char **argv) {
-    if (argc != 11) {
-        fprintf(stderr, "usage: host LIBRARY 2|3 me|cs TOKEN NX VR_U0 VR_C_BODY U0 STOP STEP\n");
+    if (argc != 11 && argc != 12) {
+        fprintf(stderr,
+                "usage: host LIBRARY 2|3 me|cs TOKEN NX VR_U0 VR_C_BODY U0 STOP STEP [RESOURCES]\n");
         return 1;
     }
     if (!open_library(argv[1])) {
         fprintf(stderr, "host: cannot load %s\n", argv[1]);
         return 2;
     }
-    struct run r = {argv[4], strcmp(argv[3], "me") == 0, (size_t)atol(argv[5]),
+    struct run r = {argv[4], argc == 12 ? argv[11] : NULL, strcmp(argv[3], "me") == 0, (size_t)atol(argv[5]),
                     (unsigned)atol(argv[6]), (unsigned)atol(argv[7]), atof(argv[8]),
                     atof(argv[9]), atof(argv[10])};
     struct peak p = strcmp(argv[2], "3") == 0 ? run3(&r) : run2(&r);
