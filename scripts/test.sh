@@ -123,7 +123,8 @@ platforms_start=$SECONDS
 for v in 2 3; do
   "$gannet" fmu --platforms all --fmi-version "$v" --out "$target_dir/fmu-test/platforms/fmi$v" >/dev/null
 done
-echo "FMUs of every platform: packaged in $((SECONDS - platforms_start)) s"
+"$gannet" fmu --check "$target_dir"/fmu-test/platforms/fmi{2,3}/*.fmu
+echo "FMUs of every platform: packaged and checked in $((SECONDS - platforms_start)) s"
 # --- end of issue 17's second block ------------------------------------------------------------
 GANNET_BIN="$gannet" GANNET_FMU_DIR="$target_dir/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider

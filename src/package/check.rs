@@ -1,5 +1,5 @@
-//! `gannet fmu --check`: whether the Linux binaries of built FMUs (or shared libraries given
-//! directly) are portable.
+//! `gannet fmu --check`: whether the Linux binaries of built FMUs (x86_64 and ARM; or x86_64
+//! shared libraries given directly) are portable.
 
 use std::path::PathBuf;
 
@@ -32,7 +32,13 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
         }
         for (name, so) in binaries {
             total += 1;
-            let problems = match Requirements::read(&so) {
+            // The ARM Linux folder holds an aarch64 library, the others x86_64 ones.
+            let machine = if name.contains("binaries/aarch64-linux/") {
+                object::elf::EM_AARCH64
+            } else {
+                object::elf::EM_X86_64
+            };
+            let problems = match Requirements::read_for(&so, machine) {
                 Ok(r) => {
                     let p = r.problems();
                     let verdict = if p.is_empty() {
@@ -60,15 +66,20 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
     Ok(())
 }
 
-/// The Linux x86_64 binaries of an FMU, `binaries/linux64/*.so` (FMI 2.0) or
-/// `binaries/x86_64-linux/*.so` (FMI 3.0): (entry name, bytes).
+/// The Linux binaries of an FMU, `binaries/linux64/*.so` (FMI 2.0) or
+/// `binaries/x86_64-linux/*.so` (FMI 3.0), and `binaries/aarch64-linux/*.so` (both): (entry
+/// name, bytes).
 fn linux64_binaries(fmu: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
     let mut z = zip::ZipArchive::new(std::io::Cursor::new(fmu)).context("not a zip file")?;
     let mut out = vec![];
     for i in 0..z.len() {
         let mut f = z.by_index(i)?;
         let name = f.name().to_string();
-        let linux = ["binaries/linux64/", "binaries/x86_64-linux/"];
+        let linux = [
+            "binaries/linux64/",
+            "binaries/x86_64-linux/",
+            "binaries/aarch64-linux/",
+        ];
         if linux.iter().any(|d| name.starts_with(d)) && name.ends_with(".so") {
             let mut so = vec![];
             std::io::Read::read_to_end(&mut f, &mut so)?;
