@@ -95,6 +95,41 @@ pub fn universal(slices: &[&[u8]]) -> Result<Vec<u8>> {
 mod tests {
     use super::*;
 
+    /// A bare 64-bit Mach-O header (no load commands) for `cpu`, then `tail` bytes.
+    fn mach_o(cpu: macho::CpuType, tail: usize) -> Vec<u8> {
+        let mut h = vec![];
+        for word in [macho::MH_MAGIC_64, cpu.0, 3, macho::MH_DYLIB.0, 0, 0, 0, 0] {
+            h.extend_from_slice(&word.to_le_bytes());
+        }
+        h.resize(h.len() + tail, 0xab);
+        h
+    }
+
+    #[test]
+    fn a_universal_file_holds_each_slice_aligned_and_named_by_its_cpu() {
+        use object::read::macho::{FatArch, MachOFatFile32};
+        let (intel, arm) = (
+            mach_o(macho::CPU_TYPE_X86_64, 5000),
+            mach_o(macho::CPU_TYPE_ARM64, 7),
+        );
+        let fat = universal(&[&intel, &arm]).unwrap();
+        let file = MachOFatFile32::parse(&*fat).unwrap();
+        let arches = file.arches();
+        assert_eq!(arches.len(), 2);
+        for (a, (slice, cpu)) in arches.iter().zip([
+            (&intel, macho::CPU_TYPE_X86_64),
+            (&arm, macho::CPU_TYPE_ARM64),
+        ]) {
+            assert_eq!(a.cputype(), cpu);
+            assert_eq!(a.cpusubtype().0, 3);
+            assert_eq!(a.offset() % (1 << SLICE_ALIGN), 0);
+            assert_eq!(a.data(&*fat).unwrap(), slice.as_slice());
+        }
+        // One slice is the thin file itself; what is no Mach-O file is refused.
+        assert_eq!(universal(&[&arm]).unwrap(), arm);
+        assert!(universal(&[&arm, b"MZ"]).is_err());
+    }
+
     #[test]
     fn what_is_no_windows_or_mac_library_is_named() {
         let win = &super::super::platform::ALL[2];
