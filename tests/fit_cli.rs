@@ -173,7 +173,7 @@ fn the_text_summary_and_the_fragment_in_simulate_and_fmu() {
         path(&out),
         "--fit-bias",
         "--bootstrap",
-        "12",
+        "40",
     ]);
     for s in [
         "nose.fit.added_mass_coefficient",
@@ -194,7 +194,7 @@ fn the_text_summary_and_the_fragment_in_simulate_and_fmu() {
     let fragment = out.join("fit.toml");
     let report: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("fit.json")).unwrap()).unwrap();
-    assert_eq!(report["bootstrap"]["resamples"], 12);
+    assert_eq!(report["bootstrap"]["resamples"], 40);
     assert_eq!(report["bias"], "fitted");
     let fitted = json(&[
         "simulate",
@@ -586,5 +586,203 @@ fn the_authors_45_degree_records_through_the_example() {
         std::fs::read_dir(&out).unwrap().count(),
         8,
         "fit.toml, fit.json, six heights"
+    );
+    // A long window (to 150 ms) keeps every contact at its slam, within the authors' own
+    // alignment of about a ms (the records' knock 0.19-0.24 s after contact is out of reach);
+    // one past the records' end (0.25 s) is refused.
+    let long = json(&[
+        "fit",
+        path(&exp),
+        "--window=-0.002..0.15",
+        "--json",
+        "--out",
+        path(&d.join("long")),
+    ]);
+    for t in long["trials"].as_array().unwrap() {
+        let t0 = t["t0_s"].as_f64().unwrap();
+        assert!(t0.abs() < 2e-3, "{}: t0 {t0}", t["file"]);
+    }
+    let past = d.join("past");
+    refused(
+        &[
+            "fit",
+            path(&exp),
+            "--window=-0.002..0.3",
+            "--out",
+            path(&past),
+        ],
+        &["--window -0.002..0.3", "record's end", "allowed"],
+        &past,
+    );
+}
+
+/// Each record of the synthetic experiment `exp` (trials `cone45_0.csv`...) rewritten by
+/// `edit(t, reading) -> (t, reading)`.
+fn edit_records(d: &Path, trials: usize, edit: impl Fn(f64, f64) -> (f64, f64)) {
+    for i in 0..trials {
+        let file = d.join(format!("cone45_{i}.csv"));
+        let text = std::fs::read_to_string(&file).unwrap();
+        let mut out = String::from("t_s,axial_g\n");
+        for line in text.lines().skip(1) {
+            let (t, f) = line.split_once(',').unwrap();
+            let (t, f) = edit(t.parse().unwrap(), f.parse().unwrap());
+            out += &format!("{t:.7},{f:.6}\n");
+        }
+        std::fs::write(&file, out).unwrap();
+    }
+}
+
+#[test]
+fn a_long_window_keeps_each_contact_at_its_slam_and_stays_inside_the_records() {
+    let d = scratch("fit-long-window");
+    let exp = synthetic_cone(&d, "cone45", 45.0, TRUTH_45, &[0.5, 1.25]);
+    // A knock on the tank 45 ms after the record's zero, 30 g for 2 ms, as the authors'
+    // records show one 0.19-0.24 s after contact: larger than the slam.
+    edit_records(&d, 4, |t, f| {
+        (
+            t,
+            if (0.045..0.047).contains(&t) {
+                f + 30.0
+            } else {
+                f
+            },
+        )
+    });
+    let fit = |window: &str, out: &str| {
+        json(&[
+            "fit",
+            path(&exp),
+            window,
+            "--json",
+            "--out",
+            path(&d.join(out)),
+        ])
+    };
+    // A window that ends just before the knock, but reaches it from a contact at the knock.
+    let r = fit("--window=-0.002..0.044", "a");
+    for (i, t) in r["trials"].as_array().unwrap().iter().enumerate() {
+        let truth = 0.35e-3 * (i as f64 % 5.0) - 0.7e-3;
+        let (t0, found) = (
+            t["t0_s"].as_f64().unwrap(),
+            t["t0_detected_s"].as_f64().unwrap(),
+        );
+        // At the slam, not at the knock 45 ms later: to a few of the fit's 0.1 ms errors (the
+        // detection is good to the model's misfit of the rise, a fraction of a ms).
+        assert!(
+            (t0 - truth).abs() < 3e-4,
+            "trial {i}: t0 {t0}, true {truth}"
+        );
+        assert!((found - truth).abs() < 1e-3, "trial {i}: detected {found}");
+    }
+    assert!((r["rms_g"].as_f64().unwrap() - NOISE).abs() < 0.3 * NOISE);
+    // With the knock inside the window the law cannot follow it; the contacts are held
+    // within 3 ms of their slams, and the report says which reached that bound.
+    let r = fit("--window=-0.002..0.05", "b");
+    for t in r["trials"].as_array().unwrap() {
+        let shift = t["t0_s"].as_f64().unwrap() - t["t0_detected_s"].as_f64().unwrap();
+        assert!(shift.abs() <= 3e-3 + 1e-12, "moved {shift} s");
+    }
+    let warned = r["warnings"].as_array().unwrap().iter().any(|w| {
+        let w = w.as_str().unwrap();
+        w.contains("contact time on its bound") && w.contains("cone45_")
+    });
+    assert!(warned, "{}", r["warnings"]);
+    // The records end 61.4 ms after their zero: a window past that is refused, naming it,
+    // the record's end and the window every record holds.
+    let out = d.join("refused");
+    refused(
+        &[
+            "fit",
+            path(&exp),
+            "--window=-0.002..0.08",
+            "--out",
+            path(&out),
+        ],
+        &[
+            "--window -0.002..0.08",
+            "record's end at 0.0611",
+            "allowed",
+            "cone45_",
+        ],
+        &out,
+    );
+    refused(
+        &[
+            "fit",
+            path(&exp),
+            "--window=-0.06..0.03",
+            "--out",
+            path(&out),
+        ],
+        &[
+            "--window -0.06..0.03",
+            "record's start at -0.0500",
+            "allowed",
+        ],
+        &out,
+    );
+    refused(
+        &[
+            "fit",
+            path(&exp),
+            "--window=-0.04..-0.01",
+            "--out",
+            path(&out),
+        ],
+        &["--window -0.04..-0.01", "ends before contact", "TO > 0"],
+        &out,
+    );
+    // Over the free fall the bias is measured on, the window is warned about.
+    let r = json(&[
+        "fit",
+        path(&exp),
+        "--window=-0.02..0.03",
+        "--json",
+        "--out",
+        path(&d.join("c")),
+    ]);
+    let warned = r["warnings"].as_array().unwrap().iter().any(|w| {
+        let w = w.as_str().unwrap();
+        w.contains("-0.02 s from contact") && w.contains("-0.04..-0.003")
+    });
+    assert!(warned, "{}", r["warnings"]);
+}
+
+#[test]
+fn records_without_a_slam_or_in_milliseconds_are_named() {
+    let d = scratch("fit-no-slam");
+    let exp = synthetic_cone(&d, "cone45", 45.0, TRUTH_45, &[0.5]);
+    let out = d.join("out");
+    let ms = edited(&d, &exp, "ms", |t| t);
+    // Times in ms: every interval reads as 0.248 s.
+    edit_records(&d, 1, |t, f| (1e3 * t, f));
+    refused(
+        &["fit", path(&ms), "--out", path(&out)],
+        &[
+            "cone45_0.csv",
+            "record.time",
+            "not in seconds",
+            "-50.0000 to",
+        ],
+        &out,
+    );
+    // Back in seconds, but a free fall all through: no slam, the record's times and the
+    // window named.
+    edit_records(&d, 1, |t, _| (1e-3 * t, BIAS));
+    refused(
+        &[
+            "fit",
+            path(&exp),
+            "--window=-0.002..0.03",
+            "--out",
+            path(&out),
+        ],
+        &[
+            "cone45_0.csv",
+            "no slam found",
+            "times -0.0500 to 0.0611 s",
+            "-0.002..0.03",
+        ],
+        &out,
     );
 }

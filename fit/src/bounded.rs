@@ -3,11 +3,9 @@
 //! A bounded global `x` in `[lo, hi]` is `x = lo + (hi - lo) (1 + sin(theta)) / 2` (the
 //! transformation of MINUIT and lmfit): every `theta` is inside the bounds, the middle of the
 //! bounds is `theta = 0`, and the whole interval spans `theta` in `[-pi/2, pi/2]`, so every
-//! global is of order one whatever its unit. A contact time moves in units of
-//! [`CONTACT_SCALE`] from its first estimate, a bias in units of [`BIAS_SCALE`].
-
-/// The unit of a contact time's internal coordinate (s): a millisecond.
-pub const CONTACT_SCALE: f64 = 1e-3;
+//! global is of order one whatever its unit. A contact time is bounded the same way, within
+//! [`crate::nuisance::CONTACT_SLACK`] of the one detected on its record's slam; a bias moves in
+//! units of [`BIAS_SCALE`].
 /// The unit of a bias's internal coordinate (g).
 pub const BIAS_SCALE: f64 = 1e-2;
 

@@ -47,6 +47,7 @@ pub fn calibrate_with_progress(
     let clock = Instant::now();
     let free = options.free_parameters();
     check_fields(&free, &options.fixed)?;
+    check_options(exp, options)?;
     let models = trial_models(exp, &options.fixed)?;
     let globals = initial_globals(&models[0], &free)?;
     let prep = Preparation {
@@ -84,6 +85,45 @@ pub fn calibrate_with_progress(
         fixed: options.fixed.clone(),
     })
 }
+
+/// Refuse a window that ends before contact (nothing of the slam in it), and a bootstrap with
+/// nothing to resample.
+fn check_options(exp: &Experiment, options: &FitOptions) -> Result<()> {
+    if let Some((a, b)) = options.window {
+        if b <= 0.0 {
+            return Err(input(format!(
+                "--window {a}..{b}: ends before contact (0 s), with nothing of the slam in it; allowed: FROM..TO with TO > 0, e.g. -0.002..0.03"
+            )));
+        }
+    }
+    if options.bootstrap > 0 {
+        if !options.fit_law {
+            return Err(input(format!(
+                "--bootstrap {} with --no-fit: nothing is fitted to resample; allowed: no --bootstrap with --no-fit",
+                options.bootstrap
+            )));
+        }
+        if exp.trials.len() < 2 {
+            return Err(input(format!(
+                "--bootstrap {}: {} lists one trial, and resampling one trial gives it back each time; allowed: a bootstrap over 2 or more trials",
+                options.bootstrap,
+                exp.path.display()
+            )));
+        }
+        if options.bootstrap < MIN_BOOTSTRAP {
+            return Err(input(format!(
+                "--bootstrap {}: too few resamples for a 95 % interval; allowed: 0 (none) or {MIN_BOOTSTRAP} and more",
+                options.bootstrap
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The fewest bootstrap resamples: the 95 % interval's ends are the 2.5 and 97.5 percentiles
+/// of the refits, and below 40 resamples the 2.5 percentile lies below the second smallest
+/// refit (it is then an extrapolation of the smallest one or two, not a percentile).
+pub const MIN_BOOTSTRAP: usize = 40;
 
 /// Refuse a field both free and fixed, or free twice.
 fn check_fields(free: &[FreeParameter], fixed: &[(String, f64)]) -> Result<()> {

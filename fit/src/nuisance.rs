@@ -26,6 +26,16 @@ pub const ONSET_FRACTION: f64 = 0.3;
 /// tank's floor follows no free fall).
 pub const QUIET: f64 = 0.010;
 
+/// How far (s) a fitted contact time may move from the one detected on its record's slam
+/// ([`slam_half_rise`] less the model's own half-rise time): 3 ms either way. The detection
+/// errs by the model's misfit of the rise, a fraction of the rise time: on the authors' 45
+/// degree records the fitted contacts stay within 0.38 ms of the detected ones (0.47 ms with a
+/// free bias, 0.93 ms with the rig's mount as a second body freed beside the law), and the
+/// authors' own alignment puts contact within about 1 ms of their zero. The next thing a
+/// contact time could slide onto is far beyond: those records show a knock of 2 to 40 g 0.19
+/// to 0.24 s after contact. A contact on this bound is warned about in the report.
+pub const CONTACT_SLACK: f64 = 0.003;
+
 /// The fewest free-fall samples a measured bias needs.
 pub const MIN_FREE_FALL_SAMPLES: usize = 10;
 

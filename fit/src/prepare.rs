@@ -97,6 +97,8 @@ pub fn prepare_trials(
         .enumerate()
         .map(|(i, m)| prepare_trial(exp, i, m, &fields, globals, prep))
         .collect::<Result<_>>()?;
+    let prepared: Vec<(&PreparedTrial, f64)> = out.iter().map(|(t, t0, _)| (t, *t0)).collect();
+    check_window_inside(&prepared, prep.window)?;
     let mut point = Point {
         globals: globals.to_vec(),
         t0: vec![],
@@ -111,6 +113,42 @@ pub fn prepare_trials(
         })
         .collect();
     Ok((trials, point))
+}
+
+/// Refuse a fit window that runs past either end of a record (around its detected contact),
+/// naming the first such record and the window every record holds.
+fn check_window_inside(trials: &[(&PreparedTrial, f64)], given: Option<(f64, f64)>) -> Result<()> {
+    let span = |t: &PreparedTrial, t0: f64| (t.clock[0] - t0, t.clock[t.clock.len() - 1] - t0);
+    let (from, to) = trials.iter().fold((f64::MIN, f64::MAX), |(a, b), (t, t0)| {
+        let (s, e) = span(t, *t0);
+        (a.max(s), b.min(e))
+    });
+    for (t, t0) in trials {
+        let (start, end) = span(t, *t0);
+        let (a, b) = t.window;
+        let past = if b > end {
+            format!(
+                "runs to {b} s after contact, past the record's end at {:.4} s ({end:.4} s after its contact at {t0:.4} s)",
+                t.clock[t.clock.len() - 1]
+            )
+        } else if a < start {
+            format!(
+                "starts {a} s from contact, before the record's start at {:.4} s ({start:.4} s from its contact at {t0:.4} s)",
+                t.clock[0]
+            )
+        } else {
+            continue;
+        };
+        let window = match given {
+            Some(_) => format!("--window {a}..{b}"),
+            None => format!("the default fit window {a:.4}..{b:.4}"),
+        };
+        return Err(input(format!(
+            "{}: {window} {past}; allowed: a window every record holds, within {from:.4}..{to:.4} s",
+            t.model.name
+        )));
+    }
+    Ok(())
 }
 
 /// One trial: `(prepared, t0, bias)`.
@@ -128,7 +166,9 @@ fn prepare_trial(
     let clock = record.clock();
     let reading_g = record.reading_g(g);
     let window = prep.window.unwrap_or_else(|| default_window(&scenario));
-    let t0 = contact_estimate(&model, &scenario, &clock, &reading_g, window)?;
+    let slam = model_slam(&model, &scenario, &clock)?;
+    check_sampling(&model.name, &clock, &slam)?;
+    let t0 = contact_estimate(&model.name, &slam, &clock, &reading_g, window)?;
     let bias = match free_fall_bias(&model.name, &clock, &reading_g, t0, prep.free_fall) {
         Ok(b) => b,
         Err(_) if prep.fit_bias => 0.0,
@@ -145,6 +185,7 @@ fn prepare_trial(
         window,
         samples: (0, 0),
         selected_for: t0,
+        detected_t0: t0,
     };
     trial.select(t0);
     if trial.samples.1 < 2 {
@@ -158,33 +199,95 @@ fn prepare_trial(
     Ok((trial, t0, bias))
 }
 
-/// A first contact time on the record's clock: the record's half-rise time to its largest
-/// reading less the model's half-rise time to its largest value in the window.
+/// The model's slam, what the record is searched for: its specific force from contact over
+/// the default window (whatever part of the slam the fit window compares, and however long it
+/// is: over a long one the model's largest reading need not be the slam), on a grid of a
+/// quarter of the record's sample interval.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ModelSlam {
+    /// The model's largest reading (g).
+    pub peak_g: f64,
+    /// When it comes (s after contact).
+    pub peak_time: f64,
+    /// When the model first rises through half of it (s after contact).
+    pub half_rise: f64,
+    /// How long after the record's rise its slamming peak is looked for (s): the default
+    /// window's length, or twice the model's time to peak if longer; never the fit window's,
+    /// which may reach a later knock on the tank.
+    pub search_span: f64,
+}
+
+/// The model's slam for a record on `clock`.
+pub fn model_slam(model: &TrialModel, scenario: &Scenario, clock: &[f64]) -> Result<ModelSlam> {
+    let n = clock.len();
+    let step = 0.25 * (clock[n - 1] - clock[0]) / (n - 1) as f64;
+    let horizon = default_window(scenario).1;
+    let count = ((horizon / step).ceil().max(2.0) as usize).min(MODEL_GRID);
+    let step = horizon / count as f64;
+    let grid: Vec<f64> = (0..=count).map(|k| k as f64 * step).collect();
+    let f = model.specific_force_g(scenario, &grid)?;
+    let (at, peak_g) = f
+        .iter()
+        .copied()
+        .enumerate()
+        .fold((0, 0.0), |b, (i, v)| if v > b.1 { (i, v) } else { b });
+    let Some(half_rise) = half_rise_time(&grid, &f) else {
+        return Err(input(format!(
+            "{}: the model reads no force in the {:.4} s after contact",
+            model.name, horizon
+        )));
+    };
+    Ok(ModelSlam {
+        peak_g,
+        peak_time: grid[at],
+        half_rise,
+        search_span: horizon.max(2.0 * grid[at]),
+    })
+}
+
+/// The most points of the model's curve [`model_slam`] searches (a record in the wrong time
+/// unit would otherwise ask for millions).
+const MODEL_GRID: usize = 20_000;
+
+/// The fewest sample intervals the model's rise from contact to its peak must span for the
+/// record to show the slam (and for a contact time to be fitted to it).
+const SAMPLES_ON_THE_RISE: f64 = 3.0;
+
+/// Refuse a record whose samples are too far apart to show the model's slam: most often a time
+/// column in ms read as seconds.
+fn check_sampling(name: &str, clock: &[f64], slam: &ModelSlam) -> Result<()> {
+    let n = clock.len();
+    let dt = (clock[n - 1] - clock[0]) / (n - 1) as f64;
+    if dt * SAMPLES_ON_THE_RISE <= slam.peak_time {
+        return Ok(());
+    }
+    Err(input(format!(
+        "{name}: record.time: samples every {dt:.4} s (times {:.4} to {:.4} s), but the model's slam peaks {:.2} ms after contact: fewer than {SAMPLES_ON_THE_RISE} samples on its rise; the time column looks like it is not in seconds (give it in s)",
+        clock[0],
+        clock[n - 1],
+        1e3 * slam.peak_time
+    )))
+}
+
+/// A first contact time on the record's clock: the record's half-rise time to its slamming
+/// peak less the model's half-rise time to its own.
 pub fn contact_estimate(
-    model: &TrialModel,
-    scenario: &Scenario,
+    name: &str,
+    slam: &ModelSlam,
     clock: &[f64],
     reading_g: &[f64],
     window: (f64, f64),
 ) -> Result<f64> {
-    let n = clock.len();
-    let step = 0.25 * (clock[n - 1] - clock[0]) / (n - 1) as f64;
-    let count = (window.1 / step).ceil().max(2.0) as usize;
-    let grid: Vec<f64> = (0..=count).map(|k| k as f64 * step).collect();
-    let f = model.specific_force_g(scenario, &grid)?;
-    let model_peak = f.iter().copied().fold(0.0, f64::max);
-    let Some(model_half) = half_rise_time(&grid, &f) else {
-        return Err(input(format!(
-            "{}: the model reads no force in the fit window: widen it (--window)",
-            model.name
-        )));
-    };
-    let level = ONSET_FRACTION * model_peak;
-    match slam_half_rise(clock, reading_g, level, window.1) {
-        Some(d) => Ok(d - model_half),
+    let level = ONSET_FRACTION * slam.peak_g;
+    match slam_half_rise(clock, reading_g, level, slam.search_span) {
+        Some(d) => Ok(d - slam.half_rise),
         None => Err(input(format!(
-            "{}: no slam found: the record never rises through {level:.3} g ({ONSET_FRACTION} of the model's peak) after {QUIET} s of free fall",
-            model.name
+            "{name}: no slam found in the record (times {:.4} to {:.4} s): it never rises through {level:.3} g ({ONSET_FRACTION} of the model's peak of {:.3} g) after {QUIET} s of free fall below a third of that; the fit window {}..{} s is placed around the slam found",
+            clock[0],
+            clock[clock.len() - 1],
+            slam.peak_g,
+            window.0,
+            window.1
         ))),
     }
 }

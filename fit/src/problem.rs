@@ -14,7 +14,7 @@ use rayon::prelude::*;
 
 use crate::error::Result;
 use crate::model::{IntervalForces, TrialModel};
-use crate::nuisance::window_samples;
+use crate::nuisance::{CONTACT_SLACK, window_samples};
 
 /// The relative step of the central differences over the global parameters. Central
 /// differences err by `h^2` (truncation: the law's kink at `S = L_p` makes the response
@@ -46,6 +46,9 @@ pub struct PreparedTrial {
     pub samples: (usize, usize),
     /// The contact time the samples were chosen for (s).
     pub selected_for: f64,
+    /// The contact time detected on the record's slam (s): the fitted one stays within
+    /// [`CONTACT_SLACK`] of it.
+    pub detected_t0: f64,
 }
 
 impl PreparedTrial {
@@ -65,6 +68,15 @@ impl PreparedTrial {
         let n = self.clock.len();
         let dt = (self.clock[n - 1] - self.clock[0]) / (n - 1) as f64;
         (t0 - self.selected_for).abs() > dt && self.select(t0)
+    }
+
+    /// The interval the fitted contact time may take (s): [`CONTACT_SLACK`] either side of
+    /// the detected one.
+    pub fn contact_bounds(&self) -> (f64, f64) {
+        (
+            self.detected_t0 - CONTACT_SLACK,
+            self.detected_t0 + CONTACT_SLACK,
+        )
     }
 
     /// The compared samples' readings (g).

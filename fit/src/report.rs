@@ -57,6 +57,9 @@ pub struct TrialReport {
     pub rms_g: f64,
     /// The record's time at which the model's contact happens (s).
     pub t0_s: f64,
+    /// The contact time detected on the record's slam (s), where the fit started; `t0_s` stays
+    /// within 3 ms of it.
+    pub t0_detected_s: f64,
     /// Its standard error (s), classical.
     pub t0_stderr_s: Option<f64>,
     /// The record's free-fall reading that is subtracted (g).

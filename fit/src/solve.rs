@@ -11,7 +11,7 @@
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 
-use crate::bounded::{BIAS_SCALE, Bounded, CONTACT_SCALE};
+use crate::bounded::{BIAS_SCALE, Bounded};
 use crate::error::{FitError, Result};
 use crate::model::IntervalForces;
 use crate::problem::{Point, Problem};
@@ -93,6 +93,9 @@ struct Internal<'a> {
     problem: &'a Problem,
     start: Point,
     bounds: Vec<Bounded>,
+    /// Each trial's contact time, bounded near its detected slam (see
+    /// [`crate::problem::PreparedTrial::contact_bounds`]).
+    contacts: Vec<Bounded>,
     x: DVector<f64>,
     point: Point,
     forces: Option<Vec<IntervalForces>>,
@@ -109,14 +112,27 @@ impl<'a> Internal<'a> {
             .iter()
             .map(|&(lo, hi)| Bounded { lo, hi })
             .collect();
+        let contacts: Vec<Bounded> = problem
+            .trials
+            .iter()
+            .map(|t| {
+                let (lo, hi) = t.contact_bounds();
+                Bounded { lo, hi }
+            })
+            .collect();
         let mut x = DVector::from_element(problem.unknowns(), ORIGIN);
         for (i, b) in bounds.iter().enumerate() {
             x[i] = ORIGIN + b.theta(start.globals[i]);
+        }
+        let g = bounds.len();
+        for (i, c) in contacts.iter().enumerate() {
+            x[g + i] = ORIGIN + c.theta(start.t0[i]);
         }
         Internal {
             problem,
             start: start.clone(),
             bounds,
+            contacts,
             x,
             point: start.clone(),
             forces: None,
@@ -136,7 +152,7 @@ impl<'a> Internal<'a> {
             p.globals[i] = b.value(x[i] - ORIGIN);
         }
         for i in 0..n {
-            p.t0[i] = self.start.t0[i] + CONTACT_SCALE * (x[g + i] - ORIGIN);
+            p.t0[i] = self.contacts[i].value(x[g + i] - ORIGIN);
             if self.problem.fit_bias {
                 p.bias[i] = self.start.bias[i] + BIAS_SCALE * (x[g + n + i] - ORIGIN);
             }
@@ -151,7 +167,7 @@ impl<'a> Internal<'a> {
         let mut s: Vec<f64> = (0..g)
             .map(|i| self.bounds[i].slope(self.x[i] - ORIGIN))
             .collect();
-        s.extend(std::iter::repeat_n(CONTACT_SCALE, n));
+        s.extend((0..n).map(|i| self.contacts[i].slope(self.x[g + i] - ORIGIN)));
         if self.problem.fit_bias {
             s.extend(std::iter::repeat_n(BIAS_SCALE, n));
         }

@@ -232,7 +232,43 @@ fn warnings(x: &ReportInputs<'_>, params: &BTreeMap<String, ParamReport>) -> Vec
         }
     }
     if x.problem.trials.len() < 2 {
-        w.push("one trial: no cluster-robust errors".into());
+        w.push("one trial: no cluster-robust errors and no bootstrap (both resample trials): the ci95 is not given".into());
+    }
+    w.extend(window_warnings(x));
+    w
+}
+
+/// A window over the free fall the bias is measured on, and contact times on their bounds.
+fn window_warnings(x: &ReportInputs<'_>) -> Vec<String> {
+    let mut w = vec![];
+    let ff = x.options.free_fall;
+    if let Some(t) = x.problem.trials.first() {
+        if !x.options.fit_bias && t.window.0 < ff.1 {
+            w.push(format!(
+                "the fit window starts {} s from contact, inside the free fall the bias is measured on ({}..{} s): those samples are fitted by the measured bias alone and lower the RMS without testing the law; start the window after {} s",
+                t.window.0, ff.0, ff.1, ff.1
+            ));
+        }
+    }
+    let bound: Vec<String> = x
+        .problem
+        .trials
+        .iter()
+        .zip(&x.solution.point.t0)
+        .filter(|(t, t0)| {
+            let (lo, hi) = t.contact_bounds();
+            Bounded { lo, hi }.on_bound(**t0)
+        })
+        .map(|(t, _)| t.file.clone())
+        .collect();
+    if !bound.is_empty() {
+        w.push(format!(
+            "{} of {} trials have their contact time on its bound, {} ms from the slam detected on the record (t0_detected_s): the model cannot follow their slam in this window (check the records and --window): {}",
+            bound.len(),
+            x.problem.trials.len(),
+            1e3 * crate::nuisance::CONTACT_SLACK,
+            bound.join(", ")
+        ));
     }
     w
 }
@@ -267,6 +303,7 @@ fn trials(x: &ReportInputs<'_>) -> Vec<TrialReport> {
                     .collect(),
                 rms_g: rms(r),
                 t0_s: p.t0[i],
+                t0_detected_s: t.detected_t0,
                 t0_stderr_s: finite(se[g + i]),
                 bias_g: p.bias[i],
                 bias_fitted: x.problem.fit_bias,

@@ -247,13 +247,13 @@ fn a_bootstrap_gives_intervals_around_the_fit() {
     let (path, _) = experiment("bootstrap");
     let exp = Experiment::from_file(&path).unwrap();
     let options = FitOptions {
-        bootstrap: 8,
+        bootstrap: 40,
         ..FitOptions::default()
     };
     let fit = calibrate(&exp, &options).unwrap();
     let b = fit.report.bootstrap.as_ref().unwrap();
-    assert_eq!(b.resamples, 8);
-    assert!(b.failed <= 2, "{} failed", b.failed);
+    assert_eq!(b.resamples, 40);
+    assert!(b.failed <= 8, "{} failed", b.failed);
     for p in fit.report.params.values() {
         let [lo, hi] = p.ci95;
         let (lo, hi) = (lo.unwrap(), hi.unwrap());
