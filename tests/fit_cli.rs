@@ -341,6 +341,44 @@ fn a_family_of_three_cones_gives_a_fit_table_through_their_values() {
         );
     }
     assert!(out.join("family.json").is_file());
+    assert_eq!(family["cones_with_warnings"], serde_json::json!([]));
+    // k bounded below the 45 and 60 degree cones' own (0.75, 0.9): their fits put it on the
+    // bound, each says so under its cone, naming its file, and the family says which.
+    let text_out = d.join("bounded");
+    let mut args = vec!["fit", "--family", "--out", path(&text_out)];
+    args.extend([
+        "--vary",
+        "nose.fit.added_mass_coefficient=0.1..0.7",
+        "--vary",
+        "nose.fit.peak_depth_ratio=0.4..1.5",
+        "--vary",
+        "nose.fit.decay=0.1..6",
+    ]);
+    args.extend(exps.iter().map(|p| path(p)));
+    let text = ok(&args);
+    for cone in [&exps[1], &exps[2]] {
+        let line = format!(
+            "  warning: {}: nose.fit.added_mass_coefficient",
+            cone.display()
+        );
+        assert!(text.contains(&line), "{line:?} missing from:\n{text}");
+    }
+    let first = format!("warning: {}:", exps[0].display());
+    assert!(
+        !text.contains(&first),
+        "the 30 degree cone is clean:\n{text}"
+    );
+    assert!(
+        text.contains("2 of 3 cones that carried warnings"),
+        "the family names them:\n{text}"
+    );
+    let mut args = vec!["fit", "--family", "--no-fit", "--out", path(&text_out)];
+    args.extend(exps.iter().map(|p| path(p)));
+    refused(
+        &args,
+        &["--family", "--no-fit", "allowed"],
+        &d.join("never"),
+    );
 }
 
 /// A run that must fail: exit code 2, one line on stderr starting `error:`, holding every one
@@ -441,6 +479,27 @@ fn bad_experiments_are_refused_in_one_line_naming_file_place_and_field() {
             edited(
                 &d,
                 &exp,
+                "csv-variable",
+                swap(
+                    "file = \"cone45_0.csv\"\n",
+                    "file = \"cone45_0.csv\"\nvariable = \"SR451001\"\n",
+                ),
+            ),
+            vec!["trials[0].variable", "SR451001", "only to MAT-files"],
+        ),
+        (
+            edited(
+                &d,
+                &exp,
+                "sensor",
+                swap("[record]\n", "[record]\nsensor = 2\n"),
+            ),
+            vec!["record.sensor = 2", "1 segment;", "allowed: 1"],
+        ),
+        (
+            edited(
+                &d,
+                &exp,
                 "folder",
                 swap("[record]\n", "[record]\nfolder = \"no-such\"\n"),
             ),
@@ -466,7 +525,7 @@ fn bad_flags_are_refused_in_one_line_naming_the_flag_and_what_is_allowed() {
     let exp = synthetic_cone(&d, "cone45", 45.0, TRUTH_45, &[0.5]);
     let out = d.join("out");
     let (e, o) = (path(&exp), path(&out));
-    let cases: [(&[&str], &[&str]); 11] = [
+    let cases: [(&[&str], &[&str]); 14] = [
         (&["--vary", "nose.fit.decay"], &["--vary", "FIELD=LO..HI"]),
         (&["--vary", "nose.fit.decay=3..1"], &["--vary", "LO < HI"]),
         (
@@ -489,6 +548,15 @@ fn bad_flags_are_refused_in_one_line_naming_the_flag_and_what_is_allowed() {
         (&["--window", "0.03..0"], &["--window", "FROM < TO"]),
         (&["--window", "soon"], &["--window", "FROM..TO"]),
         (&["--bootstrap", "-3"], &["--bootstrap", "whole number"]),
+        (&["--bootstrap", "1"], &["--bootstrap 1", "40 and more"]),
+        (
+            &["--bootstrap", "50", "--no-fit"],
+            &["--bootstrap 50", "--no-fit", "allowed"],
+        ),
+        (
+            &["--vary", "nose.fit=0..1"],
+            &["--vary nose.fit=0..1", "added_mass_coefficient", "decay"],
+        ),
         (
             &["--out", "/no/such/folder/out"],
             &["--out", "/no/such/folder", "create it first"],

@@ -36,9 +36,12 @@ impl Bounded {
         (self.hi - self.lo) * 0.5 * theta.cos()
     }
 
-    /// Whether `x` lies on a bound, to within `1e-6` of the interval.
+    /// Whether `x` lies on a bound, to within `1e-4` of the interval. Near a bound the map
+    /// is flat (`x - hi ~ (theta - pi/2)^2`), so the optimiser stops short of it by up to
+    /// `1e-6` of the interval (measured: 7.4e-7 for a coefficient pressed on its bound); a
+    /// value that close has its errors cut by the bound all the same.
     pub fn on_bound(&self, x: f64) -> bool {
-        let tol = 1e-6 * (self.hi - self.lo);
+        let tol = 1e-4 * (self.hi - self.lo);
         x <= self.lo + tol || x >= self.hi - tol
     }
 }

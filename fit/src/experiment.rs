@@ -280,6 +280,11 @@ fn trial(file: &str, dir: &Path, i: usize, v: &toml::Value) -> Result<TrialSpec>
         }
     };
     let is_mat = record.to_ascii_lowercase().ends_with(".mat");
+    if let (false, Some(v)) = (is_mat, &variable) {
+        return Err(input(format!(
+            "{file}: trials[{i}].variable = {v:?}: applies only to MAT-files (.mat), and {record} is read as CSV; allowed: no variable for a CSV record (its columns are record.time and record.force)"
+        )));
+    }
     if is_mat && variable.is_none() {
         return Err(input(format!(
             "{file}: trials[{i}].variable: missing (the matrix of this trial in {record})"

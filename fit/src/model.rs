@@ -73,11 +73,16 @@ impl TrialModel {
     fn impulse_and_force(&self, scenario: &Scenario, times: &[f64]) -> Result<Vec<(f64, f64)>> {
         let p = &scenario.projectile;
         if self.sensor >= p.segments() {
+            let allowed = match p.segments() {
+                1 => "1, its only segment (a rigid body)".to_string(),
+                n => format!("1 (the rear body) to {n} (the nose)"),
+            };
             return Err(input(format!(
-                "{}: record.sensor = {}: the projectile has {} segments",
+                "{}: record.sensor = {}: the projectile has {} segment{}; allowed: {allowed}",
                 self.name,
                 self.sensor + 1,
-                p.segments()
+                p.segments(),
+                if p.segments() == 1 { "" } else { "s" }
             )));
         }
         let g = p.law().water().g;

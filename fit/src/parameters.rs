@@ -115,6 +115,18 @@ pub fn appendix_a() -> Vec<FreeParameter> {
 /// Set scenario `field` to `value` in `table`, by the core's own dotted-path rule; the spring of
 /// a prototype (`projectile.spring`, a string) gets the number as its text.
 pub fn set_field(table: &mut toml::Table, field: &str, value: f64) -> Result<()> {
+    let prefix = format!("{field}.");
+    let inner: Vec<&str> = gannet_core::parameters::ALL
+        .iter()
+        .map(|q| q.key)
+        .filter(|k| k.starts_with(&prefix))
+        .collect();
+    if !inner.is_empty() {
+        return Err(input(format!(
+            "{field}: a table of fields, not a number; allowed: one of its fields, {}",
+            inner.join(", ")
+        )));
+    }
     let v = if field == SPRING_KEY {
         toml::Value::String(format!("{value}"))
     } else {

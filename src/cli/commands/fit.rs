@@ -129,7 +129,7 @@ fn vary_help() -> String {
         .collect();
     format!(
         "Free a numeric scenario field within bounds, FIELD=LO..HI (repeatable), e.g. the \
-         stiffness of a sprung body, projectile.spring=2000..30000. The fields given replace the \
+         stiffness of a sprung body, projectile.stiffness=2000..30000. The fields given replace the \
          default free set, the paper's appendix A: {} (the drag coefficient held at the paper's \
          cubic, A 1).",
         set.join(", ")
@@ -208,6 +208,11 @@ pub fn run(a: &FitArgs) -> Result<()> {
         bail!(
             "{} experiment files: fit one at a time, or several cones with --family",
             a.experiments.len()
+        );
+    }
+    if a.family && a.no_fit {
+        bail!(
+            "--family with --no-fit: the family fits polynomials in the cone angle through each cone's fitted values, and --no-fit fits none; allowed: --family alone, or --no-fit on one experiment file at a time"
         );
     }
     if a.no_fit && !a.vary.is_empty() {

@@ -18,6 +18,9 @@ struct FamilyReport<'a> {
     angles: Vec<AngleReport<'a>>,
     /// The polynomials, one per field fitted at every angle.
     polynomials: &'a [Polynomial],
+    /// The experiment files whose fits carried warnings (a parameter on a bound, say): the
+    /// polynomials went through their values all the same.
+    cones_with_warnings: Vec<String>,
 }
 
 /// One cone of the family.
@@ -89,6 +92,12 @@ pub fn run(experiments: &[Experiment], options: &FitOptions, out: &Path, json: b
             })
             .collect(),
         polynomials: &polynomials,
+        cones_with_warnings: experiments
+            .iter()
+            .zip(&reports)
+            .filter(|(_, (_, r))| !r.warnings.is_empty())
+            .map(|(e, _)| e.path.display().to_string())
+            .collect(),
     };
     let text = serde_json::to_string_pretty(&report)?;
     std::fs::create_dir_all(out).map_err(|e| anyhow!("creating {}: {e}", out.display()))?;
@@ -107,26 +116,45 @@ pub fn run(experiments: &[Experiment], options: &FitOptions, out: &Path, json: b
     if json {
         return crate::output::stdout::print(&(text + "\n"));
     }
-    crate::output::stdout::print(&summary(&reports, &polynomials, &written))
+    let files: Vec<String> = experiments
+        .iter()
+        .map(|e| e.path.display().to_string())
+        .collect();
+    crate::output::stdout::print(&summary(&files, &reports, &polynomials, &written))
 }
 
-/// The family's text: each angle's RMS and values, the polynomials, what was written.
+/// The family's text: each angle's RMS and values with its warnings, which cones carried
+/// warnings, the polynomials, what was written.
 fn summary(
+    files: &[String],
     reports: &[(f64, &FitReport)],
     polynomials: &[Polynomial],
     written: &[PathBuf],
 ) -> String {
     let mut lines = vec![];
-    for (beta, r) in reports {
+    let mut warned = vec![];
+    for (file, (beta, r)) in files.iter().zip(reports) {
         let values: Vec<String> = r
             .params
             .iter()
             .map(|(f, p)| format!("{f} = {:.5}", p.value))
             .collect();
         lines.push(format!(
-            "beta = {beta} deg: RMS {:.4} g; {}",
+            "beta = {beta} deg ({file}): RMS {:.4} g; {}",
             r.rms_g,
             values.join(", ")
+        ));
+        lines.extend(r.warnings.iter().map(|w| format!("  warning: {file}: {w}")));
+        if !r.warnings.is_empty() {
+            warned.push(format!("{beta} deg ({file})"));
+        }
+    }
+    if !warned.is_empty() {
+        lines.push(format!(
+            "warning: the polynomials go through the values of {} of {} cones that carried warnings (above): {}",
+            warned.len(),
+            reports.len(),
+            warned.join(", ")
         ));
     }
     for p in polynomials {
