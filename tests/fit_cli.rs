@@ -181,8 +181,9 @@ fn the_text_summary_and_the_fragment_in_simulate_and_fmu() {
         "paper",
         "correlation (classical)",
         "correlation (cluster-robust)",
-        "entry.height = 0.5 m",
-        "entry.height = 1.25 m",
+        "drop height 0.5 m",
+        "drop height 1.25 m",
+        "converged: ",
         "evaluations",
         "warning: the bias is fitted",
         "bootstrap over trials",
@@ -190,6 +191,32 @@ fn the_text_summary_and_the_fragment_in_simulate_and_fmu() {
     ] {
         assert!(text.contains(s), "{s:?} missing from:\n{text}");
     }
+    // The parameter rows in the correlation's order, the fixed C_ds listed and marked, the
+    // optimiser's stop in words.
+    let rows: Vec<&str> = text
+        .lines()
+        .filter(|l| l.starts_with("  nose.fit."))
+        .map(|l| l.split_whitespace().next().unwrap())
+        .collect();
+    let order = [added_mass_coefficient(), peak_depth_ratio(), decay()];
+    assert_eq!(rows[..3], order, "parameters in the fit's order:\n{text}");
+    let correlated: Vec<&str> = text
+        .lines()
+        .skip_while(|l| !l.starts_with("correlation (classical)"))
+        .skip(2)
+        .take(3)
+        .map(|l| l.split_whitespace().next().unwrap())
+        .collect();
+    assert_eq!(
+        correlated, order,
+        "correlation rows in the same order:\n{text}"
+    );
+    let drag = text
+        .lines()
+        .find(|l| l.trim_start().starts_with("nose.fit.drag_coefficient"))
+        .unwrap_or_else(|| panic!("C_ds missing from:\n{text}"));
+    assert!(drag.contains("fixed"), "{drag}");
+    assert!(!text.contains("Converged {"), "Debug text:\n{text}");
     // fit.toml runs as is, with a height of one's own, and carries the fitted law.
     let fragment = out.join("fit.toml");
     let report: Value =
@@ -852,5 +879,33 @@ fn records_without_a_slam_or_in_milliseconds_are_named() {
             "-0.002..0.03",
         ],
         &out,
+    );
+}
+
+#[test]
+fn one_trial_says_its_interval_is_not_given_and_why() {
+    let d = scratch("fit-one-trial");
+    let exp = synthetic_cone(&d, "cone45", 45.0, TRUTH_45, &[0.5]);
+    let text = std::fs::read_to_string(&exp).unwrap();
+    let second = text.rfind("[[trials]]").unwrap();
+    let one = d.join("one.toml");
+    std::fs::write(&one, &text[..second]).unwrap();
+    let out = d.join("out");
+    let summary = ok(&["fit", path(&one), "--out", path(&out)]);
+    assert!(summary.contains(": 1 trial, "), "{summary}");
+    assert!(summary.contains("of 1 trial\n"), "{summary}");
+    assert!(summary.contains("ci95: n/a: one trial"), "{summary}");
+    let refused_out = d.join("refused");
+    refused(
+        &[
+            "fit",
+            path(&one),
+            "--bootstrap",
+            "40",
+            "--out",
+            path(&refused_out),
+        ],
+        &["--bootstrap 40", "one trial", "2 or more trials"],
+        &refused_out,
     );
 }

@@ -2,6 +2,8 @@
 //! with replacement, refits from the best point, and the 2.5 and 97.5 percentiles of the
 //! refitted globals bound the 95 % interval. Resamples run in parallel.
 
+use std::sync::atomic::{AtomicUsize, Ordering};
+
 use rayon::prelude::*;
 
 use crate::problem::{Point, Problem};
@@ -20,9 +22,26 @@ pub struct Bootstrap {
 
 /// `n` resamples of `problem`'s trials, each refitted from `best`; seeded by `seed`.
 pub fn bootstrap(problem: &Problem, best: &Point, n: usize, seed: u64) -> Bootstrap {
+    bootstrap_with_progress(problem, best, n, seed, &|_| {})
+}
+
+/// [`bootstrap`], calling `done(k)` as each resample's refit ends (`k` of `n` ended so far;
+/// from any thread).
+pub fn bootstrap_with_progress(
+    problem: &Problem,
+    best: &Point,
+    n: usize,
+    seed: u64,
+    done: &(dyn Fn(usize) + Sync),
+) -> Bootstrap {
+    let ended = AtomicUsize::new(0);
     let refits: Vec<Option<Vec<f64>>> = resamples(problem.trials.len(), n, seed)
         .into_par_iter()
-        .map(|picks| refit(problem, best, &picks))
+        .map(|picks| {
+            let r = refit(problem, best, &picks);
+            done(ended.fetch_add(1, Ordering::Relaxed) + 1);
+            r
+        })
         .collect();
     let samples: Vec<Vec<f64>> = refits.iter().flatten().cloned().collect();
     let failed = n - samples.len();

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Instant;
 
-use crate::bootstrap::{Bootstrap, bootstrap};
+use crate::bootstrap::{Bootstrap, bootstrap, bootstrap_with_progress};
 use crate::error::{FitError, Result, input};
 use crate::experiment::Experiment;
 use crate::options::FitOptions;
@@ -62,9 +62,17 @@ pub fn calibrate_with_progress(
     let bounds = free.iter().map(|p| (p.lower, p.upper)).collect();
     let problem = Problem::new(fields, bounds, trials, options.fit_bias);
     let (problem, solution, evaluations) = solve_settled(problem, start, progress)?;
-    let boot = (options.bootstrap > 0)
-        .then(|| bootstrap(&problem, &solution.point, options.bootstrap, options.seed));
     let summary: Summary = summarise(&problem, &solution.point)?;
+    let boot = (options.bootstrap > 0).then(|| {
+        let rms_g = crate::summary::rms(&summary.residuals);
+        resample(
+            &problem,
+            &solution.point,
+            options,
+            (evaluations, rms_g),
+            progress,
+        )
+    });
     let report = crate::summary::report(&crate::summary::ReportInputs {
         experiment: exp.path.display().to_string(),
         free: &free,
@@ -84,6 +92,26 @@ pub fn calibrate_with_progress(
         base: exp.base.clone(),
         fixed: options.fixed.clone(),
     })
+}
+
+/// The bootstrap of `options` around `best`, reporting each resample refitted to `progress`
+/// beside the fit's `(evaluations, rms_g)`.
+fn resample(
+    problem: &Problem,
+    best: &Point,
+    options: &FitOptions,
+    (evaluations, rms_g): (usize, f64),
+    progress: ProgressSink<'_>,
+) -> Bootstrap {
+    let done = |k: usize| {
+        progress(&Progress {
+            evaluations,
+            runs: problem.runs(),
+            rms_g,
+            bootstrap: Some((k, options.bootstrap)),
+        })
+    };
+    bootstrap_with_progress(problem, best, options.bootstrap, options.seed, &done)
 }
 
 /// Refuse a window that ends before contact (nothing of the slam in it), and a bootstrap with

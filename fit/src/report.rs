@@ -96,6 +96,9 @@ pub struct FitReport {
     pub params: BTreeMap<String, ParamReport>,
     /// Fields held fixed, with their values (the law's four fit values among them).
     pub fixed: BTreeMap<String, f64>,
+    /// The paper's values (appendix A, at the first trial's cone) of the law's four fit fields,
+    /// free or fixed.
+    pub paper: BTreeMap<String, f64>,
     /// Correlation of the free parameters, from the classical covariance.
     pub correlation: Correlation,
     /// The same from the cluster-robust covariance.

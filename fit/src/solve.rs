@@ -34,6 +34,8 @@ pub struct Progress {
     pub runs: usize,
     /// The RMS residual (g) at the latest point.
     pub rms_g: f64,
+    /// During the bootstrap, after the fit: resamples refitted so far and asked for.
+    pub bootstrap: Option<(usize, usize)>,
 }
 
 /// A progress sink; it may be called from any thread.
@@ -83,9 +85,40 @@ pub fn solve(problem: &Problem, start: &Point, progress: ProgressSink<'_>) -> Re
     Ok(Solution {
         point: lm.point,
         evaluations: report.number_of_evaluations,
-        termination: format!("{:?}", report.termination),
+        termination: in_words(&report.termination),
         converged,
     })
+}
+
+/// Why the optimiser stopped, in words (the tolerances are [`solve`]'s).
+pub fn in_words(t: &TerminationReason) -> String {
+    match t {
+        TerminationReason::Converged {
+            ftol: true,
+            xtol: true,
+        } => "the sum of squares and the step both stopped changing (ftol 1e-5, xtol 1e-4)".into(),
+        TerminationReason::Converged { ftol: true, .. } => {
+            "the sum of squares stopped changing (by less than 1e-5 of itself)".into()
+        }
+        TerminationReason::Converged { .. } => {
+            "the step stopped changing the parameters (by less than 1e-4 of their scale)".into()
+        }
+        TerminationReason::Orthogonal => {
+            "the residuals are orthogonal to every parameter's column (gradient below 1e-10)".into()
+        }
+        TerminationReason::ResidualsZero => "the residuals are zero".into(),
+        TerminationReason::NoImprovementPossible(why) => {
+            format!("no further improvement possible ({why})")
+        }
+        TerminationReason::LostPatience => {
+            "the optimiser gave up after its most evaluations, 20 (n + 1) for n unknowns".into()
+        }
+        TerminationReason::Numerical(why) => format!("a numerical failure ({why})"),
+        TerminationReason::User(why) => format!("stopped: {why}"),
+        TerminationReason::NoParameters => "nothing to fit".into(),
+        TerminationReason::NoResiduals => "no samples to fit".into(),
+        TerminationReason::WrongDimensions(why) => format!("a dimension mismatch ({why})"),
+    }
 }
 
 /// The problem as the optimiser sees it: scaled, bounded coordinates.
@@ -201,6 +234,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Internal<'_> {
             evaluations: self.evaluations,
             runs: self.problem.runs(),
             rms_g: (self.residuals.norm_squared() / m.max(1) as f64).sqrt(),
+            bootstrap: None,
         });
     }
 

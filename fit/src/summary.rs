@@ -77,6 +77,7 @@ pub fn report(x: &ReportInputs<'_>) -> FitReport {
     let fields: Vec<String> = x.free.iter().map(|p| p.field.clone()).collect();
     let runs = x.problem.runs();
     let n = x.problem.trials.len().max(1);
+    let clustered = x.problem.trials.len() >= 2;
     let mut warnings = warnings(x, &params);
     if !x.solution.converged {
         warnings.push(format!(
@@ -89,8 +90,13 @@ pub fn report(x: &ReportInputs<'_>) -> FitReport {
         fitted: x.options.fit_law,
         params,
         fixed: fixed(x),
+        paper: paper_values(x.problem),
         correlation: correlation_report(&fields, &s.covariances.classical),
-        correlation_cluster: correlation_report(&fields, &s.covariances.cluster),
+        correlation_cluster: if clustered {
+            correlation_report(&fields, &s.covariances.cluster)
+        } else {
+            Correlation::default()
+        },
         rms_g: rms,
         samples: m,
         evaluations: runs.div_ceil(n),
@@ -104,9 +110,10 @@ pub fn report(x: &ReportInputs<'_>) -> FitReport {
             "measured on the free fall"
         }
         .into(),
-        ci95_method: match x.bootstrap {
-            Some(_) => "bootstrap over trials, 2.5 and 97.5 percentiles".into(),
-            None => "value +- 1.96 cluster-robust standard errors".into(),
+        ci95_method: match (x.bootstrap, clustered) {
+            (Some(_), _) => "bootstrap over trials, 2.5 and 97.5 percentiles".into(),
+            (None, true) => "value +- 1.96 cluster-robust standard errors".into(),
+            (None, false) => NO_CI95.into(),
         },
         bootstrap: x.bootstrap.map(|b| BootstrapReport {
             resamples: b.samples.len() + b.failed,
@@ -118,6 +125,9 @@ pub fn report(x: &ReportInputs<'_>) -> FitReport {
     }
 }
 
+/// `ci95_method` of a fit of one trial.
+pub const NO_CI95: &str = "n/a: one trial, and cluster-robust errors and the bootstrap both need 2 or more (trials are their clusters and what they resample)";
+
 /// The RMS of `r` (NaN if empty).
 pub fn rms(r: &[f64]) -> f64 {
     (r.iter().map(|v| v * v).sum::<f64>() / r.len() as f64).sqrt()
@@ -128,14 +138,16 @@ fn params(x: &ReportInputs<'_>) -> BTreeMap<String, ParamReport> {
     let se = standard_errors(&x.summary.covariances.classical);
     let cr = standard_errors(&x.summary.covariances.cluster);
     let paper = paper_fits(x.problem);
+    let clustered = x.problem.trials.len() >= 2;
     x.free
         .iter()
         .enumerate()
         .map(|(c, p)| {
             let value = x.solution.point.globals[c];
-            let ci95 = match x.bootstrap {
-                Some(b) => [finite(b.ci95[c][0]), finite(b.ci95[c][1])],
-                None => [finite(value - 1.96 * cr[c]), finite(value + 1.96 * cr[c])],
+            let ci95 = match (x.bootstrap, clustered) {
+                (Some(b), _) => [finite(b.ci95[c][0]), finite(b.ci95[c][1])],
+                (None, true) => [finite(value - 1.96 * cr[c]), finite(value + 1.96 * cr[c])],
+                (None, false) => [None, None],
             };
             let bounded = Bounded {
                 lo: p.lower,
@@ -144,7 +156,7 @@ fn params(x: &ReportInputs<'_>) -> BTreeMap<String, ParamReport> {
             let report = ParamReport {
                 value,
                 stderr: finite(se[c]),
-                stderr_cluster: finite(cr[c]),
+                stderr_cluster: if clustered { finite(cr[c]) } else { None },
                 ci95,
                 initial: x.initial[c],
                 lower: p.lower,
@@ -155,6 +167,22 @@ fn params(x: &ReportInputs<'_>) -> BTreeMap<String, ParamReport> {
             (p.field.clone(), report)
         })
         .collect()
+}
+
+/// The paper's values of the law's four fit fields at the first trial's cone angle.
+fn paper_values(problem: &Problem) -> BTreeMap<String, f64> {
+    let Some(f) = paper_fits(problem) else {
+        return BTreeMap::new();
+    };
+    [
+        crate::parameters::added_mass_coefficient(),
+        crate::parameters::peak_depth_ratio(),
+        crate::parameters::decay(),
+        crate::parameters::drag_coefficient(),
+    ]
+    .into_iter()
+    .filter_map(|k| Some((k.to_string(), paper_value(k, &f)?)))
+    .collect()
 }
 
 /// The paper's polynomial fits at the first trial's cone angle.

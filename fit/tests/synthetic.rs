@@ -250,7 +250,18 @@ fn a_bootstrap_gives_intervals_around_the_fit() {
         bootstrap: 40,
         ..FitOptions::default()
     };
-    let fit = calibrate(&exp, &options).unwrap();
+    // The progress line moves with every resample refitted, not only during the fit.
+    let seen = std::sync::Mutex::new(vec![]);
+    let sink = |p: &gannet_fit::solve::Progress| {
+        if let Some((k, n)) = p.bootstrap {
+            seen.lock().unwrap().push((k, n));
+        }
+    };
+    let fit = gannet_fit::calibrate_with_progress(&exp, &options, &sink).unwrap();
+    let mut seen = seen.into_inner().unwrap();
+    seen.sort();
+    let expected: Vec<(usize, usize)> = (1..=40).map(|k| (k, 40)).collect();
+    assert_eq!(seen, expected, "one report per resample, 1 to 40 of 40");
     let b = fit.report.bootstrap.as_ref().unwrap();
     assert_eq!(b.resamples, 40);
     assert!(b.failed <= 8, "{} failed", b.failed);

@@ -178,7 +178,12 @@ pub struct Series {
     pub look: Look,
     /// Symmetric error bars in y, one per point (empty: none).
     pub y_err: Vec<f64>,
+    /// The line's width (px).
+    pub width: u32,
 }
+
+/// The width (px) of a series' line unless it says otherwise, and of a legend's sample line.
+pub const LINE_WIDTH: u32 = 2;
 
 impl Series {
     pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, look: Look) -> Self {
@@ -187,7 +192,14 @@ impl Series {
             points,
             look,
             y_err: vec![],
+            width: LINE_WIDTH,
         }
+    }
+
+    /// The same series drawn `width` px wide (its legend entry too).
+    pub fn with_width(mut self, width: u32) -> Self {
+        self.width = width;
+        self
     }
 }
 
@@ -199,6 +211,8 @@ pub struct LegendEntry {
     pub look: Look,
     /// Drawn as a filled box of the look's colour: a band of a stacked plot.
     pub band: bool,
+    /// The sample line's width (px).
+    pub width: u32,
 }
 
 impl LegendEntry {
@@ -207,6 +221,7 @@ impl LegendEntry {
             label: label.into(),
             look,
             band: false,
+            width: LINE_WIDTH,
         }
     }
 
@@ -258,7 +273,10 @@ impl Panel {
             .series
             .iter()
             .filter(|s| !s.label.is_empty())
-            .map(|s| LegendEntry::new(s.label.clone(), s.look));
+            .map(|s| LegendEntry {
+                width: s.width,
+                ..LegendEntry::new(s.label.clone(), s.look)
+            });
         let rules = self
             .hlines
             .iter()
@@ -543,7 +561,7 @@ where
                 (l, _) => l,
             };
             if let Some(d) = line {
-                draw_line(area, vec![(6, y), (40, y)], d, c, 2)?;
+                draw_line(area, vec![(6, y), (40, y)], d, c, e.width)?;
             }
             if let Some(m) = e.look.marker {
                 draw_marker(area, (23, y), m, c)?;
@@ -738,11 +756,11 @@ where
             if y >= y_range.start && y <= y_range.end {
                 run.push(px(x, y));
             } else if !run.is_empty() {
-                draw_line(&area, std::mem::take(&mut run), d, c, 2)?;
+                draw_line(&area, std::mem::take(&mut run), d, c, s.width)?;
             }
         }
         if run.len() > 1 {
-            draw_line(&area, run, d, c, 2)?;
+            draw_line(&area, run, d, c, s.width)?;
         }
     }
     if let Some(m) = s.look.marker {

@@ -132,6 +132,7 @@ fn series(rows: &[Table3Result], q: &Quantity) -> Vec<Series> {
         points: measured.iter().map(|&(b, (m, _))| (b, m)).collect(),
         look: Look::points(Colour::Grey, EXPERIMENT),
         y_err: measured.iter().map(|&(_, (_, sd))| sd).collect(),
+        width: super::plot::LINE_WIDTH,
     });
     series
 }

@@ -81,24 +81,7 @@ pub fn run(experiments: &[Experiment], options: &FitOptions, out: &Path, json: b
     let typed = gannet_fit::family::fit_table(&polynomials)?;
     let mut table: String = header.iter().map(|h| format!("# {h}\n")).collect();
     table.push_str(&gannet_fit::family::fit_table_toml(&typed)?);
-    let report = FamilyReport {
-        angles: experiments
-            .iter()
-            .zip(&reports)
-            .map(|(e, (beta, r))| AngleReport {
-                beta_deg: *beta,
-                experiment: e.path.display().to_string(),
-                report: r,
-            })
-            .collect(),
-        polynomials: &polynomials,
-        cones_with_warnings: experiments
-            .iter()
-            .zip(&reports)
-            .filter(|(_, (_, r))| !r.warnings.is_empty())
-            .map(|(e, _)| e.path.display().to_string())
-            .collect(),
-    };
+    let report = family_report(experiments, &reports, &polynomials);
     let text = serde_json::to_string_pretty(&report)?;
     std::fs::create_dir_all(out).map_err(|e| anyhow!("creating {}: {e}", out.display()))?;
     let mut written = vec![];
@@ -121,6 +104,32 @@ pub fn run(experiments: &[Experiment], options: &FitOptions, out: &Path, json: b
         .map(|e| e.path.display().to_string())
         .collect();
     crate::output::stdout::print(&summary(&files, &reports, &polynomials, &written))
+}
+
+/// `family.json`'s content: each cone's report, the polynomials, the cones with warnings.
+fn family_report<'a>(
+    experiments: &[Experiment],
+    reports: &[(f64, &'a FitReport)],
+    polynomials: &'a [Polynomial],
+) -> FamilyReport<'a> {
+    FamilyReport {
+        angles: experiments
+            .iter()
+            .zip(reports)
+            .map(|(e, (beta, r))| AngleReport {
+                beta_deg: *beta,
+                experiment: e.path.display().to_string(),
+                report: r,
+            })
+            .collect(),
+        polynomials,
+        cones_with_warnings: experiments
+            .iter()
+            .zip(reports)
+            .filter(|(_, (_, r))| !r.warnings.is_empty())
+            .map(|(e, _)| e.path.display().to_string())
+            .collect(),
+    }
 }
 
 /// The family's text: each angle's RMS and values with its warnings, which cones carried

@@ -19,10 +19,16 @@ const FINE_POINTS: usize = 2000;
 pub fn calibrate(exp: &Experiment, options: &FitOptions) -> Result<Calibration> {
     let bar = progress_line(&exp.path);
     let show = |p: &Progress| {
-        bar.set_message(format!(
-            "evaluation {}, {} runs, RMS {:.4} g",
-            p.evaluations, p.runs, p.rms_g
-        ));
+        bar.set_message(match p.bootstrap {
+            None => format!(
+                "evaluation {}, {} runs, RMS {:.4} g",
+                p.evaluations, p.runs, p.rms_g
+            ),
+            Some((done, of)) => format!(
+                "fitted, RMS {:.4} g; bootstrap: {done} of {of} resamples refitted",
+                p.rms_g
+            ),
+        });
     };
     let fit = calibrate_with_progress(exp, options, &show);
     bar.finish_and_clear();
@@ -57,11 +63,10 @@ pub fn write_fit(fit: &Calibration, dir: &Path) -> Result<Vec<PathBuf>> {
             .iter()
             .map(|&i| fit.trace(i, FINE_POINTS))
             .collect::<gannet_fit::Result<Vec<_>>>()?;
-        let name = setting_name(&g.key);
         let file = dir.join(format!("fit_{}.png", file_name(&g.key)));
         figures.push((
             SettingTraces {
-                setting: name,
+                title: figure_title(fit, g.trials[0], &g.key)?,
                 traces,
                 rms_g: g.rms_g,
             },
@@ -77,17 +82,67 @@ pub fn write_fit(fit: &Calibration, dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(written)
 }
 
-/// `entry.height = 0.25`, the settings a group of trials shares; `all trials` for none.
+/// A figure's title: the cone, the setting and how the model was made, `45 deg cone, drop
+/// height 1 m: fitted model` (`: the scenario's law, scored (--no-fit)`, `, biases fitted
+/// (--fit-bias)`).
+fn figure_title(
+    fit: &Calibration,
+    trial: usize,
+    settings: &BTreeMap<String, serde_json::Value>,
+) -> Result<String> {
+    let t = &fit.problem.trials[trial];
+    let scenario = t.model.scenario(&fit.problem.fields, &fit.point.globals)?;
+    let beta = scenario.projectile.law().nose().beta_deg;
+    let mut parts = vec![format!("{beta} deg cone")];
+    parts.extend(
+        settings
+            .iter()
+            .filter(|(k, _)| k.as_str() != gannet_core::parameters::BETA.key)
+            .map(|(k, v)| setting(k, v)),
+    );
+    let model = match (fit.report.fitted, fit.report.bias == "fitted") {
+        (true, false) => "fitted model",
+        (true, true) => "fitted model, biases fitted (--fit-bias)",
+        (false, false) => "the scenario's law, scored (--no-fit)",
+        (false, true) => "the scenario's law, scored (--no-fit), biases fitted (--fit-bias)",
+    };
+    Ok(format!("{}: {model}", parts.join(", ")))
+}
+
+/// The settings a group of trials shares as a reader says them, `drop height 0.25 m`; `all
+/// trials` for none.
 pub fn setting_name(settings: &BTreeMap<String, serde_json::Value>) -> String {
     if settings.is_empty() {
         return "all trials".into();
     }
     settings
         .iter()
-        .map(|(k, v)| format!("{k} = {v}{}", unit_of(k)))
+        .map(|(k, v)| setting(k, v))
         .collect::<Vec<_>>()
         .join(", ")
 }
+
+/// One setting in words: the quantity's name (`drop height` for `entry.height`; the dotted
+/// key for a field without a short name), its value and its unit.
+fn setting(key: &str, value: &serde_json::Value) -> String {
+    let name = READER_NAMES
+        .iter()
+        .find(|(k, _)| *k == key)
+        .map_or(key, |(_, n)| n);
+    let value = value
+        .as_f64()
+        .map_or_else(|| value.to_string(), |v| v.to_string());
+    format!("{name} {value}{}", unit_of(key))
+}
+
+/// The settings a trial most often has, by the names a reader knows them by.
+const READER_NAMES: [(&str, &str); 5] = [
+    ("entry.height", "drop height"),
+    ("entry.speed", "entry speed"),
+    ("nose.beta_deg", "cone half-angle"),
+    ("water.rho", "water density"),
+    ("projectile.spring", "spring"),
+];
 
 /// ` m` for a field declared in metres (`entry.height`), nothing for a field undeclared or
 /// without a unit.

@@ -1,5 +1,6 @@
-//! The text summary of a fit: the parameters beside the paper's, the correlations, the RMS
-//! overall and per setting, the evaluations and the warnings.
+//! The text summary of a fit: the parameters beside the paper's (free and fixed, in the fit's
+//! order), the correlations in the same order, the RMS overall and per setting, the
+//! evaluations and the warnings.
 
 use std::path::PathBuf;
 
@@ -8,15 +9,20 @@ use gannet_fit::report::Correlation;
 
 use super::output::setting_name;
 
+/// `n thing` or `n things`.
+fn count(n: usize, thing: &str) -> String {
+    format!("{n} {thing}{}", if n == 1 { "" } else { "s" })
+}
+
 /// The text summary: the parameters beside the paper's, the correlations, the RMS overall and
 /// per setting, the evaluations, the warnings, and what was written.
 pub fn summary(r: &FitReport, written: &[PathBuf]) -> String {
     let mut lines = vec![format!(
-        "{} of {}: {} trials, {} samples, RMS {:.4} g ({})",
+        "{} of {}: {}, {}, RMS {:.4} g ({})",
         if r.fitted { "fit" } else { "score (--no-fit)" },
         r.experiment,
-        r.trials.len(),
-        r.samples,
+        count(r.trials.len(), "trial"),
+        count(r.samples, "sample"),
         r.rms_g,
         if r.bias == "fitted" {
             "biases fitted"
@@ -28,20 +34,30 @@ pub fn summary(r: &FitReport, written: &[PathBuf]) -> String {
     lines.extend(correlation(&r.correlation, "classical"));
     lines.extend(correlation(&r.correlation_cluster, "cluster-robust"));
     lines.push("RMS residual by setting:".into());
-    for g in r.settings_groups() {
+    let groups = r.settings_groups();
+    let width = groups
+        .iter()
+        .map(|g| setting_name(&g.key).len())
+        .max()
+        .unwrap_or(0);
+    for g in groups {
         lines.push(format!(
-            "  {:<28} {:.4} g over {} samples of {} trials",
+            "  {:<width$}  {:.4} g over {} of {}",
             setting_name(&g.key),
             g.rms_g,
-            g.samples,
-            g.trials.len()
+            count(g.samples, "sample"),
+            count(g.trials.len(), "trial"),
         ));
     }
     lines.push(format!(
-        "{} evaluations ({} runs of the core), {}converged: {}; {:.2} s",
-        r.evaluations,
-        r.runs,
-        if r.converged { "" } else { "not " },
+        "{} ({} of the core), {}: {}; {:.2} s",
+        count(r.evaluations, "evaluation"),
+        count(r.runs, "run"),
+        if r.converged {
+            "converged"
+        } else {
+            "did not converge"
+        },
         r.termination,
         r.wall_time_s
     ));
@@ -50,37 +66,86 @@ pub fn summary(r: &FitReport, written: &[PathBuf]) -> String {
     lines.join("\n") + "\n"
 }
 
-/// A number or `-` for none.
-fn number(v: Option<f64>, digits: usize) -> String {
-    v.map_or("-".into(), |v| format!("{v:.digits$}"))
+/// A number to five significant digits (at least four decimals below 1e4), or `-` for none.
+fn number(v: Option<f64>) -> String {
+    v.map_or("-".into(), |v| {
+        let digits = (4 - v.abs().log10().floor().max(0.0) as i32).max(0) as usize;
+        format!("{v:.digits$}")
+    })
 }
 
-/// The parameter table: value, classical and cluster-robust standard errors, the 95 % interval
-/// and the paper's value (appendix A) where the field has one.
+/// The free fields in the fit's order (that of the correlation matrices), then any the report
+/// holds beyond them.
+fn free_in_order(r: &FitReport) -> Vec<&String> {
+    let mut order: Vec<&String> = r
+        .correlation
+        .fields
+        .iter()
+        .filter(|f| r.params.contains_key(*f))
+        .collect();
+    let rest: Vec<&String> = r.params.keys().filter(|k| !order.contains(k)).collect();
+    order.extend(rest);
+    order
+}
+
+/// The parameter table: the free parameters in the fit's order (value, classical and
+/// cluster-robust standard errors, the 95 % interval, the paper's value where the field has
+/// one), then the fixed ones (`fixed`, the paper's value), columns as wide as their widest
+/// cell.
 pub fn parameters(r: &FitReport) -> Vec<String> {
-    if r.params.is_empty() {
-        let fixed = r.fixed.iter().map(|(f, v)| format!("{f} = {v:.5}"));
-        return vec![format!(
-            "no free parameter (the law's values: {})",
-            fixed.collect::<Vec<_>>().join(", ")
-        )];
+    let one_trial = r.trials.len() < 2;
+    let mut rows: Vec<[String; 6]> =
+        vec![["parameter", "value", "stderr", "cluster", "ci95", "paper"].map(String::from)];
+    for f in free_in_order(r) {
+        let p = &r.params[f];
+        let ci = if one_trial {
+            "n/a".to_string()
+        } else {
+            format!("[{}, {}]", number(p.ci95[0]), number(p.ci95[1]))
+        };
+        let name = if p.at_bound {
+            format!("{f} (on a bound)")
+        } else {
+            f.clone()
+        };
+        rows.push([
+            name,
+            number(Some(p.value)),
+            number(p.stderr),
+            number(p.stderr_cluster),
+            ci,
+            number(p.paper),
+        ]);
     }
-    let width = r.params.keys().map(String::len).max().unwrap_or(0);
-    let mut lines = vec![format!(
-        "  {:<width$}  {:>11} {:>10} {:>10}  {:<23} {:>9}",
-        "parameter", "value", "stderr", "cluster", "ci95", "paper"
-    )];
-    for (f, p) in &r.params {
-        let ci = format!("[{}, {}]", number(p.ci95[0], 5), number(p.ci95[1], 5));
-        lines.push(format!(
-            "  {f:<width$}  {:>11.5} {:>10} {:>10}  {ci:<23} {:>9}{}",
-            p.value,
-            number(p.stderr, 5),
-            number(p.stderr_cluster, 5),
-            number(p.paper, 4),
-            if p.at_bound { "  (on a bound)" } else { "" }
-        ));
+    for (f, v) in &r.fixed {
+        let paper = r.paper.get(f).copied();
+        rows.push([
+            f.clone(),
+            number(Some(*v)),
+            "fixed".into(),
+            String::new(),
+            String::new(),
+            number(paper),
+        ]);
     }
+    let widths: Vec<usize> = (0..6)
+        .map(|c| rows.iter().map(|row| row[c].len()).max().unwrap_or(0))
+        .collect();
+    let mut lines: Vec<String> = rows
+        .iter()
+        .map(|row| {
+            let cells: Vec<String> = row
+                .iter()
+                .zip(&widths)
+                .enumerate()
+                .map(|(c, (cell, w))| match c {
+                    0 | 4 => format!("{cell:<w$}"),
+                    _ => format!("{cell:>w$}"),
+                })
+                .collect();
+            format!("  {}", cells.join("  ").trim_end())
+        })
+        .collect();
     lines.push(format!("  ci95: {}", r.ci95_method));
     lines
 }
@@ -102,7 +167,7 @@ pub fn correlation(c: &Correlation, kind: &str) -> Vec<String> {
     for (i, (f, row)) in c.fields.iter().zip(&c.matrix).enumerate() {
         let cells: String = row
             .iter()
-            .map(|v| format!(" {:>7}", number(*v, 3)))
+            .map(|v| format!(" {:>7}", v.map_or("-".into(), |v| format!("{v:.3}"))))
             .collect();
         lines.push(format!("  {f:<width$} [{}]{cells}", i + 1));
     }
