@@ -99,8 +99,11 @@ An experiment file (see examples/fit45.toml):
   [[trials]]
   file = \"SR45100_1.csv\"        # CSV, or a MATLAB 5 MAT-file with variable = \"SR451001\"
   \"entry.height\" = 1.0          # the scenario keys that differ for this trial, dotted
-Per trial the contact time is fitted and the accelerometer's bias measured on the free fall
-before contact (see --fit-bias); the model is compared with each sample interval's mean.
+Without a [record] table (or a key of it) the authors' layout is read: time = 0, force = 1,
+unit = \"g\", sensor = 1, the records beside the experiment file.
+Per trial the contact time is fitted (within 3 ms of the slam detected on its record) and the
+accelerometer's bias measured on the free fall before contact (see --fit-bias); the model is
+compared with each sample interval's mean.
 
 Outputs in DIR:
   fit.toml   the experiment's [base] scenario with the fitted fields and all four [nose.fit]
