@@ -876,7 +876,8 @@ fn records_without_a_slam_or_in_milliseconds_are_named() {
             "cone45_0.csv",
             "no slam found",
             "times -0.0500 to 0.0611 s",
-            "-0.002..0.03",
+            "largest reading is 0.013 g",
+            "-0.0020..0.0300",
         ],
         &out,
     );

@@ -225,7 +225,7 @@ fn record_format(file: &str, t: &toml::Table) -> Result<RecordFormat> {
             "force" => f.force = column(file, &field, v)?,
             "unit" => {
                 f.unit = v.as_str().and_then(ForceUnit::parse).ok_or_else(|| {
-                    input(format!("{file}: {field} = {v}: \"g\" or \"m/s2\""))
+                    input(format!("{file}: {field} = {v}: allowed: \"g\" or \"m/s2\""))
                 })?
             }
             "sensor" => {

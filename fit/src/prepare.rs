@@ -279,15 +279,23 @@ pub fn contact_estimate(
     window: (f64, f64),
 ) -> Result<f64> {
     let level = ONSET_FRACTION * slam.peak_g;
-    match slam_half_rise(clock, reading_g, level, slam.search_span) {
-        Some(d) => Ok(d - slam.half_rise),
-        None => Err(input(format!(
-            "{name}: no slam found in the record (times {:.4} to {:.4} s): it never rises through {level:.3} g ({ONSET_FRACTION} of the model's peak of {:.3} g) after {QUIET} s of free fall below a third of that; the fit window {}..{} s is placed around the slam found",
-            clock[0],
-            clock[clock.len() - 1],
-            slam.peak_g,
-            window.0,
-            window.1
-        ))),
+    if let Some(d) = slam_half_rise(clock, reading_g, level, slam.search_span) {
+        return Ok(d - slam.half_rise);
     }
+    let (at, top) = reading_g
+        .iter()
+        .enumerate()
+        .fold(
+            (0, f64::NEG_INFINITY),
+            |b, (i, v)| if *v > b.1 { (i, *v) } else { b },
+        );
+    Err(input(format!(
+        "{name}: no slam found in the record (times {:.4} to {:.4} s): it never rises through {level:.3} g ({ONSET_FRACTION} of the model's peak of {:.3} g) after {QUIET} s of free fall below a third of that (its largest reading is {top:.3} g, at {:.4} s: check record.force and record.unit, and that the record starts {QUIET} s or more before contact); the fit window {:.4}..{:.4} s is placed around the slam found",
+        clock[0],
+        clock[clock.len() - 1],
+        slam.peak_g,
+        clock[at],
+        window.0,
+        window.1
+    )))
 }
