@@ -3,11 +3,9 @@
 //! A bounded global `x` in `[lo, hi]` is `x = lo + (hi - lo) (1 + sin(theta)) / 2` (the
 //! transformation of MINUIT and lmfit): every `theta` is inside the bounds, the middle of the
 //! bounds is `theta = 0`, and the whole interval spans `theta` in `[-pi/2, pi/2]`, so every
-//! global is of order one whatever its unit. A contact time moves in units of
-//! [`CONTACT_SCALE`] from its first estimate, a bias in units of [`BIAS_SCALE`].
-
-/// The unit of a contact time's internal coordinate (s): a millisecond.
-pub const CONTACT_SCALE: f64 = 1e-3;
+//! global is of order one whatever its unit. A contact time is bounded the same way, within
+//! [`crate::nuisance::CONTACT_SLACK`] of the one detected on its record's slam; a bias moves in
+//! units of [`BIAS_SCALE`].
 /// The unit of a bias's internal coordinate (g).
 pub const BIAS_SCALE: f64 = 1e-2;
 
@@ -38,9 +36,12 @@ impl Bounded {
         (self.hi - self.lo) * 0.5 * theta.cos()
     }
 
-    /// Whether `x` lies on a bound, to within `1e-6` of the interval.
+    /// Whether `x` lies on a bound, to within `1e-4` of the interval. Near a bound the map
+    /// is flat (`x - hi ~ (theta - pi/2)^2`), so the optimiser stops short of it by up to
+    /// `1e-6` of the interval (measured: 7.4e-7 for a coefficient pressed on its bound); a
+    /// value that close has its errors cut by the bound all the same.
     pub fn on_bound(&self, x: f64) -> bool {
-        let tol = 1e-6 * (self.hi - self.lo);
+        let tol = 1e-4 * (self.hi - self.lo);
         x <= self.lo + tol || x >= self.hi - tol
     }
 }

@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Instant;
 
-use crate::bootstrap::{Bootstrap, bootstrap};
+use crate::bootstrap::{Bootstrap, bootstrap, bootstrap_with_progress};
 use crate::error::{FitError, Result, input};
 use crate::experiment::Experiment;
 use crate::options::FitOptions;
@@ -47,6 +47,7 @@ pub fn calibrate_with_progress(
     let clock = Instant::now();
     let free = options.free_parameters();
     check_fields(&free, &options.fixed)?;
+    check_options(exp, options)?;
     let models = trial_models(exp, &options.fixed)?;
     let globals = initial_globals(&models[0], &free)?;
     let prep = Preparation {
@@ -61,9 +62,17 @@ pub fn calibrate_with_progress(
     let bounds = free.iter().map(|p| (p.lower, p.upper)).collect();
     let problem = Problem::new(fields, bounds, trials, options.fit_bias);
     let (problem, solution, evaluations) = solve_settled(problem, start, progress)?;
-    let boot = (options.bootstrap > 0)
-        .then(|| bootstrap(&problem, &solution.point, options.bootstrap, options.seed));
     let summary: Summary = summarise(&problem, &solution.point)?;
+    let boot = (options.bootstrap > 0).then(|| {
+        let rms_g = crate::summary::rms(&summary.residuals);
+        resample(
+            &problem,
+            &solution.point,
+            options,
+            (evaluations, rms_g),
+            progress,
+        )
+    });
     let report = crate::summary::report(&crate::summary::ReportInputs {
         experiment: exp.path.display().to_string(),
         free: &free,
@@ -84,6 +93,65 @@ pub fn calibrate_with_progress(
         fixed: options.fixed.clone(),
     })
 }
+
+/// The bootstrap of `options` around `best`, reporting each resample refitted to `progress`
+/// beside the fit's `(evaluations, rms_g)`.
+fn resample(
+    problem: &Problem,
+    best: &Point,
+    options: &FitOptions,
+    (evaluations, rms_g): (usize, f64),
+    progress: ProgressSink<'_>,
+) -> Bootstrap {
+    let done = |k: usize| {
+        progress(&Progress {
+            evaluations,
+            runs: problem.runs(),
+            rms_g,
+            bootstrap: Some((k, options.bootstrap)),
+        })
+    };
+    bootstrap_with_progress(problem, best, options.bootstrap, options.seed, &done)
+}
+
+/// Refuse a window that ends before contact (nothing of the slam in it), and a bootstrap with
+/// nothing to resample.
+fn check_options(exp: &Experiment, options: &FitOptions) -> Result<()> {
+    if let Some((a, b)) = options.window {
+        if b <= 0.0 {
+            return Err(input(format!(
+                "--window {a}..{b}: ends before contact (0 s), with nothing of the slam in it; allowed: FROM..TO with TO > 0, e.g. -0.002..0.03"
+            )));
+        }
+    }
+    if options.bootstrap > 0 {
+        if !options.fit_law {
+            return Err(input(format!(
+                "--bootstrap {} with --no-fit: nothing is fitted to resample; allowed: no --bootstrap with --no-fit",
+                options.bootstrap
+            )));
+        }
+        if exp.trials.len() < 2 {
+            return Err(input(format!(
+                "--bootstrap {}: {} lists one trial, and resampling one trial gives it back each time; allowed: a bootstrap over 2 or more trials",
+                options.bootstrap,
+                exp.path.display()
+            )));
+        }
+        if options.bootstrap < MIN_BOOTSTRAP {
+            return Err(input(format!(
+                "--bootstrap {}: too few resamples for a 95 % interval; allowed: 0 (none) or {MIN_BOOTSTRAP} and more",
+                options.bootstrap
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// The fewest bootstrap resamples: the 95 % interval's ends are the 2.5 and 97.5 percentiles
+/// of the refits, and below 40 resamples the 2.5 percentile lies below the second smallest
+/// refit (it is then an extrapolation of the smallest one or two, not a percentile).
+pub const MIN_BOOTSTRAP: usize = 40;
 
 /// Refuse a field both free and fixed, or free twice.
 fn check_fields(free: &[FreeParameter], fixed: &[(String, f64)]) -> Result<()> {

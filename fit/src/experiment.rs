@@ -225,7 +225,7 @@ fn record_format(file: &str, t: &toml::Table) -> Result<RecordFormat> {
             "force" => f.force = column(file, &field, v)?,
             "unit" => {
                 f.unit = v.as_str().and_then(ForceUnit::parse).ok_or_else(|| {
-                    input(format!("{file}: {field} = {v}: \"g\" or \"m/s2\""))
+                    input(format!("{file}: {field} = {v}: allowed: \"g\" or \"m/s2\""))
                 })?
             }
             "sensor" => {
@@ -280,6 +280,11 @@ fn trial(file: &str, dir: &Path, i: usize, v: &toml::Value) -> Result<TrialSpec>
         }
     };
     let is_mat = record.to_ascii_lowercase().ends_with(".mat");
+    if let (false, Some(v)) = (is_mat, &variable) {
+        return Err(input(format!(
+            "{file}: trials[{i}].variable = {v:?}: applies only to MAT-files (.mat), and {record} is read as CSV; allowed: no variable for a CSV record (its columns are record.time and record.force)"
+        )));
+    }
     if is_mat && variable.is_none() {
         return Err(input(format!(
             "{file}: trials[{i}].variable: missing (the matrix of this trial in {record})"

@@ -57,6 +57,9 @@ pub struct TrialReport {
     pub rms_g: f64,
     /// The record's time at which the model's contact happens (s).
     pub t0_s: f64,
+    /// The contact time detected on the record's slam (s), where the fit started; `t0_s` stays
+    /// within 3 ms of it.
+    pub t0_detected_s: f64,
     /// Its standard error (s), classical.
     pub t0_stderr_s: Option<f64>,
     /// The record's free-fall reading that is subtracted (g).
@@ -93,6 +96,9 @@ pub struct FitReport {
     pub params: BTreeMap<String, ParamReport>,
     /// Fields held fixed, with their values (the law's four fit values among them).
     pub fixed: BTreeMap<String, f64>,
+    /// The paper's values (appendix A, at the first trial's cone) of the law's four fit fields,
+    /// free or fixed.
+    pub paper: BTreeMap<String, f64>,
     /// Correlation of the free parameters, from the classical covariance.
     pub correlation: Correlation,
     /// The same from the cluster-robust covariance.

@@ -11,7 +11,7 @@
 use levenberg_marquardt::{LeastSquaresProblem, LevenbergMarquardt, TerminationReason};
 use nalgebra::{DMatrix, DVector, Dyn, Owned};
 
-use crate::bounded::{BIAS_SCALE, Bounded, CONTACT_SCALE};
+use crate::bounded::{BIAS_SCALE, Bounded};
 use crate::error::{FitError, Result};
 use crate::model::IntervalForces;
 use crate::problem::{Point, Problem};
@@ -34,6 +34,8 @@ pub struct Progress {
     pub runs: usize,
     /// The RMS residual (g) at the latest point.
     pub rms_g: f64,
+    /// During the bootstrap, after the fit: resamples refitted so far and asked for.
+    pub bootstrap: Option<(usize, usize)>,
 }
 
 /// A progress sink; it may be called from any thread.
@@ -83,9 +85,40 @@ pub fn solve(problem: &Problem, start: &Point, progress: ProgressSink<'_>) -> Re
     Ok(Solution {
         point: lm.point,
         evaluations: report.number_of_evaluations,
-        termination: format!("{:?}", report.termination),
+        termination: in_words(&report.termination),
         converged,
     })
+}
+
+/// Why the optimiser stopped, in words (the tolerances are [`solve`]'s).
+pub fn in_words(t: &TerminationReason) -> String {
+    match t {
+        TerminationReason::Converged {
+            ftol: true,
+            xtol: true,
+        } => "the sum of squares and the step both stopped changing (ftol 1e-5, xtol 1e-4)".into(),
+        TerminationReason::Converged { ftol: true, .. } => {
+            "the sum of squares stopped changing (by less than 1e-5 of itself)".into()
+        }
+        TerminationReason::Converged { .. } => {
+            "the step stopped changing the parameters (by less than 1e-4 of their scale)".into()
+        }
+        TerminationReason::Orthogonal => {
+            "the residuals are orthogonal to every parameter's column (gradient below 1e-10)".into()
+        }
+        TerminationReason::ResidualsZero => "the residuals are zero".into(),
+        TerminationReason::NoImprovementPossible(why) => {
+            format!("no further improvement possible ({why})")
+        }
+        TerminationReason::LostPatience => {
+            "the optimiser gave up after its most evaluations, 20 (n + 1) for n unknowns".into()
+        }
+        TerminationReason::Numerical(why) => format!("a numerical failure ({why})"),
+        TerminationReason::User(why) => format!("stopped: {why}"),
+        TerminationReason::NoParameters => "nothing to fit".into(),
+        TerminationReason::NoResiduals => "no samples to fit".into(),
+        TerminationReason::WrongDimensions(why) => format!("a dimension mismatch ({why})"),
+    }
 }
 
 /// The problem as the optimiser sees it: scaled, bounded coordinates.
@@ -93,6 +126,9 @@ struct Internal<'a> {
     problem: &'a Problem,
     start: Point,
     bounds: Vec<Bounded>,
+    /// Each trial's contact time, bounded near its detected slam (see
+    /// [`crate::problem::PreparedTrial::contact_bounds`]).
+    contacts: Vec<Bounded>,
     x: DVector<f64>,
     point: Point,
     forces: Option<Vec<IntervalForces>>,
@@ -109,14 +145,27 @@ impl<'a> Internal<'a> {
             .iter()
             .map(|&(lo, hi)| Bounded { lo, hi })
             .collect();
+        let contacts: Vec<Bounded> = problem
+            .trials
+            .iter()
+            .map(|t| {
+                let (lo, hi) = t.contact_bounds();
+                Bounded { lo, hi }
+            })
+            .collect();
         let mut x = DVector::from_element(problem.unknowns(), ORIGIN);
         for (i, b) in bounds.iter().enumerate() {
             x[i] = ORIGIN + b.theta(start.globals[i]);
+        }
+        let g = bounds.len();
+        for (i, c) in contacts.iter().enumerate() {
+            x[g + i] = ORIGIN + c.theta(start.t0[i]);
         }
         Internal {
             problem,
             start: start.clone(),
             bounds,
+            contacts,
             x,
             point: start.clone(),
             forces: None,
@@ -136,7 +185,7 @@ impl<'a> Internal<'a> {
             p.globals[i] = b.value(x[i] - ORIGIN);
         }
         for i in 0..n {
-            p.t0[i] = self.start.t0[i] + CONTACT_SCALE * (x[g + i] - ORIGIN);
+            p.t0[i] = self.contacts[i].value(x[g + i] - ORIGIN);
             if self.problem.fit_bias {
                 p.bias[i] = self.start.bias[i] + BIAS_SCALE * (x[g + n + i] - ORIGIN);
             }
@@ -151,7 +200,7 @@ impl<'a> Internal<'a> {
         let mut s: Vec<f64> = (0..g)
             .map(|i| self.bounds[i].slope(self.x[i] - ORIGIN))
             .collect();
-        s.extend(std::iter::repeat_n(CONTACT_SCALE, n));
+        s.extend((0..n).map(|i| self.contacts[i].slope(self.x[g + i] - ORIGIN)));
         if self.problem.fit_bias {
             s.extend(std::iter::repeat_n(BIAS_SCALE, n));
         }
@@ -185,6 +234,7 @@ impl LeastSquaresProblem<f64, Dyn, Dyn> for Internal<'_> {
             evaluations: self.evaluations,
             runs: self.problem.runs(),
             rms_g: (self.residuals.norm_squared() / m.max(1) as f64).sqrt(),
+            bootstrap: None,
         });
     }
 

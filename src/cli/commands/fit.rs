@@ -99,8 +99,11 @@ An experiment file (see examples/fit45.toml):
   [[trials]]
   file = \"SR45100_1.csv\"        # CSV, or a MATLAB 5 MAT-file with variable = \"SR451001\"
   \"entry.height\" = 1.0          # the scenario keys that differ for this trial, dotted
-Per trial the contact time is fitted and the accelerometer's bias measured on the free fall
-before contact (see --fit-bias); the model is compared with each sample interval's mean.
+Without a [record] table (or a key of it) the authors' layout is read: time = 0, force = 1,
+unit = \"g\", sensor = 1, the records beside the experiment file.
+Per trial the contact time is fitted (within 3 ms of the slam detected on its record) and the
+accelerometer's bias measured on the free fall before contact (see --fit-bias); the model is
+compared with each sample interval's mean.
 
 Outputs in DIR:
   fit.toml   the experiment's [base] scenario with the fitted fields and all four [nose.fit]
@@ -129,7 +132,7 @@ fn vary_help() -> String {
         .collect();
     format!(
         "Free a numeric scenario field within bounds, FIELD=LO..HI (repeatable), e.g. the \
-         stiffness of a sprung body, projectile.spring=2000..30000. The fields given replace the \
+         stiffness of a sprung body, projectile.stiffness=2000..30000. The fields given replace the \
          default free set, the paper's appendix A: {} (the drag coefficient held at the paper's \
          cubic, A 1).",
         set.join(", ")
@@ -208,6 +211,11 @@ pub fn run(a: &FitArgs) -> Result<()> {
         bail!(
             "{} experiment files: fit one at a time, or several cones with --family",
             a.experiments.len()
+        );
+    }
+    if a.family && a.no_fit {
+        bail!(
+            "--family with --no-fit: the family fits polynomials in the cone angle through each cone's fitted values, and --no-fit fits none; allowed: --family alone, or --no-fit on one experiment file at a time"
         );
     }
     if a.no_fit && !a.vary.is_empty() {
