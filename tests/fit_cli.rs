@@ -910,3 +910,29 @@ fn one_trial_says_its_interval_is_not_given_and_why() {
         &refused_out,
     );
 }
+
+#[test]
+fn a_spring_freed_on_a_rigid_base_is_said_to_make_a_sprung_body() {
+    let d = scratch("fit-rigid-sprung");
+    let exp = synthetic_cone(&d, "cone45", 45.0, TRUTH_45, &[0.5]);
+    let note = "projectile.spring is varied on a rigid base";
+    let rigid = json(&["fit", path(&exp), "--json", "--out", path(&d.join("rigid"))]);
+    let said = |r: &Value| {
+        r["warnings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .any(|w| w.as_str().unwrap().contains(note))
+    };
+    assert!(!said(&rigid), "{}", rigid["warnings"]);
+    let sprung = json(&[
+        "fit",
+        path(&exp),
+        "--vary",
+        "projectile.spring=2000..30000",
+        "--json",
+        "--out",
+        path(&d.join("sprung")),
+    ]);
+    assert!(said(&sprung), "{}", sprung["warnings"]);
+}

@@ -263,7 +263,24 @@ fn warnings(x: &ReportInputs<'_>, params: &BTreeMap<String, ParamReport>) -> Vec
         w.push("one trial: no cluster-robust errors and no bootstrap (both resample trials): the ci95 is not given".into());
     }
     w.extend(window_warnings(x));
+    w.extend(rigid_made_sprung(x));
     w
+}
+
+/// A rigid base whose spring is freed is a different body: a nose and a rear body on a spring.
+fn rigid_made_sprung(x: &ReportInputs<'_>) -> Option<String> {
+    let key = gannet_core::scenario::SPRING_KEY;
+    if !x.problem.fields.iter().any(|f| f == key) {
+        return None;
+    }
+    let projectile = x.problem.trials.first()?.model.table.get("projectile");
+    let spring = projectile
+        .and_then(|p| p.get("spring"))
+        .and_then(|s| s.as_str());
+    let chain = projectile.is_some_and(|p| p.get("masses").is_some());
+    (!chain && spring.is_none_or(|s| s == "rigid")).then(|| format!(
+        "{key} is varied on a rigid base: the fitted body is a nose and a rear body on a spring of that stiffness (two segments, with a sprung body's window), not the base's rigid body"
+    ))
 }
 
 /// A window over the free fall the bias is measured on, and contact times on their bounds.
