@@ -43,6 +43,8 @@ const RAPIER: &[&str] = &["rapier_plugin/src/lib.rs"];
 const FIT: &[&str] = &["fit/src/lib.rs"];
 /// The crate roots of the root package: the library the examples share, and the binary.
 const CLI: &[&str] = &["src/lib.rs", "src/main.rs"];
+/// The crate root of gannet-python, the Python package's extension module.
+const PYTHON: &[&str] = &["python/src/lib.rs"];
 
 #[test]
 fn core_functions_are_short() {
@@ -92,6 +94,16 @@ fn cli_functions_are_short() {
 #[test]
 fn cli_has_no_import_circles() {
     assert_no_import_circles(CLI);
+}
+
+#[test]
+fn python_functions_are_short() {
+    assert_functions_are_short(PYTHON);
+}
+
+#[test]
+fn python_has_no_import_circles() {
+    assert_no_import_circles(PYTHON);
 }
 
 /// Reads a source file by its path from the workspace root; `None` if there is none.

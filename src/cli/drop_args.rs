@@ -76,10 +76,15 @@ impl DropArgs {
     /// The scenario: the file (or the paper's 60 deg firm prototype at 3.1 m/s), with the flags
     /// set on its fields; a flag fills a field the file leaves out.
     pub fn spec(&self) -> Result<ScenarioSpec> {
-        let mut spec = match &self.scenario {
+        let spec = match &self.scenario {
             Some(f) => read_scenario(f)?,
             None => ScenarioSpec::paper_default(),
         };
+        Ok(self.apply(spec))
+    }
+
+    /// `spec` with the flags set on its fields (a flag fills a field `spec` leaves out).
+    pub fn apply(&self, mut spec: ScenarioSpec) -> ScenarioSpec {
         if let Some(c) = self.cone {
             spec.nose.beta_deg = Some(c);
         }
@@ -98,12 +103,17 @@ impl DropArgs {
         if let Some(d) = self.duration {
             spec.run.duration = d;
         }
-        Ok(spec)
+        spec
     }
 
     /// The checked scenario; an error about a field a flag set starts with the flag.
     pub fn scenario(&self) -> Result<Scenario> {
-        let spec = self.spec()?;
+        self.build(&self.spec()?)
+    }
+
+    /// `spec` checked and built (with the flags already set on it: [`Self::apply`]); an error
+    /// about a field a flag set starts with the flag.
+    pub fn build(&self, spec: &ScenarioSpec) -> Result<Scenario> {
         spec.build()
             .map_err(|e| name_the_flag(e, |flag| self.given(flag)))
     }

@@ -8,6 +8,13 @@ use std::process::ExitCode;
 /// An error as one line on stderr, exit code 2: the lines of `message` joined (a closed stderr
 /// is ignored: nothing else could report it).
 pub fn error(message: &str) -> ExitCode {
+    let _ = writeln!(std::io::stderr(), "error: {}", one_line(message));
+    ExitCode::from(2)
+}
+
+/// The lines of `message` joined into one, as [`error`] prints it (and the Python package
+/// raises it).
+pub fn one_line(message: &str) -> String {
     let mut line = String::new();
     for l in message.lines().map(str::trim).filter(|l| !l.is_empty()) {
         if !line.is_empty() {
@@ -15,8 +22,7 @@ pub fn error(message: &str) -> ExitCode {
         }
         line += l;
     }
-    let _ = writeln!(std::io::stderr(), "error: {line}");
-    ExitCode::from(2)
+    line
 }
 
 /// clap's usage error `e` for the command `cmd` in one line (exit code 2): its message, its tip,

@@ -22,21 +22,30 @@ pub const PLOT_POINTS: usize = 20_000;
 /// (its folder must exist); the run's metrics.
 pub fn write_csv(sc: &Scenario, path: &Path) -> Result<Metrics> {
     sc.sample_count(sc.output_interval)?;
+    let file = crate::output::paths::create(path)?;
+    write_csv_to(sc, file, &path.display().to_string())
+}
+
+/// Stream the time series of `sc`, every `sc.output_interval` seconds, as CSV into `sink`
+/// (`what` names it in an error: a file's path); the run's metrics. [`write_csv`] and the
+/// Python package's `simulate` write through this one writer, so their columns and digits are
+/// the same.
+pub fn write_csv_to(sc: &Scenario, sink: impl Write, what: &str) -> Result<Metrics> {
+    sc.sample_count(sc.output_interval)?;
     let p = &sc.projectile;
     let u0 = sc.entry.impact_speed(p.law().water().g);
     let columns = observe::columns(p.segments());
-    let file = crate::output::paths::create(path)?;
-    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
+    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(sink));
     // A closed pipe (`--csv /dev/stdout | head`) ends the command quietly.
     let io_fail = |e: std::io::Error| match e.kind() {
         std::io::ErrorKind::BrokenPipe => anyhow!(crate::output::stdout::ClosedPipe),
-        _ => anyhow!("writing {}: {e}", path.display()),
+        _ => anyhow!("writing {what}: {e}"),
     };
     let fail = |e: csv::Error| match e.kind() {
         csv::ErrorKind::Io(io) if io.kind() == std::io::ErrorKind::BrokenPipe => {
             anyhow!(crate::output::stdout::ClosedPipe)
         }
-        _ => anyhow!("writing {}: {e}", path.display()),
+        _ => anyhow!("writing {what}: {e}"),
     };
     w.write_record(columns.iter().map(|c| c.header()))
         .map_err(fail)?;

@@ -1,7 +1,7 @@
 //! Many runs at once: a sweep run in parallel, one [`RunResult`] per run, and its CSV. Its
 //! figures are [`crate::figures::sweep`]'s.
 
-use std::io::IsTerminal;
+use std::io::{IsTerminal, Write};
 use std::path::Path;
 
 use anyhow::{Context, Result, anyhow};
@@ -141,7 +141,13 @@ pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {
 /// The folder of `path` must exist.
 pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
     let file = crate::output::paths::create(path)?;
-    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(file));
+    write_csv_to(results, file, &path.display().to_string())
+}
+
+/// [`write_csv`]'s rows into `sink` (`what` names it in an error: a file's path). The Python
+/// package's sweeps write through this one writer, so their frames hold the CLI's digits.
+pub fn write_csv_to(results: &[RunResult], sink: impl Write, what: &str) -> Result<()> {
+    let mut w = csv::Writer::from_writer(std::io::BufWriter::new(sink));
     let keys: Vec<String> = results
         .first()
         .map(|r| r.settings.iter().map(|(k, _)| k.clone()).collect())
@@ -153,7 +159,7 @@ pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
             .iter()
             .map(|m| format!("{} [{}]", m.quantity.name, m.quantity.unit)),
     );
-    let fail = |e: csv::Error| anyhow!("writing {}: {e}", path.display());
+    let fail = |e: csv::Error| anyhow!("writing {what}: {e}");
     w.write_record(&head).map_err(fail)?;
     for r in results {
         let m = &r.metrics;
@@ -169,7 +175,6 @@ pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
         );
         w.write_record(&row).map_err(fail)?;
     }
-    w.flush()
-        .with_context(|| format!("writing {}", path.display()))?;
+    w.flush().with_context(|| format!("writing {what}"))?;
     Ok(())
 }

@@ -73,14 +73,7 @@ pub fn run(a: &LawArgs) -> Result<()> {
 /// The grid's points `(depth, velocity)`, depth by depth, each value checked against its
 /// declaration; at most [`MAX_POINTS`].
 fn grid(a: &LawArgs) -> Result<Vec<(f64, f64)>> {
-    for (flag, q, values) in [
-        ("--depth", &DEPTH, &a.depth),
-        ("--velocity", &VELOCITY, &a.velocity),
-    ] {
-        for &v in values {
-            q.check(v).map_err(|e| anyhow!("{flag}: {e}"))?;
-        }
-    }
+    check_inputs("--depth", &a.depth, "--velocity", &a.velocity)?;
     let n = a.depth.len() * a.velocity.len();
     if n > MAX_POINTS {
         bail!(
@@ -93,8 +86,47 @@ fn grid(a: &LawArgs) -> Result<Vec<(f64, f64)>> {
         .collect())
 }
 
+/// Each depth and velocity checked against its declaration; an error starts with the name the
+/// caller gave the values (`--depth`, or the Python package's `depth`).
+pub fn check_inputs(
+    depth_name: &str,
+    depths: &[f64],
+    velocity_name: &str,
+    velocities: &[f64],
+) -> Result<()> {
+    for (name, q, values) in [
+        (depth_name, &DEPTH, depths),
+        (velocity_name, &VELOCITY, velocities),
+    ] {
+        for &v in values {
+            q.check(v).map_err(|e| anyhow!("{name}: {e}"))?;
+        }
+    }
+    Ok(())
+}
+
+/// The names of a point's values, in [`point`]'s order: the depth, the velocity, then every
+/// output of the law as the core declares it (the keys of `--json`'s objects).
+pub fn names() -> Vec<&'static str> {
+    [DEPTH.name, VELOCITY.name]
+        .into_iter()
+        .chain(OUTPUTS.iter().map(|o| o.quantity.name))
+        .collect()
+}
+
+/// The law at depth `s` and velocity `v`: `s`, `v`, then every output, in [`names`]' order.
+pub fn point(law: &WaterEntryLaw, s: f64, v: f64) -> [f64; 2 + OUTPUTS.len()] {
+    let f = law.evaluate(s, v);
+    let mut values = [s; 2 + OUTPUTS.len()];
+    values[1] = v;
+    for (slot, o) in values[2..].iter_mut().zip(OUTPUTS) {
+        *slot = (o.value)(&f);
+    }
+    values
+}
+
 /// A force too large for a number is refused, naming the input that gave it.
-fn finite_forces(law: &WaterEntryLaw, points: &[(f64, f64)]) -> Result<()> {
+pub fn finite_forces(law: &WaterEntryLaw, points: &[(f64, f64)]) -> Result<()> {
     for &(s, v) in points {
         let f = law.evaluate(s, v);
         if let Some(o) = OUTPUTS.iter().find(|o| !(o.value)(&f).is_finite()) {
@@ -115,13 +147,11 @@ fn json_rows(law: &WaterEntryLaw, points: &[(f64, f64)]) -> Vec<serde_json::Valu
     points
         .iter()
         .map(|&(s, v)| {
-            let f = law.evaluate(s, v);
-            let mut row = serde_json::Map::new();
-            row.insert(DEPTH.name.into(), s.into());
-            row.insert(VELOCITY.name.into(), v.into());
-            for o in OUTPUTS {
-                row.insert(o.quantity.name.into(), (o.value)(&f).into());
-            }
+            let row: serde_json::Map<String, serde_json::Value> = names()
+                .into_iter()
+                .zip(point(law, s, v))
+                .map(|(name, x)| (name.to_string(), x.into()))
+                .collect();
             row.into()
         })
         .collect()

@@ -58,12 +58,18 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         }
     }
     if a.json {
-        let mut v = serde_json::to_value(&m)?;
-        v["spring"] = sc.spring.map(|s| s.label()).into();
-        crate::out!("{}", serde_json::to_string(&v)?);
+        crate::out!("{}", json(&sc, &m)?);
         return Ok(());
     }
     crate::output::stdout::print(&text(&sc, &m))
+}
+
+/// `--json`'s line: the metrics as one JSON object (SI units), with the scenario's spring (its
+/// label, or null for a custom chain). The Python package's `simulate` reports this same text.
+pub fn json(sc: &Scenario, m: &Metrics) -> Result<String> {
+    let mut v = serde_json::to_value(m)?;
+    v["spring"] = sc.spring.map(|s| s.label()).into();
+    Ok(serde_json::to_string(&v)?)
 }
 
 /// The metrics as text, with the same names as the JSON.

@@ -1,0 +1,56 @@
+"""Type stubs of the Rust extension ``gannet._gannet``; use the package ``gannet``, which
+wraps these calls with numpy and pandas."""
+
+from typing import List, Optional, Tuple
+
+class ScenarioError(ValueError):
+    """Bad input: the CLI's one-line message naming the field, the value and what is allowed."""
+
+class Scenario:
+    """A checked scenario (``gannet.Scenario`` wraps it)."""
+
+    @property
+    def segments(self) -> int: ...
+    def title(self) -> str: ...
+    def to_json(self) -> str: ...
+
+def scenario(
+    path: Optional[str] = None,
+    table_json: Optional[str] = None,
+    cone: Optional[float] = None,
+    spring: Optional[str] = None,
+    damping: Optional[float] = None,
+    speed: Optional[float] = None,
+    height: Optional[float] = None,
+    duration: Optional[float] = None,
+) -> Scenario:
+    """The scenario of a file or of a JSON table, with the drop flags set, checked."""
+
+def simulate(scenario: Scenario, series: bool = True) -> Tuple[str, Optional[bytes]]:
+    """The drop's ``gannet simulate --json`` line and, with ``series``, its ``--csv`` text."""
+
+def law(
+    depth: bytes,
+    velocity: bytes,
+    beta_deg: Optional[float] = None,
+    diameter: Optional[float] = None,
+    h_body: Optional[float] = None,
+) -> Tuple[List[str], bytes]:
+    """The law at each (depth, velocity) of two equal-length float64 buffers: the names of the
+    values and the values, one column after another, as float64 bytes."""
+
+def sweep(path: Optional[str] = None, spec_json: Optional[str] = None) -> bytes:
+    """The sweep's results.csv text."""
+
+def fit(
+    path: str,
+    vary: List[str],
+    fix: List[str],
+    window: Optional[Tuple[float, float]] = None,
+    fit_bias: bool = False,
+    no_fit: bool = False,
+    bootstrap: Optional[int] = None,
+    seed: Optional[int] = None,
+    out: Optional[str] = None,
+) -> str:
+    """The fit report as fit.json's text."""
