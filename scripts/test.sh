@@ -108,3 +108,13 @@ done
 echo "portable FMU library: built, packaged and checked in $((SECONDS - portable_start)) s"
 GANNET_BIN="$gannet" GANNET_FMU_DIR="$target_dir/fmu-test" \
   .venv/bin/python -m pytest tests/fmpy -q -p no:cacheprovider
+
+# The Python package (issue 19), apart from the FMUs above: the abi3 wheel built from python/ by
+# maturin (the build requirement pip fetches from PyPI) into the same venv, with the features of
+# the Rust build above so that cargo reuses its artifacts, then its tests against the CLI binary.
+python_start=$SECONDS
+MATURIN_PEP517_ARGS="${features[*]}" .venv/bin/pip install --quiet --disable-pip-version-check \
+  -r tests/python/requirements.txt ./python
+echo "python package: wheel built and installed in $((SECONDS - python_start)) s"
+GANNET_BIN="$gannet" .venv/bin/python -m pytest tests/python -q -p no:cacheprovider
+echo "python package: built, installed and tested in $((SECONDS - python_start)) s"
