@@ -49,5 +49,6 @@ fn file_args(path: Option<PathBuf>) -> SweepArgs {
         set: vec![],
         out: PathBuf::from("sweep"),
         no_plots: true,
+        shard: None,
     }
 }

@@ -1,6 +1,6 @@
 //! Many runs and what is computed from them: a sweep run in parallel and its CSV ([`sweep`]),
 //! the energy against the depth ([`energy`]), the design optimiser ([`optimizer`]), what a neck
-//! study keeps of a run ([`neck`]), a run's time series ([`series`]), and the runs of the
+//! study keeps of a run ([`neck`]), a run's time series ([`series`]), one slice of a sweep's runs ([`shard`]), and the runs of the
 //! paper's force-time figures ([`force_time`]) and of its rapier drop ([`rapier_drop`]).
 //! Everything here computes; the `figures` wing draws the results.
 //!
@@ -13,4 +13,5 @@ pub mod neck;
 pub mod optimizer;
 pub mod rapier_drop;
 pub mod series;
+pub mod shard;
 pub mod sweep;

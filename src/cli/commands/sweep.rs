@@ -9,6 +9,7 @@ use gannet_core::scenario::{ScenarioSpec, SweepSpec};
 use crate::cli::flags::{self, field_of};
 use crate::figures;
 use crate::study::energy::energy_traces;
+use crate::study::shard::Shard;
 use crate::study::sweep::{self as study, RunResult};
 
 #[derive(Debug, Args)]
@@ -53,6 +54,10 @@ pub struct SweepArgs {
     /// Skip the figures.
     #[arg(long)]
     pub no_plots: bool,
+    /// Run only the K-th of N contiguous slices of the runs (for a job array): the shards'
+    /// results.csv rows, from 1/N to N/N, are the unsharded rows, each run once.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<Shard>,
 }
 
 fn value(s: &str) -> toml::Value {
@@ -107,7 +112,10 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
 }
 
 pub fn run(a: &SweepArgs) -> Result<()> {
-    let runs = spec(a)?.expand()?;
+    let mut runs = spec(a)?.expand()?;
+    if let Some(shard) = a.shard {
+        runs = shard.take(runs)?;
+    }
     crate::output::paths::output_folder("--out", &a.out)?;
     let n = runs.len();
     let t = std::time::Instant::now();
