@@ -218,3 +218,24 @@ def test_fit_equals_the_cli_s_json(cli, tmp_path):
     assert list(one["params"]) == [field] and one != got
     with pytest.raises(gannet.ScenarioError):
         gannet.fit(tmp_path / "missing.toml")
+
+
+def test_the_gil_is_released_while_the_law_computes():
+    # A thread evaluates the law on 3 * 10^6 points (about a second or more here); meanwhile
+    # this thread wakes every millisecond. Were the GIL held through the call, it could not
+    # wake until the call returned and would count only the wakes before and after it.
+    import threading
+    import time
+
+    n = 3_000_000
+    depth, velocity = np.full(n, 0.01), np.linspace(0.1, 6.0, n)
+    done = {}
+    worker = threading.Thread(target=lambda: done.update(out=gannet.law(depth=depth, velocity=velocity)))
+    worker.start()
+    wakes = 0
+    while worker.is_alive():
+        time.sleep(0.001)
+        wakes += 1
+    worker.join()
+    assert done["out"]["F_hydro"].shape == (n,)
+    assert wakes > 20
