@@ -39,8 +39,16 @@ def law(
     """The law at each (depth, velocity) of two equal-length float64 buffers: the names of the
     values and the values, one column after another, as float64 bytes."""
 
-def sweep(path: Optional[str] = None, spec_json: Optional[str] = None) -> bytes:
-    """The sweep's results.csv text."""
+def sweep(
+    path: Optional[str] = None,
+    spec_json: Optional[str] = None,
+    shard: Optional[Tuple[int, int]] = None,
+) -> bytes:
+    """The sweep's results.csv text (with ``shard`` ``(K, N)``, of the K-th of N slices of its
+    runs, as ``gannet sweep --shard K/N``)."""
+
+def sweep_plan(path: Optional[str] = None, spec_json: Optional[str] = None) -> Tuple[int, str]:
+    """The sweep's number of runs, and the sweep as JSON text for :func:`sweep` on any machine."""
 
 def fit(
     path: str,

@@ -3,8 +3,9 @@
 
 use std::path::PathBuf;
 
-use anyhow::Result;
+use anyhow::{Result, anyhow};
 use gannet::cli::commands::sweep::{SweepArgs, spec};
+use gannet::study::shard::Shard;
 use gannet::study::sweep as study;
 use gannet_core::scenario::SweepSpec;
 use pyo3::prelude::*;
@@ -13,27 +14,61 @@ use pyo3::types::PyBytes;
 use crate::error::raise;
 use crate::scenario::table;
 
-/// Run the sweep of the file at `path` or of the JSON table `spec_json`; its results.csv.
+/// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `shard`, `(K, N)`,
+/// only the K-th of N slices of its runs, as `gannet sweep --shard K/N`); its results.csv.
 #[pyfunction]
-#[pyo3(signature = (path=None, spec_json=None))]
+#[pyo3(signature = (path=None, spec_json=None, shard=None))]
 pub fn sweep<'py>(
     py: Python<'py>,
     path: Option<PathBuf>,
     spec_json: Option<String>,
+    shard: Option<(usize, usize)>,
 ) -> PyResult<Bound<'py, PyBytes>> {
     let csv = py
-        .detach(|| run(path, spec_json.as_deref()))
+        .detach(|| run(path, spec_json.as_deref(), shard))
         .map_err(raise)?;
     Ok(PyBytes::new(py, &csv))
 }
 
-/// The sweep's CSV, as `gannet sweep` writes it.
-fn run(path: Option<PathBuf>, spec_json: Option<&str>) -> Result<Vec<u8>> {
-    let spec = match spec_json {
-        Some(text) => SweepSpec::from_toml(&toml::to_string(&table(text)?)?)?,
-        None => spec(&file_args(path))?,
-    };
-    let results = study::run_all(spec.expand()?)?;
+/// The sweep read and checked once (every run expanded): how many runs it has, and the sweep
+/// as JSON text (a fit table its base names read in) that [`sweep`] takes back on any machine.
+#[pyfunction]
+#[pyo3(signature = (path=None, spec_json=None))]
+pub fn sweep_plan(
+    py: Python<'_>,
+    path: Option<PathBuf>,
+    spec_json: Option<String>,
+) -> PyResult<(usize, String)> {
+    py.detach(|| {
+        let spec = read(path, spec_json.as_deref())?;
+        let runs = spec.expand()?.len();
+        Ok((runs, serde_json::to_string(&spec)?))
+    })
+    .map_err(raise)
+}
+
+/// The sweep of the file or of the table, as `gannet sweep` reads it.
+fn read(path: Option<PathBuf>, spec_json: Option<&str>) -> Result<SweepSpec> {
+    match spec_json {
+        Some(text) => Ok(SweepSpec::from_toml(&toml::to_string(&table(text)?)?)?),
+        None => spec(&file_args(path)),
+    }
+}
+
+/// The sweep's CSV (of one shard's runs, if asked), as `gannet sweep` writes it.
+fn run(
+    path: Option<PathBuf>,
+    spec_json: Option<&str>,
+    shard: Option<(usize, usize)>,
+) -> Result<Vec<u8>> {
+    let mut runs = read(path, spec_json)?.expand()?;
+    if let Some((index, count)) = shard {
+        let shard: Shard = format!("{index}/{count}")
+            .parse()
+            .map_err(|e| anyhow!("shard: {e}"))?;
+        runs = shard.take(runs)?;
+    }
+    let results = study::run_all(runs)?;
     let mut csv = vec![];
     study::write_csv_to(&results, &mut csv, "the sweep's results")?;
     Ok(csv)

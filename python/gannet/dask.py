@@ -1,0 +1,159 @@
+"""Sweeps on a dask.distributed cluster: :func:`sweep` splits a sweep's runs into batches (the
+slices of ``gannet sweep --shard K/N``), runs each batch as one task on the workers and joins
+their rows in order, so that the DataFrame equals the one :func:`gannet.sweep` and the CLI's
+results.csv give, each run once.
+
+A worker that dies mid-sweep loses only its batches in flight, which the scheduler runs again
+elsewhere; a batch's rows are kept once, by its index. With ``out``, each finished batch is
+written to that folder as it arrives, and a later call with the same folder (after a crash, a
+stop, a lost cluster) runs only the batches not there.
+
+Needs ``dask[distributed]`` (``pip install "./python[dask]"``).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+from typing import Any, Dict, Mapping, Optional, Union
+
+import pandas as pd
+
+from . import PathLike, _gannet, _read_csv, _sweep_source, ScenarioError
+
+__all__ = ["sweep"]
+
+#: Batches per worker when the caller names no count: enough for the scheduler to balance
+#: uneven runs and to lose little to a dead worker, few enough that a task's overhead (about
+#: a millisecond) stays small beside a batch of 30-microsecond drops.
+BATCHES_PER_WORKER = 8
+
+#: What a resumable folder keeps beside the batches: the sweep and how it was split.
+MANIFEST = "manifest.json"
+
+
+def run_batch(spec_json: str, index: int, count: int) -> bytes:
+    """One batch on a worker: the K-th (``index``, from 1) of ``count`` slices of the sweep's
+    runs, as the CSV text ``gannet sweep --shard K/N`` writes."""
+    return _gannet.sweep(None, spec_json, (index, count))
+
+
+def sweep(
+    path_or_spec: Union[PathLike, Mapping[str, Any]],
+    client: Any = None,
+    *,
+    out: Optional[PathLike] = None,
+    batches: Optional[int] = None,
+) -> pd.DataFrame:
+    """Run a sweep file (or a dict of one) on a dask.distributed cluster: the DataFrame of its
+    results.csv, equal to :func:`gannet.sweep`'s.
+
+    ``client`` is a ``distributed.Client`` of any scheduler; without one, a ``LocalCluster``
+    of one single-threaded worker process per core runs the sweep and is closed after it.
+    ``batches`` is the number of tasks (default: 8 per worker, at most one per run). With
+    ``out``, a folder (made if missing), the finished batches are kept there and a later call
+    resumes from them."""
+    path, spec = _sweep_source(path_or_spec)
+    runs, spec_json = _gannet.sweep_plan(path, spec)
+    own = None
+    if client is None:
+        own = _local_cluster()
+        client = own[1]
+    try:
+        count = batches or min(runs, BATCHES_PER_WORKER * max(1, _workers(client)))
+        folder = None if out is None else Path(out)
+        if folder is not None:
+            count = _manifest(folder, spec_json, runs, count)
+        done = _finished(folder, count)
+        done.update(_run(client, spec_json, count, done, folder))
+    finally:
+        if own is not None:
+            own[1].close()
+            own[0].close()
+    return _read_csv(_join([done[k] for k in range(1, count + 1)]))
+
+
+def _local_cluster():
+    from distributed import Client, LocalCluster
+
+    # One thread per worker process, the Rust side's too (its sweep would otherwise use every
+    # core in each worker).
+    cluster = LocalCluster(
+        n_workers=os.cpu_count() or 1,
+        threads_per_worker=1,
+        processes=True,
+        dashboard_address=":0",
+        env={"RAYON_NUM_THREADS": "1"},
+    )
+    return cluster, Client(cluster)
+
+
+def _workers(client: Any) -> int:
+    return len(client.scheduler_info().get("workers", {}))
+
+
+def _run(client: Any, spec_json: str, count: int, done: Dict[int, bytes], folder) -> Dict[int, bytes]:
+    """Submit every batch not done; each one's rows as it arrives (kept in ``folder``)."""
+    from distributed import as_completed
+
+    todo = [k for k in range(1, count + 1) if k not in done]
+    futures = {
+        client.submit(run_batch, spec_json, k, count, pure=False): k for k in todo
+    }
+    rows: Dict[int, bytes] = {}
+    for future in as_completed(list(futures)):
+        k = futures[future]
+        data = future.result()
+        if k in rows:
+            continue
+        rows[k] = data
+        if folder is not None:
+            _keep(folder, k, count, data)
+    return rows
+
+
+def _batch_file(folder: Path, k: int, count: int) -> Path:
+    return folder / f"batch-{k:05d}-of-{count:05d}.csv"
+
+
+def _keep(folder: Path, k: int, count: int, data: bytes) -> None:
+    """Write a batch's rows whole or not at all (a crash leaves no half file behind)."""
+    final = _batch_file(folder, k, count)
+    part = final.with_suffix(".part")
+    part.write_bytes(data)
+    os.replace(part, final)
+
+
+def _finished(folder: Optional[Path], count: int) -> Dict[int, bytes]:
+    if folder is None:
+        return {}
+    return {
+        k: _batch_file(folder, k, count).read_bytes()
+        for k in range(1, count + 1)
+        if _batch_file(folder, k, count).is_file()
+    }
+
+
+def _manifest(folder: Path, spec_json: str, runs: int, count: int) -> int:
+    """The folder's split of this sweep (written on first use); a folder of another sweep is
+    refused rather than mixed in."""
+    folder.mkdir(exist_ok=True)
+    path = folder / MANIFEST
+    if path.is_file():
+        m = json.loads(path.read_text())
+        if m.get("sweep") != json.loads(spec_json) or m.get("runs") != runs:
+            raise ScenarioError(
+                f"out: {folder} holds the batches of another sweep (allowed: the folder of this "
+                "sweep, or a new one)"
+            )
+        return int(m["batches"])
+    path.write_text(json.dumps({"sweep": json.loads(spec_json), "runs": runs, "batches": count}))
+    return count
+
+
+def _join(parts) -> bytes:
+    """The batches' CSV texts as one: the first header, then every batch's rows in order."""
+    header = parts[0].split(b"\n", 1)[0] + b"\n"
+    body = b"".join(p.split(b"\n", 1)[1] for p in parts)
+    return header + body

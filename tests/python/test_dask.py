@@ -1,0 +1,97 @@
+"""gannet.dask.sweep on a real LocalCluster of worker processes: the frame equals the one
+process's sweep (and so the CLI's results.csv: test_package.py), each run once, with a worker
+killed mid-sweep, and a sweep given a folder resumes without redoing its finished batches."""
+
+import os
+import signal
+import threading
+import time
+
+import pandas.testing as pdt
+import pytest
+from distributed import Client, LocalCluster
+
+import gannet
+import gannet.dask
+
+# 3 cones x 4 springs x 5 speeds x 10 body lengths = 600 runs, in 60 batches.
+SPEC = {
+    "base": {"nose": {"beta_deg": 60}, "entry": {"speed": 3.1}},
+    "grid": {
+        "nose.beta_deg": [30, 45, 60],
+        "projectile.spring": ["rigid", "firm", "soft", "20000"],
+        "entry.speed": [1.5, 2.2, 3.1, 4.2, 5.4],
+        "nose.h_body": [0.05 * k for k in range(1, 11)],
+    },
+}
+RUNS = 600
+
+
+@pytest.fixture(scope="module")
+def client():
+    with LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=":0"
+    ) as cluster, Client(cluster) as c:
+        yield c
+
+
+@pytest.fixture(scope="module")
+def expected():
+    return gannet.sweep(SPEC)
+
+
+def test_the_cluster_s_frame_is_the_sweep_s(client, expected):
+    got = gannet.dask.sweep(SPEC, client, batches=60)
+    assert len(got) == RUNS
+    pdt.assert_frame_equal(got, expected, check_exact=True)
+
+
+def test_a_worker_killed_mid_sweep_still_gives_every_run_once(client, expected, tmp_path):
+    pids = list(client.run(os.getpid).values())
+    out = tmp_path / "batches"
+    seen = {}
+
+    def kill_after_some_batches():
+        # Wait until a few batches are in, then kill one worker process outright.
+        while len(list(out.glob("batch-*.csv"))) < 3:
+            time.sleep(0.005)
+        seen["before"] = len(list(out.glob("batch-*.csv")))
+        os.kill(pids[0], signal.SIGKILL)
+
+    killer = threading.Thread(target=kill_after_some_batches, daemon=True)
+    killer.start()
+    got = gannet.dask.sweep(SPEC, client, out=out, batches=60)
+    killer.join(timeout=60)
+    assert "before" in seen and seen["before"] < 60, "the kill came after the sweep"
+    assert pids[0] not in client.run(os.getpid).values()
+    pdt.assert_frame_equal(got, expected, check_exact=True)
+
+
+def test_a_sweep_with_a_folder_resumes_from_its_finished_batches(client, expected, tmp_path):
+    out = tmp_path / "resume"
+    first = gannet.dask.sweep(SPEC, client, out=out, batches=12)
+    pdt.assert_frame_equal(first, expected, check_exact=True)
+    files = sorted(out.glob("batch-*.csv"))
+    assert len(files) == 12
+    # Drop half the batches and mark one that stays: a resumed sweep reruns the dropped ones
+    # and reads the marked one back as it is (a rerun would overwrite the mark).
+    for f in files[::2]:
+        f.unlink()
+    kept = files[1]
+    lines = kept.read_text().splitlines()
+    cells = lines[1].split(",")
+    cells[-1] = "12345"
+    kept.write_text("\n".join([lines[0], ",".join(cells), *lines[2:]]) + "\n")
+    again = gannet.dask.sweep(SPEC, client, out=out, batches=99)  # the folder's split wins
+    assert len(again) == RUNS
+    row = len(first) // 12  # the marked batch's first row: batch 2 of 12
+    assert again.iloc[row, -1] == 12345
+    again.iloc[row, -1] = first.iloc[row, -1]
+    pdt.assert_frame_equal(again, first, check_exact=True)
+    with pytest.raises(gannet.ScenarioError, match="another sweep"):
+        gannet.dask.sweep({**SPEC, "grid": {"nose.beta_deg": [45]}}, client, out=out)
+
+
+def test_without_a_client_a_local_cluster_runs_it(expected):
+    small = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [2.2, 5.4]}}
+    pdt.assert_frame_equal(gannet.dask.sweep(small), gannet.sweep(small), check_exact=True)
