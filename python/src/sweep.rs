@@ -61,13 +61,17 @@ fn run(
     spec_json: Option<&str>,
     shard: Option<(usize, usize)>,
 ) -> Result<Vec<u8>> {
-    let mut runs = read(path, spec_json)?.expand()?;
-    if let Some((index, count)) = shard {
-        let shard: Shard = format!("{index}/{count}")
-            .parse()
-            .map_err(|e| anyhow!("shard: {e}"))?;
-        runs = shard.take(runs)?;
-    }
+    let spec = read(path, spec_json)?;
+    // A batch builds only its own runs: the whole sweep was checked once, by `sweep_plan`.
+    let runs = match shard {
+        Some((index, count)) => {
+            let shard: Shard = format!("{index}/{count}")
+                .parse()
+                .map_err(|e| anyhow!("shard: {e}"))?;
+            spec.expand_range(shard.range(spec.run_count() as usize)?)?
+        }
+        None => spec.expand()?,
+    };
     let results = study::run_all(runs)?;
     let mut csv = vec![];
     study::write_csv_to(&results, &mut csv, "the sweep's results")?;

@@ -164,6 +164,22 @@ impl SweepSpec {
             .collect()
     }
 
+    /// The runs of [`Self::expand`] whose indices are in `range` (clipped to the runs there
+    /// are), in order, only those built and checked: one batch of a sweep split over workers,
+    /// the whole of which was expanded once before.
+    pub fn expand_range(&self, range: std::ops::Range<usize>) -> Result<Vec<SweepRun>> {
+        let n = self.run_count();
+        if n > MAX_SWEEP_RUNS as f64 {
+            return self.expand();
+        }
+        self.settings()?
+            .into_iter()
+            .enumerate()
+            .filter(|(i, _)| range.contains(i))
+            .map(|(_, settings)| self.run(settings))
+            .collect()
+    }
+
     /// The values each run sets: every combination of the grid's, each with every case's.
     fn settings(&self) -> Result<Vec<Settings>> {
         let mut combos: Vec<Settings> = vec![vec![]];

@@ -255,6 +255,26 @@ fn set_path_reaches_the_neck_profiles_and_names_a_wrong_field() {
 }
 
 #[test]
+fn a_range_of_a_sweep_is_that_slice_of_its_runs() {
+    let s = SweepSpec::from_toml(
+        "[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 60, 80]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n",
+    )
+    .unwrap();
+    let all = s.expand().unwrap();
+    let settings = |runs: &[SweepRun]| runs.iter().map(|r| r.settings.clone()).collect::<Vec<_>>();
+    for range in [0..6, 0..2, 2..5, 5..6, 4..9, 6..6] {
+        let part = s.expand_range(range.clone()).unwrap();
+        let end = range.end.min(all.len());
+        let start = range.start.min(end);
+        assert_eq!(settings(&part), settings(&all[start..end]), "{range:?}");
+    }
+    // Only the range's runs are built: an invalid run outside it does not stop it.
+    let bad = SweepSpec::from_toml("[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 120]\n").unwrap();
+    assert_eq!(bad.expand_range(0..1).unwrap().len(), 1);
+    assert!(bad.expand_range(1..2).is_err());
+}
+
+#[test]
 fn a_sweep_expands_its_grid_and_cases() {
     let s = SweepSpec::from_toml(
         "[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 80]\n\"projectile.spring\" = [\"rigid\", \"firm\", \"soft\"]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n",
