@@ -1,0 +1,93 @@
+//! A sweep's results.csv: the sweep file (or a table), expanded, run and written by the CLI's
+//! own code (`gannet sweep`'s spec, the study's runs and its CSV writer).
+
+use std::path::PathBuf;
+
+use anyhow::{Result, anyhow};
+use gannet::cli::commands::sweep::{SweepArgs, spec};
+use gannet::study::shard::Shard;
+use gannet::study::sweep as study;
+use gannet_core::scenario::SweepSpec;
+use pyo3::prelude::*;
+use pyo3::types::PyBytes;
+
+use crate::error::raise;
+use crate::scenario::table;
+
+/// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `shard`, `(K, N)`,
+/// only the K-th of N slices of its runs, as `gannet sweep --shard K/N`); its results.csv.
+#[pyfunction]
+#[pyo3(signature = (path=None, spec_json=None, shard=None))]
+pub fn sweep<'py>(
+    py: Python<'py>,
+    path: Option<PathBuf>,
+    spec_json: Option<String>,
+    shard: Option<(usize, usize)>,
+) -> PyResult<Bound<'py, PyBytes>> {
+    let csv = py
+        .detach(|| run(path, spec_json.as_deref(), shard))
+        .map_err(raise)?;
+    Ok(PyBytes::new(py, &csv))
+}
+
+/// The sweep read and checked once (every run expanded): how many runs it has, and the sweep
+/// as JSON text (a fit table its base names read in) that [`sweep`] takes back on any machine.
+#[pyfunction]
+#[pyo3(signature = (path=None, spec_json=None))]
+pub fn sweep_plan(
+    py: Python<'_>,
+    path: Option<PathBuf>,
+    spec_json: Option<String>,
+) -> PyResult<(usize, String)> {
+    py.detach(|| {
+        let spec = read(path, spec_json.as_deref())?;
+        let runs = spec.expand()?.len();
+        Ok((runs, serde_json::to_string(&spec)?))
+    })
+    .map_err(raise)
+}
+
+/// The sweep of the file or of the table, as `gannet sweep` reads it.
+fn read(path: Option<PathBuf>, spec_json: Option<&str>) -> Result<SweepSpec> {
+    match spec_json {
+        Some(text) => Ok(SweepSpec::from_toml(&toml::to_string(&table(text)?)?)?),
+        None => spec(&file_args(path)),
+    }
+}
+
+/// The sweep's CSV (of one shard's runs, if asked), as `gannet sweep` writes it.
+fn run(
+    path: Option<PathBuf>,
+    spec_json: Option<&str>,
+    shard: Option<(usize, usize)>,
+) -> Result<Vec<u8>> {
+    let spec = read(path, spec_json)?;
+    // A batch builds only its own runs: the whole sweep was checked once, by `sweep_plan`.
+    let runs = match shard {
+        Some((index, count)) => {
+            let shard: Shard = format!("{index}/{count}")
+                .parse()
+                .map_err(|e| anyhow!("shard: {e}"))?;
+            spec.expand_range(shard.range(spec.run_count() as usize)?)?
+        }
+        None => spec.expand()?,
+    };
+    let results = study::run_all(runs)?;
+    let mut csv = vec![];
+    study::write_csv_to(&results, &mut csv, "the sweep's results")?;
+    Ok(csv)
+}
+
+/// `gannet sweep FILE`'s arguments, without flags.
+fn file_args(path: Option<PathBuf>) -> SweepArgs {
+    SweepArgs {
+        file: path,
+        cone: vec![],
+        spring: vec![],
+        speed: vec![],
+        set: vec![],
+        out: PathBuf::from("sweep"),
+        no_plots: true,
+        shard: None,
+    }
+}
