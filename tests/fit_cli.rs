@@ -936,3 +936,38 @@ fn a_spring_freed_on_a_rigid_base_is_said_to_make_a_sprung_body() {
     ]);
     assert!(said(&sprung), "{}", sprung["warnings"]);
 }
+
+#[test]
+fn a_record_shorter_than_the_default_window_is_fitted_to_its_end_and_said_so() {
+    let d = scratch("fit-short-record");
+    let exp = synthetic_cone(&d, "cone45", 45.0, TRUTH_45, &[0.5]);
+    // The first record cut at 18 ms, before the default window of a 0.5 m drop ends.
+    let file = d.join("cone45_0.csv");
+    let text = std::fs::read_to_string(&file).unwrap();
+    let (header, rows) = text.split_once('\n').unwrap();
+    let kept: Vec<&str> = rows
+        .lines()
+        .filter(|l| l.split(',').next().unwrap().parse::<f64>().unwrap() <= 0.018)
+        .collect();
+    std::fs::write(&file, format!("{header}\n{}\n", kept.join("\n"))).unwrap();
+    let report = json(&["fit", path(&exp), "--json", "--out", path(&d.join("out"))]);
+    let warned = report["warnings"].as_array().unwrap().iter().any(|w| {
+        let w = w.as_str().unwrap();
+        w.contains("1 of 2 records end before the default fit window") && w.contains("cone45_0.csv")
+    });
+    assert!(warned, "{}", report["warnings"]);
+    // A window the user gives past that end is refused, not shortened.
+    let refused_out = d.join("refused");
+    refused(
+        &[
+            "fit",
+            path(&exp),
+            "--window",
+            "-0.002..0.0185",
+            "--out",
+            path(&refused_out),
+        ],
+        &["--window -0.002..0.0185", "past the record's end"],
+        &refused_out,
+    );
+}

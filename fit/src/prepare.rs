@@ -151,6 +151,14 @@ fn check_window_inside(trials: &[(&PreparedTrial, f64)], given: Option<(f64, f64
     Ok(())
 }
 
+/// The default window, ended at the record's end if the record stops before it: a record a
+/// little shorter than the default is still fitted (the report says so), where a `--window` the
+/// user gave is refused past the end.
+fn shortened_to_record(window: (f64, f64), clock: &[f64], t0: f64) -> (f64, f64) {
+    let end = clock[clock.len() - 1] - t0;
+    (window.0, window.1.min(end))
+}
+
 /// One trial: `(prepared, t0, bias)`.
 fn prepare_trial(
     exp: &Experiment,
@@ -173,6 +181,10 @@ fn prepare_trial(
         Ok(b) => b,
         Err(_) if prep.fit_bias => 0.0,
         Err(e) => return Err(e),
+    };
+    let window = match prep.window {
+        Some(w) => w,
+        None => shortened_to_record(window, &clock, t0),
     };
     let spec = &exp.trials[i];
     let mut trial = PreparedTrial {

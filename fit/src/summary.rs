@@ -295,6 +295,9 @@ fn window_warnings(x: &ReportInputs<'_>) -> Vec<String> {
             ));
         }
     }
+    if x.options.window.is_none() {
+        w.extend(shortened_windows(x));
+    }
     let bound: Vec<String> = x
         .problem
         .trials
@@ -316,6 +319,25 @@ fn window_warnings(x: &ReportInputs<'_>) -> Vec<String> {
         ));
     }
     w
+}
+
+/// Trials whose record ends before the default window does: their window ends with the record.
+fn shortened_windows(x: &ReportInputs<'_>) -> Option<String> {
+    let short: Vec<String> = x
+        .problem
+        .trials
+        .iter()
+        .filter(|t| t.window.1 == t.clock[t.clock.len() - 1] - t.detected_t0)
+        .map(|t| format!("{} (to {:.4} s)", t.file, t.window.1))
+        .collect();
+    (!short.is_empty()).then(|| {
+        format!(
+            "{} of {} records end before the default fit window does: their windows end with the record: {}",
+            short.len(),
+            x.problem.trials.len(),
+            short.join(", ")
+        )
+    })
 }
 
 /// Each trial's report.
