@@ -161,7 +161,7 @@ fn bad_values_name_the_variable_and_its_range() {
     let f = Fmu::new(&projectile(2), ME);
     assert_eq!(f.set("beta_deg", 95.0), fmi2Error);
     let l = f.last_log();
-    assert!(l.contains("beta_deg = 95") && l.contains("(0, 90)"), "{l}");
+    assert!(l.contains("beta_deg = 95") && l.contains("[5, 85]"), "{l}");
     assert_eq!(f.set("m[2]", -0.1), fmi2Error);
     assert!(f.last_log().contains("m[2] = -0.1"), "{}", f.last_log());
     assert_eq!(f.set("k[1]", f64::NAN), fmi2Error);
@@ -189,12 +189,12 @@ fn bad_values_name_the_variable_and_its_range() {
         "fixed parameters are frozen after initialization"
     );
     assert!(f.last_log().contains("fixed parameter"), "{}", f.last_log());
-    // The paper's C_ds fit is negative below ~2.6 deg: refused at initialization, by name.
+    // The paper's C_ds fit is negative below ~2.6 deg: such a needle is outside the declared
+    // range, refused when set, by name.
     let g = Fmu::new(&force(), ME);
-    assert_eq!(g.set("beta_deg", 1.0), fmi2OK);
-    assert_eq!(g.init(0.0, None), fmi2Error);
+    assert_eq!(g.set("beta_deg", 1.0), fmi2Error);
     assert!(
-        g.last_log().contains("C_ds") && g.last_log().contains("use_paper_fit"),
+        g.last_log().contains("beta_deg = 1") && g.last_log().contains("[5, 85]"),
         "{}",
         g.last_log()
     );

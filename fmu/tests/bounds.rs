@@ -65,13 +65,14 @@ fn every_declared_bound_is_the_binarys() {
             }
         }
     }
-    // The law: beta (both ends), d, h_body, rho, g and the four fits; a projectile of N
-    // segments: beta (both ends), U0, d, h_body, rho, g, N masses and N - 1 stiffnesses and
-    // dampers, and the four fits.
-    let projectile = |n: usize| 7 + n + 2 * (n - 1) + 4;
+    // Both ends of beta, d, rho and g, the lower end of h_body and of the four fits: the law;
+    // a projectile of N segments adds both ends of U0, of its N masses and of its N - 1
+    // stiffnesses and dampers.
+    let law = 2 * 4 + 1 + 4;
+    let projectile = |n: usize| law + 2 + 2 * n + 4 * (n - 1);
     assert_eq!(
         checked,
-        3 * 10 + projectile(1) + projectile(2) + projectile(5)
+        3 * law + projectile(1) + projectile(2) + projectile(5)
     );
 }
 
@@ -99,4 +100,64 @@ fn a_closed_bound_initializes() {
             );
         }
     }
+}
+
+/// Every declared `min` and `max` of every Real parameter of both FMUs, set alone on the
+/// defaults through `fmi2SetReal`, initializes and gives a finite value for every Real
+/// variable. A value the switches make unused is tried with its switch set to use it: a fit
+/// value with `use_paper_fit = false`, a mass or the cone angle with `use_prototype_masses =
+/// false` (the prototypes exist for 10 to 80 deg only, as that switch's description says).
+#[test]
+fn every_declared_bound_initializes_to_finite_values() {
+    use gannet_fmu::model::variables::{Causality, Kind};
+    let mut failures = vec![];
+    let mut checked = 0;
+    for n in [1, 2, 5] {
+        for p in packages(n).unwrap() {
+            let vars = &p.model.info().variables;
+            for (name, min, max) in declared_bounds(&p.model_description()) {
+                for bound in [min, max].into_iter().flatten() {
+                    let f = Fmu::new(&p, ME);
+                    let has = |s: &str| f.names.iter().any(|n| n == s);
+                    let fit = ["C_ds", "Lp_over_h", "k_added_mass", "tau"].contains(&name.as_str());
+                    if fit && has("use_paper_fit") {
+                        assert_eq!(f.set_bool("use_paper_fit", false), fmi2OK);
+                    }
+                    if (name == "beta_deg" || name.starts_with("m[")) && has("use_prototype_masses")
+                    {
+                        assert_eq!(f.set_bool("use_prototype_masses", false), fmi2OK);
+                    }
+                    assert_eq!(f.set(&name, bound), fmi2OK, "{name} = {bound:e}");
+                    let s = f.init(0.0, None);
+                    checked += 1;
+                    if s != fmi2OK {
+                        failures.push(format!(
+                            "{} {name} = {bound:e}: {s:?} {}",
+                            p.identifier(),
+                            f.last_log()
+                        ));
+                        continue;
+                    }
+                    let reals = vars
+                        .iter()
+                        .filter(|v| v.kind == Kind::Real && v.causality != Causality::Parameter);
+                    for v in reals {
+                        let mut x = f64::NAN;
+                        let vr = f.vr(&v.name);
+                        let s = unsafe { gannet_fmu::fmi2::fmi2GetReal(f.c, &vr, 1, &mut x) };
+                        if s != fmi2OK || !x.is_finite() {
+                            failures.push(format!(
+                                "{} {name} = {bound:e}: {} = {x} ({s:?})",
+                                p.identifier(),
+                                v.name
+                            ));
+                        }
+                    }
+                }
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+    // Not vacuous: both ends of beta, d, rho, g, U0, every mass, stiffness and damper.
+    assert!(checked > 60, "{checked} bounds checked");
 }

@@ -8,7 +8,7 @@ use std::sync::Mutex;
 
 use gannet_fmu::description3::{self, indicator_vr, time_vr};
 use gannet_fmu::exports::fmi3::*;
-use gannet_fmu::fmi3::fmi3Status::{fmi3Error, fmi3OK};
+use gannet_fmu::fmi3::fmi3Status::{fmi3Error, fmi3OK, fmi3Warning};
 use gannet_fmu::fmi3::*;
 use gannet_fmu::models::{Package, packages};
 
@@ -333,7 +333,7 @@ fn bad_values_name_the_variable_and_its_range() {
     let f = Fmu3::new(&projectile(2), ME);
     assert_eq!(f.set("beta_deg", 95.0), fmi3Error);
     let l = f.last_log();
-    assert!(l.contains("beta_deg = 95") && l.contains("(0, 90)"), "{l}");
+    assert!(l.contains("beta_deg = 95") && l.contains("[5, 85]"), "{l}");
     assert_eq!(f.set("k[1]", f64::NAN), fmi3Error);
     assert!(f.last_log().contains("k[1] = NaN"), "{}", f.last_log());
     assert_eq!(f.set("S", 1.0), fmi3Error, "outputs cannot be set");
@@ -396,13 +396,17 @@ fn bad_values_name_the_variable_and_its_range() {
     let g = Fmu3::new(&force(), CS);
     let b = g.vr("use_paper_fit");
     assert_eq!(unsafe { fmi3SetBoolean(g.c, &b, 1, &7u8, 1) }, fmi3OK);
-    g.set("beta_deg", 1.0);
+    g.set("C_ds", 0.5);
     assert_eq!(
         g.init(None),
-        fmi3Error,
-        "the paper's C_ds fit is negative at 1 deg"
+        fmi3Warning,
+        "a C_ds of its own is unused while the paper's fit is on"
     );
-    assert!(g.last_log().contains("C_ds"), "{}", g.last_log());
+    assert!(
+        g.last_log().contains("C_ds") && g.last_log().contains("not used"),
+        "{}",
+        g.last_log()
+    );
     let mut on = false;
     assert_eq!(unsafe { fmi3GetBoolean(g.c, &b, 1, &mut on, 1) }, fmi3OK);
     assert!(on);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-06f2d3fc31170be0a766aa95e06ae550}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-15d14ce396dfbde8556bccf34b3683a0}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="SegmentedProjectile" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -28,15 +28,15 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed">
-      <Real unit="deg" min="5e-324" max="89.99999999999999" start="60.0"/>
+      <Real unit="deg" min="5.0" max="85.0" start="60.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="U0" valueReference="1" description="impact speed; every segment at x = 0 moving down at U0 at the start time" causality="parameter" variability="fixed">
-      <Real unit="m/s" min="5e-324" start="3.1"/>
+      <Real unit="m/s" min="0.001" max="100.0" start="3.1"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="d" valueReference="2" description="base diameter" causality="parameter" variability="fixed">
-      <Real unit="m" min="5e-324" start="0.052"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.052"/>
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="h_body" valueReference="3" description="length of the cylindrical body behind the cone" causality="parameter" variability="fixed">
@@ -44,27 +44,27 @@
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="rho" valueReference="4" description="water density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" min="5e-324" start="1000.0"/>
+      <Real unit="kg/m3" min="500.0" max="15000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="g" valueReference="5" description="gravity" causality="parameter" variability="fixed">
-      <Real unit="m/s2" min="0.0" start="9.81"/>
+      <Real unit="m/s2" min="0.0" max="1000.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="m[1]" valueReference="6" description="mass of segment 1, the rear body, which carries the accelerometer; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="5e-324" start="0.5268"/>
+      <Real unit="kg" min="1e-6" max="1000000.0" start="0.5268"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="m[2]" valueReference="7" description="mass of segment 2, the nose; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed">
-      <Real unit="kg" min="5e-324" start="0.06428"/>
+      <Real unit="kg" min="1e-6" max="1000000.0" start="0.06428"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="k[1]" valueReference="8" description="stiffness of link 1 (segments 1 and 2)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" start="8160.0"/>
+      <Real unit="N/m" min="0.0" max="10000000000.0" start="8160.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="c[1]" valueReference="9" description="damping of link 1" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" start="10.0"/>
+      <Real unit="N.s/m" min="0.0" max="10000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="x[1]" valueReference="10" description="displacement of segment 1 since impact, down positive" causality="local" variability="continuous" initial="calculated">

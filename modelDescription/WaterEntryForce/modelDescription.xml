@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-a5690e746671c4436ab5d4a6b0d18c48}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="WaterEntryForce" guid="{gannet-WaterEntryForce-4acb559d9e0d2afc212a194e0fa3cd51}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <ModelExchange modelIdentifier="WaterEntryForce" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="WaterEntryForce" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -27,11 +27,11 @@
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed">
-      <Real unit="deg" min="5e-324" max="89.99999999999999" start="60.0"/>
+      <Real unit="deg" min="5.0" max="85.0" start="60.0"/>
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="d" valueReference="1" description="base diameter" causality="parameter" variability="fixed">
-      <Real unit="m" min="5e-324" start="0.052"/>
+      <Real unit="m" min="0.001" max="10.0" start="0.052"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="h_body" valueReference="2" description="length of the cylindrical body behind the cone" causality="parameter" variability="fixed">
@@ -39,11 +39,11 @@
     </ScalarVariable>
     <!-- index 4 -->
     <ScalarVariable name="rho" valueReference="3" description="water density" causality="parameter" variability="fixed">
-      <Real unit="kg/m3" min="5e-324" start="1000.0"/>
+      <Real unit="kg/m3" min="500.0" max="15000.0" start="1000.0"/>
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="g" valueReference="4" description="gravity" causality="parameter" variability="fixed">
-      <Real unit="m/s2" min="0.0" start="9.81"/>
+      <Real unit="m/s2" min="0.0" max="1000.0" start="9.81"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="use_paper_fit" valueReference="5" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given" causality="parameter" variability="fixed">

@@ -15,7 +15,7 @@ pub struct DropArgs {
     /// Scenario file (TOML); the flags below override its fields.
     #[arg(long, value_name = "FILE")]
     pub scenario: Option<PathBuf>,
-    /// Cone half-angle beta in degrees, in (0, 90) [default: 60]. Paper prototypes exist for
+    /// Cone half-angle beta in degrees, in [5, 85] [default: 60]. Paper prototypes exist for
     /// 10..80 deg; between the paper's angles the cone mass is interpolated.
     #[arg(long, value_name = "DEG", allow_negative_numbers = true, value_parser = flags::number)]
     pub cone: Option<f64>,

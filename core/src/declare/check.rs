@@ -4,7 +4,7 @@
 use std::fmt;
 
 use super::error::{Error, InvalidParameter, Result};
-use super::quantity::{Choice, Quantity};
+use super::quantity::{Choice, Quantity, number};
 
 impl Quantity {
     /// `v` if it is allowed, else the error naming this quantity, the value and its range.
@@ -17,7 +17,7 @@ impl Quantity {
         if self.range.contains(v) {
             Ok(v)
         } else {
-            Err(self.invalid(index, v, self.allowed()))
+            Err(self.invalid(index, number(v), self.allowed()))
         }
     }
 
@@ -70,7 +70,7 @@ mod tests {
         let e = BETA.check(95.0).unwrap_err().to_string();
         assert_eq!(
             e,
-            "invalid nose.beta_deg: 95 (allowed: a number in (0, 90) deg)"
+            "invalid nose.beta_deg: 95 (allowed: a number in [5, 85] deg)"
         );
         let Error::Invalid(p) = BETA.check_at(Some(2), f64::NAN).unwrap_err() else {
             panic!()

@@ -3,25 +3,32 @@
 
 use crate::declare::quantity::{Bound, Choice, Quantity, Range, Switch};
 
-/// Cone half-angle `beta` (degrees at every interface).
+/// Cone half-angle `beta` (degrees at every interface), from 5 to 85 degrees. Past 85 degrees
+/// (a deadrise below 5 degrees) the nose is nearly flat: the air trapped under it cushions the
+/// impact and the water's compressibility caps the load, neither of which the law holds. Below
+/// 5 degrees the cone is a needle (height over radius above 11) and the paper's drag fit (A 1)
+/// turns negative at about 2.6 degrees.
 pub static BETA: Quantity = Quantity {
     key: "nose.beta_deg",
     name: "beta_deg",
     symbol: "beta",
     unit: "deg",
     description: "cone half-angle",
-    range: Range::between(Bound::Open(0.0), Bound::Open(90.0)),
+    range: Range::between(Bound::Closed(5.0), Bound::Closed(85.0)),
     default: Some(60.0),
 };
 
-/// Base diameter `d`, the paper's 52 mm.
+/// Base diameter `d`, the paper's 52 mm; from 1 mm to 10 m. Below a millimetre surface tension
+/// (water's capillary length is 2.7 mm), which the law leaves out, holds the nose up; past 10 m
+/// (a ship's bow) air cushioning and compressibility take over from the added mass the law is
+/// fitted on.
 pub static DIAMETER: Quantity = Quantity {
     key: "nose.diameter",
     name: "d",
     symbol: "d",
     unit: "m",
     description: "base diameter",
-    range: Range::POSITIVE,
+    range: Range::between(Bound::Closed(1e-3), Bound::Closed(10.0)),
     default: Some(0.052),
 };
 
@@ -141,36 +148,41 @@ pub static FIT_TABLE: [&Quantity; 5] = [
     &FIT_POLY_BETA_RANGE,
 ];
 
-/// Water density `rho`.
+/// Water density `rho`, from 500 to 15000 kg/m^3: the liquids there are, from light
+/// hydrocarbons (about 600) to mercury (13 600). The law is incompressible flow of a liquid; a gas
+/// is no water to enter.
 pub static DENSITY: Quantity = Quantity {
     key: "water.rho",
     name: "rho",
     symbol: "rho",
     unit: "kg/m3",
     description: "water density",
-    range: Range::POSITIVE,
+    range: Range::between(Bound::Closed(500.0), Bound::Closed(15000.0)),
     default: Some(1000.0),
 };
 
-/// Gravity `g`, positive downward.
+/// Gravity `g`, positive downward, from 0 (no gravity: the jerk scaled by `g`, `J*`, is then
+/// not available) to 1000 m/s^2 (a hundred g, a centrifuge's).
 pub static GRAVITY: Quantity = Quantity {
     key: "water.g",
     name: "g",
     symbol: "g",
     unit: "m/s2",
     description: "gravity",
-    range: Range::NON_NEGATIVE,
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(1000.0)),
     default: Some(9.81),
 };
 
-/// Segment mass `m_i`, rear body first, nose last.
+/// Segment mass `m_i`, rear body first, nose last; from 1 mg to 1000 t. A lighter segment on a
+/// spring oscillates faster than any water-entry time scale resolves (and the run's steps with
+/// it); the upper end keeps the products of masses, speeds and gravity far from overflow.
 pub static MASS: Quantity = Quantity {
     key: "projectile.masses",
     name: "m",
     symbol: "m_i",
     unit: "kg",
     description: "mass of a segment",
-    range: Range::POSITIVE,
+    range: Range::between(Bound::Closed(1e-6), Bound::Closed(1e6)),
     default: None,
 };
 
@@ -190,58 +202,70 @@ pub static SEGMENTS: Quantity = Quantity {
     default: None,
 };
 
-/// Link stiffness `k_j` (link j joins segments j and j + 1).
+/// Link stiffness `k_j` (link j joins segments j and j + 1), from 0 to 10^10 N/m: a steel rod
+/// of 1 cm^2 and 1 cm length is 2 10^9 N/m, stiffer than any spring of a projectile; past that
+/// a link is rigid for the slam and only multiplies the run's steps.
 pub static STIFFNESS: Quantity = Quantity {
     key: "projectile.stiffness",
     name: "k",
     symbol: "k_j",
     unit: "N/m",
     description: "stiffness of a link",
-    range: Range::NON_NEGATIVE,
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e10)),
     default: None,
 };
 
-/// Link damping `c_j`; the paper's damper is 10 N s/m (damping ratio about 0.2).
+/// Link damping `c_j`; the paper's damper is 10 N s/m (damping ratio about 0.2). From 0 to
+/// 10^7 N s/m: a kilogram on the stiffest link (10^10 N/m) is critically damped at 2 10^5 N s/m;
+/// beyond 10^7 a link is locked for the slam.
 pub static DAMPING: Quantity = Quantity {
     key: "projectile.damping",
     name: "c",
     symbol: "c_j",
     unit: "N.s/m",
     description: "damping of a link",
-    range: Range::NON_NEGATIVE,
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e7)),
     default: Some(crate::paper::prototypes::PAPER_DAMPING),
 };
 
-/// Impact speed `U0`; the paper's are 2.2, 3.1 and 5.4 m/s.
+/// Impact speed `U0`; the paper's are 2.2, 3.1 and 5.4 m/s. From 1 mm/s to 100 m/s: past
+/// 100 m/s (a Mach number of 0.07 in water) the water's compressibility shapes the first load,
+/// which the law leaves out; below 1 mm/s surface tension and buoyancy, not the slam, decide the
+/// entry, and the coefficients, scaled by `U0^2`, lose their meaning.
 pub static SPEED: Quantity = Quantity {
     key: "entry.speed",
     name: "U0",
     symbol: "U0",
     unit: "m/s",
     description: "impact speed; every segment at x = 0 moving down at U0 at the start time",
-    range: Range::POSITIVE,
+    range: Range::between(Bound::Closed(1e-3), Bound::Closed(100.0)),
     default: Some(3.1),
 };
 
-/// Drop height `H` of the nose tip above the surface, `U0 = sqrt(2 g H)`.
+/// Drop height `H` of the nose tip above the surface, `U0 = sqrt(2 g H)`: from 1 um to 500 m,
+/// and the speed it gives within `entry.speed`'s range. The fall is free of air drag, a fair
+/// model over metres; 500 m at 9.81 m/s^2 is already 99 m/s.
 pub static HEIGHT: Quantity = Quantity {
     key: "entry.height",
     name: "H",
     symbol: "H",
     unit: "m",
-    description: "drop height of the nose tip above the surface, released at rest (U0 = sqrt(2 g H))",
-    range: Range::POSITIVE,
+    description: "drop height of the nose tip above the surface, released at rest (U0 = sqrt(2 g H)); a scenario gives it instead of entry.speed",
+    range: Range::between(Bound::Closed(1e-6), Bound::Closed(500.0)),
     default: None,
 };
 
-/// Simulated time after impact; the paper's impulse window is 0.1 s.
+/// Simulated time after impact; the paper's impulse window is 0.1 s. At most 1000 s: the slam
+/// is over in milliseconds, and a thousand seconds is a body sinking or floating long after
+/// the law has anything to say; the run's work grows with it ([`crate::simulate::entry`]'s
+/// step budget).
 pub static DURATION: Quantity = Quantity {
     key: "run.duration",
     name: "duration",
     symbol: "t_end",
     unit: "s",
     description: "time simulated after impact",
-    range: Range::POSITIVE,
+    range: Range::between(Bound::Open(0.0), Bound::Closed(1000.0)),
     default: Some(0.1),
 };
 

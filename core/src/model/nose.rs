@@ -9,7 +9,7 @@ use crate::declare::parameters::{BETA, BODY_LENGTH, DIAMETER};
 /// A cone of half-angle `beta` and base diameter `d`, followed by a cylinder of length `h_body`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Nose {
-    /// Cone half-angle (degrees), in (0, 90).
+    /// Cone half-angle (degrees), in [5, 85] (`nose.beta_deg`).
     pub beta_deg: f64,
     /// Base diameter `d` (m).
     pub diameter: f64,
@@ -132,7 +132,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.contains("nose.beta_deg") && e.contains("95") && e.contains("(0, 90)"),
+            e.contains("nose.beta_deg") && e.contains("95") && e.contains("[5, 85]"),
             "{e}"
         );
         let e = Nose::new(45.0, -1.0, 0.2)

@@ -47,7 +47,10 @@ impl Spring {
                 _ => Err(invalid(
                     field,
                     format!("{s:?}"),
-                    "rigid, firm, soft or a stiffness in N/m >= 0",
+                    format!(
+                        "rigid, firm, soft or a stiffness in N/m in {}",
+                        STIFFNESS.range.interval()
+                    ),
                 )),
             },
         }

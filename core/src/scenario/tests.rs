@@ -60,15 +60,15 @@ fn every_bad_field_is_named() {
     let cases = [
         (
             "[nose]\nbeta_deg = 95\n[entry]\nspeed = 3\n",
-            &["nose.beta_deg", "95", "(0, 90)"][..],
+            &["nose.beta_deg", "95", "[5, 85]"][..],
         ),
         (
             "[nose]\nbeta_deg = 0\n[entry]\nspeed = 3\n",
-            &["nose.beta_deg", "(0, 90)"],
+            &["nose.beta_deg", "[5, 85]"],
         ),
         (
             "[nose]\nbeta_deg = 60\ndiameter = -0.05\n[entry]\nspeed = 3\n",
-            &["nose.diameter", "-0.05", "> 0"],
+            &["nose.diameter", "-0.05", "[0.001, 10]"],
         ),
         (
             "[nose]\nbeta_deg = nan\n[entry]\nspeed = 3\n",
@@ -77,6 +77,31 @@ fn every_bad_field_is_named() {
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = inf\n",
             &["entry.speed", "inf"],
+        ),
+        // Absurd values, refused by the law's range before any run (issue 18).
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = \"fast\"\n",
+            &["entry.speed", "fast", "line 4"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 1e300\n",
+            &["entry.speed", "1e300", "[0.001, 100] m/s"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 1e-300\n",
+            &["entry.speed", "1e-300", "[0.001, 100] m/s"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nheight = 5e-324\n",
+            &["entry.height", "5e-324", "[1e-6, 500] m"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[entry]\nheight = 1.797e308\n",
+            &["entry.height", "1.797e308", "[1e-6, 500] m"],
+        ),
+        (
+            "[nose]\nbeta_deg = 60\n[water]\ng = 1e300\n[entry]\nspeed = 3\n",
+            &["water.g", "1e300", "[0, 1000]"],
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\nheight = 1\n",
@@ -88,7 +113,7 @@ fn every_bad_field_is_named() {
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = 0\n",
-            &["run.duration", "0", "> 0"],
+            &["run.duration", "0", "(0, 1000]"],
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = -1\n",
@@ -100,11 +125,11 @@ fn every_bad_field_is_named() {
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, -2]\nstiffness = 1\n",
-            &["projectile.masses[1]", "-2", "> 0"],
+            &["projectile.masses[1]", "-2", "[1e-6, 1e6]"],
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = -1\n",
-            &["projectile.stiffness[0]", "-1", ">= 0"],
+            &["projectile.stiffness[0]", "-1", "[0, 1e10]"],
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = 1\ndamping = -3\n",
@@ -268,7 +293,7 @@ fn a_sweep_expands_its_grid_and_cases() {
     let bad = SweepSpec::from_toml("[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 120]\n").unwrap();
     let e = bad.expand().unwrap_err().to_string();
     assert!(
-        e.contains("nose.beta_deg=120") && e.contains("(0, 90)"),
+        e.contains("nose.beta_deg=120") && e.contains("[5, 85]"),
         "{e}"
     );
     let mut huge = SweepSpec::default();

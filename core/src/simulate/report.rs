@@ -60,8 +60,9 @@ impl Simulation {
             t_star_global_max_body: global.map(|b| tstar(b.t)),
             jerk_body,
             jerk_nose,
-            jerk_star_body: jerk_body.map(|j| j * m1 / jerk_scale),
-            jerk_star_nose: jerk_nose.map(|j| j * mn / jerk_scale),
+            // Scaled by g: not available without gravity.
+            jerk_star_body: jerk_body.filter(|_| g > 0.0).map(|j| j * m1 / jerk_scale),
+            jerk_star_nose: jerk_nose.filter(|_| g > 0.0).map(|j| j * mn / jerk_scale),
             impulse_body: impulse,
             impulse_per_mass: impulse.map(|i| i / m1),
             impulse_window,

@@ -7,9 +7,10 @@ use serde::Serialize;
 use crate::declare::error::{Error, Result};
 use crate::declare::metrics::Metrics;
 use crate::declare::parameters::{DURATION, OUTPUT_INTERVAL};
+use crate::declare::quantity::number;
 use crate::model::law::EventKind;
 use crate::model::projectile::{Energy, Projectile};
-use crate::simulate::entry::{Entry, IMPULSE_WINDOW, RunOptions};
+use crate::simulate::entry::{Entry, IMPULSE_WINDOW, RunOptions, step_budget};
 use crate::simulate::peaks::{PEAK_PROMINENCE, first_peak_floor};
 use crate::simulate::solver::{Integrator, RunSpan, SolverChoice};
 use crate::simulate::trackers::{Level, Observable, PeakTracker, ShorteningTracker};
@@ -100,8 +101,8 @@ impl Simulation {
         solver: SolverChoice,
         t_end: f64,
     ) -> Result<Self> {
-        entry.validate()?;
         let g = p.law().water().g;
+        entry.validate_at(g)?;
         let u0 = entry.impact_speed(g);
         let (t0, y0, t_impact) = start(&p, entry, g)?;
         let levels = levels(&p, t_impact.is_none());
@@ -252,7 +253,20 @@ impl Simulation {
             return Err(Error::Solver(format!("cannot advance to t = {t_end}")));
         }
         let window_end = self.t_impact.map(|t| t + IMPULSE_WINDOW);
+        let max_step = self.solver.tolerances().max_step;
+        let budget = step_budget(t_end - self.solver.t(), max_step);
+        let steps = |s: Stats| (s.accepted + s.rejected) as f64;
+        let first = steps(self.solver.stats());
         while self.solver.t() < t_end {
+            if steps(self.solver.stats()) - first > budget {
+                return Err(Error::Solver(format!(
+                    "step budget exceeded: {} steps to t = {} s of {} s (run.max_step = {} s); the motion is stiffer than the solver can follow: set run.solver = \"implicit\", soften projectile.stiffness, or shorten run.duration",
+                    number(budget),
+                    number(self.solver.t()),
+                    number(t_end),
+                    number(max_step)
+                )));
+            }
             // Stop on the end of the impulse window too, to read the impulse there.
             let mut limit = t_end;
             if let (Some(w), None) = (

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="WaterEntryForce" instantiationToken="{gannet-WaterEntryForce-a5690e746671c4436ab5d4a6b0d18c48}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="WaterEntryForce" instantiationToken="{gannet-WaterEntryForce-4acb559d9e0d2afc212a194e0fa3cd51}" description="Water-entry force law of a conical nose (Boom et al.): added mass, unsteady drag, steady drag and buoyancy at a given depth and velocity" generationTool="gannet 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="WaterEntryForce" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="WaterEntryForce" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
@@ -26,11 +26,11 @@
   </LogCategories>
   <DefaultExperiment startTime="0.0" stopTime="0.1" tolerance="1e-7" stepSize="0.0001"/>
   <ModelVariables>
-    <Float64 name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed" unit="deg" min="5e-324" max="89.99999999999999" start="60.0"/>
-    <Float64 name="d" valueReference="1" description="base diameter" causality="parameter" variability="fixed" unit="m" min="5e-324" start="0.052"/>
+    <Float64 name="beta_deg" valueReference="0" description="cone half-angle" causality="parameter" variability="fixed" unit="deg" min="5.0" max="85.0" start="60.0"/>
+    <Float64 name="d" valueReference="1" description="base diameter" causality="parameter" variability="fixed" unit="m" min="0.001" max="10.0" start="0.052"/>
     <Float64 name="h_body" valueReference="2" description="length of the cylindrical body behind the cone" causality="parameter" variability="fixed" unit="m" min="0.0" start="0.25"/>
-    <Float64 name="rho" valueReference="3" description="water density" causality="parameter" variability="fixed" unit="kg/m3" min="5e-324" start="1000.0"/>
-    <Float64 name="g" valueReference="4" description="gravity" causality="parameter" variability="fixed" unit="m/s2" min="0.0" start="9.81"/>
+    <Float64 name="rho" valueReference="3" description="water density" causality="parameter" variability="fixed" unit="kg/m3" min="500.0" max="15000.0" start="1000.0"/>
+    <Float64 name="g" valueReference="4" description="gravity" causality="parameter" variability="fixed" unit="m/s2" min="0.0" max="1000.0" start="9.81"/>
     <Boolean name="use_paper_fit" valueReference="5" description="true: the paper's polynomial fits at beta_deg; false: C_ds, Lp_over_h, k_added_mass and tau as given" causality="parameter" variability="fixed" start="true"/>
     <Float64 name="C_ds" valueReference="6" description="steady drag coefficient (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="0.0" start="0.5950747274892492"/>
     <Float64 name="Lp_over_h" valueReference="7" description="peak depth over cone height (used when use_paper_fit = false)" causality="parameter" variability="fixed" unit="1" min="5e-324" start="0.9176"/>

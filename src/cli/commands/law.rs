@@ -16,7 +16,7 @@ const NOSE_FLAGS: [&str; 3] = ["--cone", "--diameter", "--h-body"];
 /// `gannet law`'s flags.
 #[derive(Debug, Args)]
 pub struct LawArgs {
-    /// Cone half-angle, degrees, in (0, 90).
+    /// Cone half-angle, degrees, in [5, 85].
     #[arg(
         long,
         value_name = "DEG",
