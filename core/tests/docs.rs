@@ -3,6 +3,7 @@
 
 use gannet_core::observe::{self, law};
 use gannet_core::quantity::{Quantity, markdown_table};
+use gannet_core::scenario::{SPRING_KEY, ScenarioSpec, keys};
 use gannet_core::{metrics, parameters};
 
 fn document() -> String {
@@ -13,9 +14,14 @@ fn document() -> String {
          the CSV files use these names and units. Ranges are open `(` or closed `[`; an FMU \
          declares an open end as the nearest allowed number.\n\n",
     );
-    d += "## Inputs\n\nSet in a scenario file by `key`; FMU parameters and inputs are named by `name`.\n\n";
-    d += &markdown_table(parameters::ALL);
+    d += "## Inputs\n\nSet in a scenario file by `key` (the column lists the keys the scenario reader takes, \
+          and says which a scenario must give: its default is then the CLI's, which a scenario \
+          file does not have); FMU parameters and inputs are named by `name`.\n\n";
+    d += &inputs_table();
     d += "\nOptions that take a word:\n\n| key | name | allowed | default | meaning |\n|---|---|---|---|---|\n";
+    d += &format!(
+        "| `{SPRING_KEY}` | `k` (FMU) | rigid, firm, soft, or a stiffness in N/m | rigid (the CLI's: firm) | the paper's spring between body and nose, with its prototype's masses; instead of `projectile.masses` |\n"
+    );
     for c in parameters::CHOICES {
         d += &format!(
             "| `{}` | `{}` | {} | {} | {} |\n",
@@ -64,6 +70,98 @@ fn document() -> String {
         d += &format!("- `{}`: {}\n", k.name(), k.meaning());
     }
     d
+}
+
+/// What a quantity the scenario reader does not take is, where a user meets it instead.
+const NOT_SCENARIO_KEYS: [(&str, &str); 5] = [
+    (
+        "projectile.segments",
+        "not a key: N is the length of `projectile.masses` (an FMU's N is its package's)",
+    ),
+    (
+        "projectile.neck.profile",
+        "`projectile.neck.mass_profile`, `.stiffness_profile`, `.damping_profile`",
+    ),
+    (
+        "depth",
+        "not a key: an input of the WaterEntryForce FMU and of `gannet law --depth`",
+    ),
+    (
+        "velocity",
+        "not a key: an input of the WaterEntryForce FMU and of `gannet law --velocity`",
+    ),
+    (
+        "acceleration",
+        "not a key: an input of the WaterEntryForce FMU",
+    ),
+];
+
+/// The inputs' table, its key column from what the scenario reader takes
+/// (`scenario::keys`): a key it takes, marked when a scenario must give it; else where the
+/// quantity is set instead.
+fn inputs_table() -> String {
+    let table = markdown_table(parameters::ALL);
+    let mut lines = table.lines();
+    let mut t: String = lines.by_ref().take(2).map(|l| format!("{l}\n")).collect();
+    for (q, line) in parameters::ALL.iter().zip(lines) {
+        let rest = line
+            .strip_prefix(&format!("| `{}` |", q.key))
+            .expect("markdown_table starts each row with its key");
+        let key = if keys::accepts(q.key) {
+            let must = keys::required(q.key);
+            format!("`{}`{}", q.key, if must { " (required)" } else { "" })
+        } else {
+            let (_, instead) = NOT_SCENARIO_KEYS
+                .iter()
+                .find(|(k, _)| *k == q.key)
+                .unwrap_or_else(|| panic!("{}: the scenario reader does not take it; say where it is set in NOT_SCENARIO_KEYS", q.key));
+            instead.to_string()
+        };
+        let mut row = format!("| {key} |{rest}");
+        if keys::required(q.key) {
+            let d = q
+                .default
+                .map_or(String::new(), gannet_core::quantity::number);
+            row = row.replacen(
+                &format!(" | {d} | "),
+                &format!(" | none; the CLI's {d} | "),
+                1,
+            );
+        }
+        t += &row;
+        t += "\n";
+    }
+    t
+}
+
+#[test]
+fn every_documented_scenario_key_is_accepted_by_a_scenario_file() {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/quantities.md");
+    let text = std::fs::read_to_string(path).unwrap();
+    let inputs = &text[text.find("## Inputs").unwrap()..text.find("## Fit tables").unwrap()];
+    let mut checked = 0;
+    for line in inputs.lines().filter(|l| l.starts_with("| `")) {
+        let key = line[3..].split('`').next().unwrap();
+        // Every documented key, set alone in a file, is a field the reader knows.
+        let file = match key.rsplit_once('.') {
+            Some((section, field)) => format!("[{section}]\n{field} = 1.0\n"),
+            None => continue,
+        };
+        let e = ScenarioSpec::from_toml(&file).err().map(|e| e.to_string());
+        assert!(
+            !e.as_deref().unwrap_or("").contains("unknown field"),
+            "{key} is documented but refused: {e:?}"
+        );
+        checked += 1;
+    }
+    // beta, d, h_body, the four fits, rho, g, masses, stiffness, damping, the neck's six and
+    // spring, solver, speed, height and the six of [run].
+    assert!(checked >= 25, "{checked} keys");
+    // What a scenario must give is marked, and no longer given a default of its own.
+    assert!(inputs.contains("| `nose.beta_deg` (required) |"));
+    assert!(
+        inputs.contains("| `entry.speed` (required) |") && inputs.contains("none; the CLI's 3.1")
+    );
 }
 
 #[test]

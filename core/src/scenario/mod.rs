@@ -5,6 +5,7 @@
 //!   error names the field, the value and the allowed range;
 //! - [`fit_table`]: the fit table file a scenario names (`nose.fit_table`), read where the
 //!   scenario is read;
+//! - [`keys`]: which dotted keys the reader takes and which a scenario must give;
 //! - [`neck`]: a neck described as a designer varies it (`[projectile.neck]`);
 //! - [`per_link`]: a value for every link or one per link;
 //! - [`sweep`]: sweep files, varying any field by its dotted path (`nose.beta_deg`,
@@ -12,6 +13,7 @@
 
 pub mod build;
 pub mod fit_table;
+pub mod keys;
 pub mod neck;
 pub mod per_link;
 pub mod spec;
