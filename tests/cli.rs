@@ -272,7 +272,7 @@ fn paper_writes_the_study() {
 fn bad_input_is_a_clear_error() {
     let e = fails(&["simulate", "--cone", "95"]);
     assert!(
-        e.contains("nose.beta_deg") && e.contains("95") && e.contains("(0, 90)"),
+        e.contains("nose.beta_deg") && e.contains("95") && e.contains("[5, 85]"),
         "{e}"
     );
     let e = fails(&["simulate", "--speed", "-2"]);
@@ -432,7 +432,7 @@ fn bad_inputs_are_one_line_errors() {
     let cases = [
         case(
             &["simulate", "--spring", "-100"],
-            &["projectile.spring", "-100", ">= 0"],
+            &["projectile.spring", "-100", "[0, 1e10]"],
         ),
         case(&["simulate", "--spring", ""], &["projectile.spring"]),
         case(&["simulate", "--spring", "bouncy"], &["--spring", "bouncy"]),
@@ -470,7 +470,7 @@ fn bad_inputs_are_one_line_errors() {
         ),
         case(
             &["simulate", "--speed", "0"],
-            &["--speed", "entry.speed", "> 0"],
+            &["--speed", "entry.speed", "[0.001, 100]"],
         ),
         case(&["simulate", "--height", "-1"], &["entry.height", "-1"]),
         case(
@@ -1002,4 +1002,117 @@ fn optimize_over_speeds_writes_a_runnable_best_toml() {
         "{e}"
     );
     assert!(!e.contains("--vary"), "{e}");
+}
+
+/// Issue 18: absurd values are refused before any run by the law's ranges, naming the field
+/// and what is allowed; a value that cannot be computed is not available, never inf or NaN;
+/// work and file sizes are bounded up front; sweep and neck errors name what the user wrote.
+#[test]
+fn absurd_values_are_refused_before_any_run() {
+    let d = scratch("absurd");
+    let f = d.join("s.toml");
+    let s = f.to_str().unwrap();
+    let out = d.join("sweep");
+    let o = out.to_str().unwrap();
+    let write = |body: &str| std::fs::write(&f, format!("[nose]\nbeta_deg = 60\n{body}")).unwrap();
+    let cases: [(&str, Vec<&str>, Vec<&str>); 12] = [
+        (
+            "[entry]\nspeed = \"fast\"\n",
+            vec!["simulate", "--scenario", s],
+            vec!["entry.speed", "fast", "line 4"],
+        ),
+        (
+            "[entry]\nspeed = 3\n",
+            vec!["simulate", "--scenario", s, "--speed", "1e300"],
+            vec!["entry.speed", "1e300", "[0.001, 100] m/s"],
+        ),
+        (
+            "[entry]\nspeed = 3\n",
+            vec!["simulate", "--scenario", s, "--speed", "1e-300"],
+            vec!["entry.speed", "1e-300"],
+        ),
+        (
+            "[entry]\nspeed = 3\n",
+            vec!["simulate", "--scenario", s, "--height=5e-324"],
+            vec!["entry.height", "5e-324", "[1e-6, 500] m"],
+        ),
+        (
+            "[entry]\nspeed = 3\n",
+            vec!["simulate", "--scenario", s, "--height", "1.797e308"],
+            vec!["entry.height", "1.797e308"],
+        ),
+        (
+            "[water]\ng = 0\n[entry]\nheight = 1\n",
+            vec!["simulate", "--scenario", s],
+            vec!["entry.height", "g = 0"],
+        ),
+        (
+            "[entry]\nspeed = 3\n",
+            vec!["simulate", "--scenario", s, "--duration", "1e300"],
+            vec!["run.duration", "1e300", "(0, 1000] s"],
+        ),
+        (
+            "[entry]\nspeed = 3\n[run]\nmax_step = 1e-12\n",
+            vec!["simulate", "--scenario", s],
+            vec!["run.max_step", "1e-12", "raise run.max_step"],
+        ),
+        (
+            "[entry]\nspeed = 3\n",
+            vec!["simulate", "--scenario", s, "--spring", "1e20"],
+            vec!["projectile.spring", "1e20", "[0, 1e10]"],
+        ),
+        (
+            "[entry]\nspeed = 3\n",
+            vec!["sweep", "--speed", "1e-300,30", "--out", o],
+            vec![
+                "sweep (its file or --set)",
+                "entry.speed=1e-300",
+                "[0.001, 100]",
+            ],
+        ),
+        (
+            "[entry]\nspeed = 3\n[projectile.neck]\nsegments = 2\nmass = 0.05\nstiffness = 8160\n",
+            vec!["simulate", "--scenario", s],
+            vec!["projectile.neck.mass", "N = 2"],
+        ),
+        (
+            "[entry]\nspeed = 3\n[projectile.neck]\nsegments = 4\nstiffness = 8160\n",
+            vec!["simulate", "--scenario", s],
+            vec!["projectile.neck.mass", "neck segments"],
+        ),
+    ];
+    for (body, args, needles) in &cases {
+        write(body);
+        let e = fails(args);
+        assert_eq!(e.lines().count(), 1, "{args:?}: {e}");
+        for n in needles {
+            assert!(e.contains(n), "{args:?} on {body:?}: {n:?} missing in {e}");
+        }
+        assert!(
+            !e.contains("000000000"),
+            "{args:?}: a number written out in full: {e}"
+        );
+    }
+    assert!(!out.exists(), "nothing swept");
+    // A --set typo is the sweep's, not a scenario file's.
+    write("[entry]\nspeed = 3\n");
+    let e = fails(&["sweep", "--set", "projectile.stifness=1", "--out", o]);
+    assert!(
+        e.contains("--set") && e.contains("stifness") && !e.contains("scenario file"),
+        "{e}"
+    );
+    // No gravity: J* is not available; nothing infinite is printed.
+    write("[water]\ng = 0\n[entry]\nspeed = 3\n");
+    let m: serde_json::Value =
+        serde_json::from_str(&ok(&["simulate", "--scenario", s, "--json"])).unwrap();
+    assert!(m["jerk_star_body"].is_null() && m["jerk_body"].as_f64().unwrap().is_finite());
+    assert!(!ok(&["simulate", "--scenario", s]).contains("inf"));
+    // A file past the reader's cap is refused unread, with the cap.
+    let big = format!("[nose]\nbeta_deg = 60\n# {}\n", "x".repeat(9 << 20));
+    std::fs::write(&f, big).unwrap();
+    let e = fails(&["simulate", "--scenario", s]);
+    assert!(
+        e.contains("--scenario") && e.contains("at most 8 MiB"),
+        "{e}"
+    );
 }

@@ -100,7 +100,21 @@ pub fn read_input(flag: &str, path: &Path) -> Result<String> {
     if path.is_dir() {
         bail!("invalid {flag}: {shown} (allowed: a file; this is a folder)");
     }
-    std::fs::read_to_string(path).map_err(|e| match e.kind() {
+    let cap = gannet_core::scenario::spec::MAX_FILE_BYTES;
+    // The size is checked before reading (and the read stops one byte past the cap, for a file
+    // that grows or a device that reports no size), so that a huge file costs no memory.
+    let too_big = |n: u64| {
+        anyhow::anyhow!(
+            "invalid {flag}: {shown} (allowed: a text file of at most {} MiB, which the TOML reader holds in memory several times over; this one has {n} bytes or more)",
+            cap >> 20
+        )
+    };
+    if let Ok(m) = std::fs::metadata(path)
+        && m.len() > cap as u64
+    {
+        return Err(too_big(m.len()));
+    }
+    let text = read_capped(path, cap as u64 + 1).map_err(|e| match e.kind() {
         std::io::ErrorKind::NotFound => {
             anyhow::anyhow!("invalid {flag}: {shown} (allowed: an existing file; no such file)")
         }
@@ -109,7 +123,21 @@ pub fn read_input(flag: &str, path: &Path) -> Result<String> {
         }
         // The kind, without the OS's error number.
         kind => anyhow::anyhow!("invalid {flag}: {shown} (allowed: a readable file; {kind})"),
-    })
+    })?;
+    if text.len() > cap {
+        return Err(too_big(text.len() as u64));
+    }
+    Ok(text)
+}
+
+/// At most `limit` bytes of the file at `path`, as UTF-8 text.
+fn read_capped(path: &Path, limit: u64) -> std::io::Result<String> {
+    use std::io::Read;
+    let mut text = String::new();
+    std::fs::File::open(path)?
+        .take(limit)
+        .read_to_string(&mut text)?;
+    Ok(text)
 }
 
 /// Create (or truncate) the file at `path` for writing, the error naming the path.

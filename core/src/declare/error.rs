@@ -37,6 +37,9 @@ pub enum Error {
     Invalid(InvalidParameter),
     #[error("scenario file: {0}")]
     Parse(String),
+    /// A run of a sweep, made from the sweep file's base and its grid, cases or `--set`.
+    #[error("sweep (its file or --set): {0}")]
+    Sweep(String),
     #[error("solver: {0}")]
     Solver(String),
 }

@@ -9,7 +9,7 @@ use serde::Deserialize;
 
 use crate::declare::error::{Error, Result, invalid};
 use crate::model::fits::FitPolynomials;
-use crate::scenario::spec::{ScenarioSpec, toml_error};
+use crate::scenario::spec::{ScenarioSpec, parse_toml};
 
 /// Where a scenario names its fit table file.
 pub const FIT_TABLE_KEY: &str = "nose.fit_table";
@@ -42,7 +42,7 @@ impl ScenarioSpec {
     /// no file, where a relative `nose.fit_table` is an error): the fit table it names, if
     /// any, is read and put inline as `[nose.fit_polynomials]`.
     pub fn from_toml_in(text: &str, dir: Option<&Path>) -> Result<Self> {
-        let mut spec: Self = toml::from_str(text).map_err(|e| toml_error(text, e))?;
+        let mut spec: Self = parse_toml(text)?;
         spec.read_fit_table(dir)?;
         Ok(spec)
     }
@@ -116,11 +116,11 @@ fn read_table(name: &str, path: &Path) -> Result<FitPolynomials> {
             format!("a readable fit table file ({}: {e})", path.display()),
         )
     })?;
-    let file: TableFile = toml::from_str(&text).map_err(|e| {
+    let file: TableFile = parse_toml(&text).map_err(|e| {
         Error::Parse(format!(
             "fit table {} ({FIT_TABLE_KEY}): {}",
             path.display(),
-            toml_error(&text, e)
+            e.to_string().trim_start_matches("scenario file: ")
         ))
     })?;
     let table = file.nose.fit_polynomials;

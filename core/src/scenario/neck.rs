@@ -17,10 +17,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::declare::error::Result;
+use crate::declare::parameters::MASS;
 use crate::declare::parameters::{
     HEAD_MASS, NECK_DAMPING, NECK_MASS, NECK_SEGMENTS, NECK_STIFFNESS, PROFILE_RATIO, REAR_MASS,
 };
-use crate::declare::quantity::Quantity;
+use crate::declare::quantity::{Quantity, number};
 use crate::model::chain::Chain;
 use crate::paper::presets::{self, Spring};
 use crate::scenario::per_link::PerLink;
@@ -191,6 +192,38 @@ impl NeckSpec {
         }
     }
 
+    /// The masses of the N - 2 = `inner` segments between body and head: `mass` spread by
+    /// its profile, each within a segment's range (else the neck mass is named).
+    fn neck_masses(&self, inner: usize) -> Result<Vec<f64>> {
+        NECK_MASS.check(self.mass)?;
+        if inner == 0 && self.mass != 0.0 {
+            return Err(NECK_MASS.invalid(
+                None,
+                number(self.mass),
+                "none for a neck of N = 2 (no segment between body and head to carry it): leave it out, or give N >= 3",
+            ));
+        }
+        if inner == 0 {
+            return Ok(vec![]);
+        }
+        let w = self.mass_profile.weights(&NECK_MASS, inner)?;
+        let sum: f64 = w.iter().sum();
+        let each: Vec<f64> = w.iter().map(|x| self.mass * x / sum).collect();
+        // A segment's mass is the neck's share: a neck too light is the neck mass's fault.
+        if let Some(m) = each.iter().find(|m| !MASS.range.contains(**m)) {
+            return Err(NECK_MASS.invalid(
+                None,
+                number(self.mass),
+                format!(
+                    "a mass whose share on each of the N - 2 = {inner} neck segments lies in projectile.masses's {} kg (here {} kg)",
+                    MASS.range.interval(),
+                    number(*m)
+                ),
+            ));
+        }
+        Ok(each)
+    }
+
     /// The chain of this design for a nose of `beta_deg`.
     pub fn chain(&self, beta_deg: f64) -> Result<Chain> {
         let n = NECK_SEGMENTS.check(self.segments as f64)? as usize;
@@ -203,15 +236,6 @@ impl NeckSpec {
                 (b.unwrap_or(p.masses[0]), h.unwrap_or(p.masses[1]))
             }
         };
-        let mut masses = vec![REAR_MASS.check(body)?];
-        let inner = n - 2;
-        NECK_MASS.check(self.mass)?;
-        if inner > 0 {
-            let w = self.mass_profile.weights(&NECK_MASS, inner)?;
-            let sum: f64 = w.iter().sum();
-            masses.extend(w.iter().map(|x| self.mass * x / sum));
-        }
-        masses.push(HEAD_MASS.check(head)?);
         let in_series = |q: &'static Quantity, total: &PerLink, profile: &Profile| match total {
             PerLink::All(k) => {
                 let k = q.check(*k)?;
@@ -236,6 +260,10 @@ impl NeckSpec {
             Some(c) => in_series(&NECK_DAMPING, c, &self.damping_profile)?,
             None => vec![0.0; links],
         };
+        // The links first: a neck whose links are wrong says so before its masses.
+        let mut masses = vec![REAR_MASS.check(body)?];
+        masses.extend(self.neck_masses(n - 2)?);
+        masses.push(HEAD_MASS.check(head)?);
         let chain = Chain {
             masses,
             stiffness,
@@ -311,6 +339,9 @@ mod tests {
                 "segments = 4\nstiffness = 1\nbody_mass = 0\n",
                 "projectile.neck.body_mass",
             ),
+            // Issue 18: the neck's mass is named, not the chain's masses it becomes.
+            ("segments = 2\nstiffness = 1\nmass = 0.05\n", "N = 2"),
+            ("segments = 4\nstiffness = 1\n", "projectile.neck.mass: 0"),
         ] {
             let e = neck(text).unwrap_err().to_string();
             assert!(e.contains(needle), "{text}: {e}");

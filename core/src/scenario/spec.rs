@@ -35,7 +35,7 @@ pub struct ProjectileSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct NoseSpec {
-    /// Cone half-angle (degrees), in (0, 90): required.
+    /// Cone half-angle (degrees), in [5, 85]: required.
     pub beta_deg: Option<f64>,
     /// Base diameter (m); the paper's 0.052 by default.
     #[serde(default = "default_diameter")]
@@ -187,9 +187,38 @@ pub struct ScenarioSpec {
 /// Where a scenario names the paper's spring (`rigid`, `firm`, `soft` or N/m).
 pub const SPRING_KEY: &str = "projectile.spring";
 
-/// A TOML error in one line: where it is in `text` and what is wrong.
-pub(super) fn toml_error(text: &str, e: toml::de::Error) -> Error {
+/// The largest scenario or sweep file read (bytes). The TOML reader holds the whole document
+/// as a tree of some 75 bytes for every byte of a long array (16 MiB of `masses` took 1.2 GB);
+/// 8 MiB holds the longest chain ([`crate::parameters::MAX_SEGMENTS`] masses of 6 bytes) and
+/// 10^5 sweep cases of a few fields, the most a sweep runs ([`super::sweep::MAX_SWEEP_RUNS`]),
+/// and keeps the tree near 600 MB, within the 2 GiB any command may take.
+pub const MAX_FILE_BYTES: usize = 8 << 20;
+
+/// `text` (a scenario's, a sweep's) read into `T`: one line that says where the error is, the
+/// field (`entry.speed`) and what is wrong. Text past [`MAX_FILE_BYTES`] is refused unread.
+pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
+    if text.len() > MAX_FILE_BYTES {
+        return Err(Error::Parse(format!(
+            "{} bytes, more than the {} MiB a scenario or sweep file may have (the reader holds the whole file in memory); split it",
+            text.len(),
+            MAX_FILE_BYTES >> 20
+        )));
+    }
+    let de = toml::Deserializer::parse(text).map_err(|e| toml_error(text, e, None))?;
+    serde_path_to_error::deserialize(de).map_err(|e| {
+        let path = e.path().to_string();
+        let field = (path != "." && !path.is_empty()).then_some(path);
+        toml_error(text, e.into_inner(), field.as_deref())
+    })
+}
+
+/// A TOML error in one line: where it is in `text`, the field it is about, what is wrong.
+pub(super) fn toml_error(text: &str, e: toml::de::Error, field: Option<&str>) -> Error {
     let message = e.message().trim().replace('\n', "; ");
+    let message = match field {
+        Some(f) if !message.contains(f) => format!("{f}: {message}"),
+        _ => message,
+    };
     match e.span() {
         Some(span) => {
             let before = &text[..span.start.min(text.len())];

@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::declare::error::{Error, Result, invalid};
 use crate::scenario::build::Scenario;
 use crate::scenario::fit_table::inline_fit_table;
-use crate::scenario::spec::{ScenarioSpec, toml_error};
+use crate::scenario::spec::{ScenarioSpec, parse_toml};
 
 /// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
 ///
@@ -136,7 +136,7 @@ impl SweepSpec {
     /// Parse a sweep file's text read in the folder `dir`: the fit table file its base names
     /// (`nose.fit_table`, relative to `dir`) is read once into the base.
     pub fn from_toml_in(text: &str, dir: Option<&Path>) -> Result<Self> {
-        let mut spec: Self = toml::from_str(text).map_err(|e| toml_error(text, e))?;
+        let mut spec: Self = parse_toml(text)?;
         inline_fit_table(&mut spec.base, dir)?;
         Ok(spec)
     }
@@ -205,17 +205,20 @@ impl SweepSpec {
         }
         let label = settings
             .iter()
-            .map(|(k, v)| format!("{k}={v}"))
+            .map(|(k, v)| match v {
+                toml::Value::Float(x) => format!("{k}={}", crate::quantity::number(*x)),
+                v => format!("{k}={v}"),
+            })
             .collect::<Vec<_>>()
             .join(", ");
         let scenario = ScenarioSpec::from_table(t)
             .and_then(|s| s.build())
             .map_err(|e| {
                 let why = match e {
-                    Error::Parse(m) => m,
+                    Error::Parse(m) | Error::Sweep(m) => m,
                     other => other.to_string(),
                 };
-                Error::Parse(format!("run [{label}]: {why}"))
+                Error::Sweep(format!("run [{label}]: {why}"))
             })?;
         Ok(SweepRun { settings, scenario })
     }
