@@ -1116,3 +1116,57 @@ fn absurd_values_are_refused_before_any_run() {
         "{e}"
     );
 }
+
+/// Issue 18's last messages: each names what is wrong and what is allowed.
+#[test]
+fn the_last_messages_name_what_is_wrong() {
+    let d = scratch("messages");
+    let f = d.join("s.toml");
+    let s = f.to_str().unwrap();
+    // The least output interval said is one that is allowed: 1e-8 s over 0.1 s is 10^7 + 1
+    // samples, so "more than 1e-8 s".
+    std::fs::write(
+        &f,
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\noutput_interval = 1e-8\n",
+    )
+    .unwrap();
+    let csv = d.join("o.csv");
+    let e = fails(&["simulate", "--scenario", s, "--csv", csv.to_str().unwrap()]);
+    assert!(e.contains("more than 1e-8 s"), "{e}");
+    // An output folder that is a symbolic link loop.
+    let (a, b) = (d.join("loop_a"), d.join("loop_b"));
+    std::os::unix::fs::symlink(&b, &a).unwrap();
+    std::os::unix::fs::symlink(&a, &b).unwrap();
+    let e = fails(&["sweep", "--cone", "45", "--out", a.to_str().unwrap()]);
+    assert!(
+        e.contains("symbolic link") && !e.contains("File exists"),
+        "{e}"
+    );
+    // Model descriptions into a folder that cannot be made: the path is named.
+    let under_file = f.join("x");
+    let e = fails(&["fmu", "--descriptions", under_file.to_str().unwrap()]);
+    assert!(e.contains(under_file.to_str().unwrap()), "{e}");
+    // A budget too small for a simplex still evaluates a design.
+    let ex = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/optimize_80deg.toml");
+    for n in ["1", "2"] {
+        let out = d.join(format!("opt{n}"));
+        let j: serde_json::Value = serde_json::from_str(&ok(&[
+            "optimize",
+            "--scenario",
+            ex,
+            "--vary",
+            "projectile.stiffness=2000..30000",
+            "--vary",
+            "projectile.damping=0..100",
+            "--minimize",
+            "c_global_max_body",
+            "--max-evaluations",
+            n,
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ]))
+        .unwrap();
+        assert_eq!(j["designs"], 1, "--max-evaluations {n}");
+    }
+}

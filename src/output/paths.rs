@@ -65,6 +65,11 @@ pub fn check_output_folder(flag: &str, path: &Path) -> Result<()> {
     if path.exists() {
         bail!("invalid {flag}: {shown} (allowed: a folder; this is a file)");
     }
+    if path.symlink_metadata().is_ok() {
+        bail!(
+            "invalid {flag}: {shown} (allowed: a folder; this is a symbolic link that leads to no folder: a loop or a missing target)"
+        );
+    }
     let dir = parent(path);
     if !dir.is_dir() {
         bail!(

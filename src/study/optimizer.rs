@@ -315,5 +315,9 @@ pub fn minimise(p: &Problem) -> Result<()> {
         }
         step *= 0.25;
     }
+    // A budget too small for a simplex (n + 1 designs or fewer) still tries the start.
+    if p.evaluations() == 0 {
+        Cost(p).cost(&start)?;
+    }
     Ok(())
 }

@@ -56,9 +56,10 @@ impl Scenario {
                 None,
                 format!("{} s", number(every)),
                 format!(
-                    "at least {} s here: {} s of run / {} s is {} samples, above {} = {}; \
+                    "more than {} s here: {} s of run / {} s is {} samples, above {} = {}; \
                      raise {} in the scenario's [run], or the interval, or shorten {}",
-                    number(round3(span / (self.max_samples - 1.0).max(1.0))),
+                    // n = floor(span / every) + 1 <= max exactly when every > span / max.
+                    number(span / self.max_samples),
                     number(span),
                     number(every),
                     n as u64,
@@ -221,9 +222,4 @@ impl ProjectileSpec {
         };
         Ok((presets::prototype(beta_deg, spring, damping)?, spring))
     }
-}
-
-/// `v` to three significant digits, for a message.
-fn round3(v: f64) -> f64 {
-    format!("{v:.2e}").parse().unwrap_or(v)
 }

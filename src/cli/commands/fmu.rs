@@ -53,7 +53,13 @@ pub fn run(a: &FmuArgs) -> Result<()> {
     }
     if let Some(d) = &a.descriptions {
         for layout in layout::ALL {
-            for f in archive::write_descriptions(d, layout)? {
+            let written = archive::write_descriptions(d, layout).with_context(|| {
+                format!(
+                    "--descriptions {}: writing the model descriptions",
+                    d.display()
+                )
+            })?;
+            for f in written {
                 crate::out!("wrote {}", f.display());
             }
         }
