@@ -432,7 +432,7 @@ fn bad_inputs_are_one_line_errors() {
     let cases = [
         case(
             &["simulate", "--spring", "-100"],
-            &["projectile.spring", "-100", "[0, 1e10]"],
+            &["projectile.spring", "-100", "[0, 1e12]"],
         ),
         case(&["simulate", "--spring", ""], &["projectile.spring"]),
         case(&["simulate", "--spring", "bouncy"], &["--spring", "bouncy"]),
@@ -1059,7 +1059,7 @@ fn absurd_values_are_refused_before_any_run() {
         (
             "[entry]\nspeed = 3\n",
             vec!["simulate", "--scenario", s, "--spring", "1e20"],
-            vec!["projectile.spring", "1e20", "[0, 1e10]"],
+            vec!["projectile.spring", "1e20", "[0, 1e12]"],
         ),
         (
             "[entry]\nspeed = 3\n",

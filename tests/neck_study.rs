@@ -82,6 +82,8 @@ fn the_quick_study_finds_a_feasible_neck_softer_than_the_uniform_one() {
         "profiled {profiled} vs uniform {uniform}"
     );
     assert!(profiled <= damped, "profiled {profiled} vs damped {damped}");
+    // Issue 18: a search whose space holds the uniform design ends no worse than it.
+    assert!(damped <= uniform, "damped {damped} vs uniform {uniform}");
 
     // optimised8.toml loads back through the CLI and gives the metrics the study reported, at
     // every speed; the stroke holds at each.

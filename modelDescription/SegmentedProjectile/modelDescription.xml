@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-15d14ce396dfbde8556bccf34b3683a0}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
+<fmiModelDescription fmiVersion="2.0" modelName="SegmentedProjectile" guid="{gannet-SegmentedProjectile-N2-a74d4bd219774730680b91f007386a9e}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="3">
   <ModelExchange modelIdentifier="SegmentedProjectile" completedIntegratorStepNotNeeded="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canHandleVariableCommunicationStepSize="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" canNotUseMemoryManagementFunctions="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
@@ -60,11 +60,11 @@
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="k[1]" valueReference="8" description="stiffness of link 1 (segments 1 and 2)" causality="parameter" variability="fixed">
-      <Real unit="N/m" min="0.0" max="10000000000.0" start="8160.0"/>
+      <Real unit="N/m" min="0.0" max="1000000000000.0" start="8160.0"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="c[1]" valueReference="9" description="damping of link 1" causality="parameter" variability="fixed">
-      <Real unit="N.s/m" min="0.0" max="10000000.0" start="10.0"/>
+      <Real unit="N.s/m" min="0.0" max="1000000000.0" start="10.0"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="x[1]" valueReference="10" description="displacement of segment 1 since impact, down positive" causality="local" variability="continuous" initial="calculated">

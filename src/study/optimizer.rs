@@ -50,8 +50,34 @@ impl Variable {
         })
     }
 
+    /// Whether the search runs on `ln x`: a stiffness or damping with a positive lower bound,
+    /// whose effect goes with ratios (a frequency with its square root), not differences.
+    pub fn log_scale(&self) -> bool {
+        self.lo > 0.0 && (self.field.contains("stiffness") || self.field.contains("damping"))
+    }
+
+    /// The search's coordinate `u` to the field's value: `sin^2 u` across the bounds (or
+    /// their logarithms), so that every `u` is a value inside them.
     fn value(&self, u: f64) -> f64 {
-        self.lo + (self.hi - self.lo) * u.sin().powi(2)
+        let t = u.sin().powi(2);
+        if self.log_scale() {
+            (self.lo.ln() + (self.hi.ln() - self.lo.ln()) * t).exp()
+        } else {
+            self.lo + (self.hi - self.lo) * t
+        }
+    }
+
+    /// The coordinate of `x` when it lies inside the bounds (the inverse of [`Self::value`]).
+    fn coordinate(&self, x: f64) -> Option<f64> {
+        if !(x >= self.lo && x <= self.hi) {
+            return None;
+        }
+        let t = if self.log_scale() {
+            (x.ln() - self.lo.ln()) / (self.hi.ln() - self.lo.ln())
+        } else {
+            (x - self.lo) / (self.hi - self.lo)
+        };
+        Some(t.clamp(0.0, 1.0).sqrt().asin())
     }
 }
 
@@ -291,13 +317,16 @@ impl CostFunction for Cost<'_> {
     }
 }
 
-/// Minimise with Nelder-Mead from the middle of the bounds, restarted from the best point
-/// with a smaller simplex while the budget lasts.
-pub fn minimise(p: &Problem) -> Result<()> {
+/// Minimise with Nelder-Mead from the base scenario's values where they lie inside the
+/// bounds (else the middle), restarted from the best point while a restart improves on it and
+/// the budget lasts; the number of restarts made.
+pub fn minimise(p: &Problem) -> Result<usize> {
     let n = p.variables.len();
-    // u = pi/4 is the middle of every range; the first simplex spans about a third of each.
-    let mut start = vec![std::f64::consts::FRAC_PI_4; n];
+    let mut start = start_point(p);
+    // The first simplex spans about a third of each range; each restart a quarter of the last.
     let mut step = 0.4;
+    let mut best = f64::INFINITY;
+    let mut restarts = 0usize;
     while p.evaluations() + n + 1 < p.max_evaluations && step > 1e-4 {
         let mut simplex = vec![start.clone()];
         for i in 0..n {
@@ -310,14 +339,40 @@ pub fn minimise(p: &Problem) -> Result<()> {
         let r = Executor::new(Cost(p), solver)
             .configure(|s| s.max_iters(iters))
             .run()?;
-        if let Some(best) = r.state().get_best_param() {
-            start = best.clone();
+        let cost = r.state().get_best_cost();
+        if let Some(b) = r.state().get_best_param() {
+            start = b.clone();
         }
+        // A restart that finds nothing better ends the search.
+        if best.is_finite() && cost >= best {
+            break;
+        }
+        best = best.min(cost);
+        restarts += 1;
         step *= 0.25;
     }
     // A budget too small for a simplex (n + 1 designs or fewer) still tries the start.
     if p.evaluations() == 0 {
         Cost(p).cost(&start)?;
     }
-    Ok(())
+    Ok(restarts.saturating_sub(1))
+}
+
+/// The search's first point: each variable at the base scenario's value when that lies inside
+/// its bounds, else in the middle of them.
+fn start_point(p: &Problem) -> Vec<f64> {
+    p.variables
+        .iter()
+        .map(|v| {
+            let mut at: Option<&toml::Value> = None;
+            let mut table = Some(&p.base);
+            for part in v.field.split('.') {
+                at = table.and_then(|t| t.get(part));
+                table = at.and_then(|x| x.as_table());
+            }
+            let x = at.and_then(|x| x.as_float().or(x.as_integer().map(|i| i as f64)));
+            x.and_then(|x| v.coordinate(x))
+                .unwrap_or(std::f64::consts::FRAC_PI_4)
+        })
+        .collect()
 }

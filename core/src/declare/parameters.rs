@@ -202,29 +202,31 @@ pub static SEGMENTS: Quantity = Quantity {
     default: None,
 };
 
-/// Link stiffness `k_j` (link j joins segments j and j + 1), from 0 to 10^10 N/m: a steel rod
-/// of 1 cm^2 and 1 cm length is 2 10^9 N/m, stiffer than any spring of a projectile; past that
-/// a link is rigid for the slam and only multiplies the run's steps.
+/// Link stiffness `k_j` (link j joins segments j and j + 1), from 0 to 10^12 N/m: a steel rod
+/// of 1 cm^2 and 1 cm length is 2 10^9 N/m, stiffer than any spring of a projectile, and a
+/// neck's profile may make one of its links a few hundred times its whole; past 10^12 a link
+/// is rigid for the slam and only multiplies the run's steps.
 pub static STIFFNESS: Quantity = Quantity {
     key: "projectile.stiffness",
     name: "k",
     symbol: "k_j",
     unit: "N/m",
     description: "stiffness of a link",
-    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e10)),
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e12)),
     default: None,
 };
 
 /// Link damping `c_j`; the paper's damper is 10 N s/m (damping ratio about 0.2). From 0 to
-/// 10^7 N s/m: a kilogram on the stiffest link (10^10 N/m) is critically damped at 2 10^5 N s/m;
-/// beyond 10^7 a link is locked for the slam.
+/// 10^9 N s/m: a kilogram on a steel rod's link (10^10 N/m) is critically damped at 2 10^5 N s/m,
+/// and a neck's profile may make one link a few hundred times its whole; beyond, a link is
+/// locked for the slam.
 pub static DAMPING: Quantity = Quantity {
     key: "projectile.damping",
     name: "c",
     symbol: "c_j",
     unit: "N.s/m",
     description: "damping of a link",
-    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e7)),
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e9)),
     default: Some(crate::paper::prototypes::PAPER_DAMPING),
 };
 

@@ -588,7 +588,7 @@ mod tests {
         };
         let e = c.validate().unwrap_err().to_string();
         assert!(
-            e.contains("projectile.stiffness[0]") && e.contains("[0, 1e10]"),
+            e.contains("projectile.stiffness[0]") && e.contains("[0, 1e12]"),
             "{e}"
         );
         let e = Chain {

@@ -129,7 +129,7 @@ fn every_bad_field_is_named() {
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = -1\n",
-            &["projectile.stiffness[0]", "-1", "[0, 1e10]"],
+            &["projectile.stiffness[0]", "-1", "[0, 1e12]"],
         ),
         (
             "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = 1\ndamping = -3\n",

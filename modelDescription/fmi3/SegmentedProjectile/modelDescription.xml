@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="3.0" modelName="SegmentedProjectile" instantiationToken="{gannet-SegmentedProjectile-N2-15d14ce396dfbde8556bccf34b3683a0}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured">
+<fmiModelDescription fmiVersion="3.0" modelName="SegmentedProjectile" instantiationToken="{gannet-SegmentedProjectile-N2-a74d4bd219774730680b91f007386a9e}" description="A 2-segment projectile with a conical nose entering water (Boom et al., Appendix B): spring-damper chain, added mass, drag and buoyancy on the nose" generationTool="gannet 0.1.0" variableNamingConvention="structured">
   <ModelExchange modelIdentifier="SegmentedProjectile" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" needsCompletedIntegratorStep="false"/>
   <CoSimulation modelIdentifier="SegmentedProjectile" canGetAndSetFMUState="true" canSerializeFMUState="true" providesDirectionalDerivatives="true" providesAdjointDerivatives="true" canHandleVariableCommunicationStepSize="true" hasEventMode="true"/>
   <UnitDefinitions>
@@ -35,8 +35,8 @@
     <Float64 name="g" valueReference="5" description="gravity" causality="parameter" variability="fixed" unit="m/s2" min="0.0" max="1000.0" start="9.81"/>
     <Float64 name="m[1]" valueReference="6" description="mass of segment 1, the rear body, which carries the accelerometer; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed" unit="kg" min="1e-6" max="1000000.0" start="0.5268"/>
     <Float64 name="m[2]" valueReference="7" description="mass of segment 2, the nose; used when use_prototype_masses = false (starts as the 60 deg prototype's)" causality="parameter" variability="fixed" unit="kg" min="1e-6" max="1000000.0" start="0.06428"/>
-    <Float64 name="k[1]" valueReference="8" description="stiffness of link 1 (segments 1 and 2)" causality="parameter" variability="fixed" unit="N/m" min="0.0" max="10000000000.0" start="8160.0"/>
-    <Float64 name="c[1]" valueReference="9" description="damping of link 1" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" max="10000000.0" start="10.0"/>
+    <Float64 name="k[1]" valueReference="8" description="stiffness of link 1 (segments 1 and 2)" causality="parameter" variability="fixed" unit="N/m" min="0.0" max="1000000000000.0" start="8160.0"/>
+    <Float64 name="c[1]" valueReference="9" description="damping of link 1" causality="parameter" variability="fixed" unit="N.s/m" min="0.0" max="1000000000.0" start="10.0"/>
     <Float64 name="x[1]" valueReference="10" description="displacement of segment 1 since impact, down positive" causality="local" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="x[2]" valueReference="11" description="displacement of segment 2 since impact, down positive" causality="local" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="v[1]" valueReference="12" description="velocity of segment 1, down positive" causality="local" variability="continuous" initial="calculated" unit="m/s"/>

@@ -174,7 +174,7 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     let p = problem(a, bar.clone())?;
     // The output folder is checked (and made) before the search, not after it.
     crate::output::paths::output_folder("--out", &a.out)?;
-    minimise(&p)?;
+    let restarts = minimise(&p)?;
     bar.finish_and_clear();
     let best = p.best().context("no design could be evaluated")?;
     let best_file = a.out.join("best.toml");
@@ -185,9 +185,9 @@ pub fn run(a: &OptimizeArgs) -> Result<()> {
     draw(&p, &best_spec, &a.out)?;
     let neck = neck_plots(&p, &best_spec, &a.out)?;
     if a.json {
-        return print_json(&p, &best, &best_file);
+        return print_json(&p, &best, &best_file, restarts);
     }
-    print_text(&p, &best, &a.out, &neck)
+    print_text(&p, &best, &a.out, &neck, restarts)
 }
 
 /// A bar of the designs tried, drawn on stderr when it is a terminal.
@@ -207,7 +207,7 @@ fn progress_bar(designs: usize) -> ProgressBar {
 
 /// `--json`: the best design, its objective, the metrics where it is worst, the drops and the
 /// designs counted, whether it is feasible, and its file.
-fn print_json(p: &Problem, best: &Evaluation, best_file: &Path) -> Result<()> {
+fn print_json(p: &Problem, best: &Evaluation, best_file: &Path, restarts: usize) -> Result<()> {
     let worst = worst_metrics(p, best);
     let mut bestv = serde_json::Map::new();
     for (v, x) in p.variables.iter().zip(&best.values) {
@@ -219,6 +219,7 @@ fn print_json(p: &Problem, best: &Evaluation, best_file: &Path) -> Result<()> {
         "metrics": serde_json::to_value(worst)?,
         "evaluations": p.evaluations() * p.speeds.len().max(1),
         "designs": p.evaluations(),
+        "restarts": restarts,
         "feasible": best.feasible,
         "scenario": best_file,
     });
@@ -228,9 +229,15 @@ fn print_json(p: &Problem, best: &Evaluation, best_file: &Path) -> Result<()> {
 
 /// The best design as text: the objective and the counts, each varied field, each constrained
 /// metric against its bound, and the files written into `out`.
-fn print_text(p: &Problem, best: &Evaluation, out: &Path, neck: &[PathBuf]) -> Result<()> {
+fn print_text(
+    p: &Problem,
+    best: &Evaluation,
+    out: &Path,
+    neck: &[PathBuf],
+    restarts: usize,
+) -> Result<()> {
     crate::out!(
-        "{} = {} ({} designs, {} drops){}",
+        "{} = {} ({} designs, {} drops, {restarts} restarts){}",
         p.objective.quantity.name,
         best.objective.map_or("-".into(), |v| format!("{v:.6}")),
         p.evaluations(),
