@@ -18,7 +18,7 @@ pub struct WettedBody {
     pub tip: Vector,
     /// Unit direction the nose points (local frame): from the base to the tip, into the water.
     pub axis: Vector,
-    /// Cone half-angle (degrees), in (0, 90).
+    /// Cone half-angle (degrees), in [5, 85] (`nose.beta_deg`).
     pub beta_deg: f64,
     /// Base diameter (m).
     pub diameter: f64,

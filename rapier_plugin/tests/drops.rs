@@ -538,7 +538,7 @@ fn bad_configurations_are_errors() {
             .build(&mut w, &mut hook)
             .unwrap_err()
             .to_string();
-        assert!(e.contains("beta_deg") && e.contains("(0, 90)"), "{e}");
+        assert!(e.contains("beta_deg") && e.contains("[5, 85]"), "{e}");
     }
     assert!(SegmentedProjectileBuilder::paper(85.0, Spring::Firm).is_err());
     let e = SegmentedProjectileBuilder::new(60.0, 0.05)
