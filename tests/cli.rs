@@ -345,6 +345,29 @@ fn a_closed_pipe_ends_the_command_quietly() {
 }
 
 #[test]
+fn a_full_stdout_is_a_write_error_not_a_panic() {
+    let d = scratch("full");
+    let out = d.join("f");
+    ok(&["fmu", "--out", out.to_str().unwrap()]);
+    let fmu = out.join("WaterEntryForce.fmu");
+    for args in [
+        vec!["fmu", "--check", fmu.to_str().unwrap()],
+        vec!["table"],
+        vec!["law", "--depth", "0.01", "--velocity", "3", "--json"],
+    ] {
+        let o = Command::new(env!("CARGO_BIN_EXE_gannet"))
+            .args(&args)
+            .stdout(std::fs::File::create("/dev/full").unwrap())
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains("writing to stdout"), "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+}
+
+#[test]
 fn memory_follows_the_request() {
     let d = scratch("memory");
     let f = d.join("fine.toml");

@@ -23,7 +23,7 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
                 .collect()
         };
         if binaries.is_empty() {
-            println!(
+            crate::out!(
                 "{}: NOT PORTABLE: no binaries/linux64/*.so or binaries/x86_64-linux/*.so",
                 path.display()
             );
@@ -46,16 +46,16 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
                     } else {
                         "NOT PORTABLE"
                     };
-                    println!("{name}: {verdict}: {}", r.summary());
+                    crate::out!("{name}: {verdict}: {}", r.summary());
                     p.iter().map(|p| format!("it {p}")).collect()
                 }
                 Err(e) => {
-                    println!("{name}: NOT PORTABLE");
+                    crate::out!("{name}: NOT PORTABLE");
                     vec![format!("it is {e:#}")]
                 }
             };
             for p in &problems {
-                println!("  - {p}");
+                crate::out!("  - {p}");
             }
             bad += usize::from(!problems.is_empty());
         }
