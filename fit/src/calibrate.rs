@@ -7,8 +7,8 @@ use std::time::Instant;
 use crate::bootstrap::{Bootstrap, bootstrap, bootstrap_with_progress};
 use crate::error::{FitError, Result, input};
 use crate::experiment::Experiment;
+use crate::fields::check_fields;
 use crate::options::FitOptions;
-use crate::parameters::FreeParameter;
 use crate::prepare::{Preparation, initial_globals, prepare_trials, trial_models};
 use crate::problem::{Point, Problem};
 use crate::report::FitReport;
@@ -46,7 +46,7 @@ pub fn calibrate_with_progress(
 ) -> Result<Calibration> {
     let clock = Instant::now();
     let free = options.free_parameters();
-    check_fields(&free, &options.fixed)?;
+    check_fields(exp, &free, &options.fixed)?;
     check_options(exp, options)?;
     let models = trial_models(exp, &options.fixed)?;
     let globals = initial_globals(&models[0], &free)?;
@@ -138,6 +138,12 @@ fn check_options(exp: &Experiment, options: &FitOptions) -> Result<()> {
                 exp.path.display()
             )));
         }
+        if options.bootstrap > MAX_BOOTSTRAP {
+            return Err(input(format!(
+                "--bootstrap {}: more resamples than a fit needs; allowed: 0 (none) or {MIN_BOOTSTRAP} to {MAX_BOOTSTRAP}",
+                options.bootstrap
+            )));
+        }
         if options.bootstrap < MIN_BOOTSTRAP {
             return Err(input(format!(
                 "--bootstrap {}: too few resamples for a 95 % interval; allowed: 0 (none) or {MIN_BOOTSTRAP} and more",
@@ -153,21 +159,9 @@ fn check_options(exp: &Experiment, options: &FitOptions) -> Result<()> {
 /// refit (it is then an extrapolation of the smallest one or two, not a percentile).
 pub const MIN_BOOTSTRAP: usize = 40;
 
-/// Refuse a field both free and fixed, or free twice.
-fn check_fields(free: &[FreeParameter], fixed: &[(String, f64)]) -> Result<()> {
-    for (i, p) in free.iter().enumerate() {
-        if free[..i].iter().any(|q| q.field == p.field) {
-            return Err(input(format!("--vary {}: given twice", p.field)));
-        }
-        if fixed.iter().any(|(f, _)| *f == p.field) {
-            return Err(input(format!(
-                "{}: both free (--vary or the default set) and fixed (--fix)",
-                p.field
-            )));
-        }
-    }
-    Ok(())
-}
+/// The most bootstrap resamples: the interval's ends settle to about a hundredth of its width
+/// by then, and each resample is a whole refit, so the bound keeps the work what a user meant.
+pub const MAX_BOOTSTRAP: usize = 10_000;
 
 /// Solve, re-choose the window of each trial whose fitted contact moved by more than a sample,
 /// and refit until the windows stay put (at most [`RESELECTIONS`] times). Returns the whole-model evaluations too.

@@ -32,6 +32,7 @@ pub mod calibrate;
 pub mod error;
 pub mod experiment;
 pub mod family;
+pub mod fields;
 pub mod fragment;
 pub mod model;
 pub mod nuisance;
@@ -48,8 +49,11 @@ pub mod summary;
 pub mod trace;
 pub mod uncertainty;
 
-pub use calibrate::{Calibration, calibrate, calibrate_with_progress};
+pub use calibrate::{
+    Calibration, MAX_BOOTSTRAP, MIN_BOOTSTRAP, calibrate, calibrate_with_progress,
+};
 pub use error::{FitError, Result};
 pub use experiment::Experiment;
+pub use fields::check_fields;
 pub use options::FitOptions;
 pub use report::FitReport;

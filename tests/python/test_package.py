@@ -218,6 +218,11 @@ def test_fit_equals_the_cli_s_json(cli, tmp_path):
     assert list(one["params"]) == [field] and one != got
     with pytest.raises(gannet.ScenarioError):
         gannet.fit(tmp_path / "missing.toml")
+    # The CLI's checks of the fields and the bootstrap, in the fit library both call.
+    with pytest.raises(gannet.ScenarioError, match="for each trial"):
+        gannet.fit(exp, vary={"entry.height": (0.1, 2.0)})
+    with pytest.raises(gannet.ScenarioError, match="--bootstrap 20000"):
+        gannet.fit(exp, bootstrap=20000)
 
 
 def test_the_gil_is_released_while_the_law_computes():

@@ -14,10 +14,9 @@ use anyhow::{Result, bail};
 use clap::Args;
 
 use gannet_fit::parameters::{FreeParameter, parse_fixed};
-use gannet_fit::{Experiment, FitOptions};
+use gannet_fit::{Experiment, FitOptions, MAX_BOOTSTRAP};
 
 /// The most bootstrap resamples: each is a whole refit, so this is hours already.
-const MAX_BOOTSTRAP: usize = 10_000;
 
 /// `gannet fit`'s flags.
 #[derive(Debug, Args)]
@@ -228,7 +227,7 @@ pub fn run(a: &FitArgs) -> Result<()> {
         .map(|f| read_experiment(f))
         .collect::<Result<Vec<_>>>()?;
     for e in &experiments {
-        check_fields(e, a)?;
+        gannet_fit::check_fields(e, &a.options().free_parameters(), &a.fix)?;
     }
     if a.family {
         return family::run(&experiments, &a.options(), &a.out, a.json);
@@ -245,38 +244,4 @@ pub fn run(a: &FitArgs) -> Result<()> {
 fn read_experiment(f: &Path) -> Result<Experiment> {
     crate::output::paths::read_input("EXPERIMENT.toml", f)?;
     Ok(Experiment::from_file(f)?)
-}
-
-/// Check the fields of --vary and --fix as the core checks a scenario's, before any fit: each
-/// set on the first trial's scenario (a free field at the middle of its bounds) must give a
-/// scenario the core builds, and no field may be one the trials set each their own way.
-fn check_fields(exp: &Experiment, a: &FitArgs) -> Result<()> {
-    let given = a.vary.iter().map(|p| {
-        let shown = format!("--vary {}={}..{}", p.field, p.lower, p.upper);
-        (shown, &p.field, p.middle())
-    });
-    let fixed = a.fix.iter().map(|(f, v)| (format!("--fix {f}={v}"), f, *v));
-    for (flag, field, value) in given.chain(fixed) {
-        let per_trial = exp.trials.iter().any(|t| {
-            t.settings
-                .iter()
-                .any(|(k, _)| k == field || k.starts_with(&format!("{field}.")))
-        });
-        if per_trial {
-            bail!(
-                "{flag}: {} sets {field} for each trial (allowed: a field the trials share)",
-                exp.path.display()
-            );
-        }
-        let mut table = exp.trial_table(0)?;
-        gannet_fit::parameters::set_field(&mut table, field, value)
-            .map_err(|e| anyhow::anyhow!("{flag}: {e}"))?;
-        gannet_core::scenario::ScenarioSpec::from_table(table)
-            .and_then(|s| s.build())
-            .map_err(|e| {
-                let why = gannet_fit::experiment::core_message(&e);
-                anyhow::anyhow!("{flag}: {why}")
-            })?;
-    }
-    Ok(())
 }
