@@ -16,8 +16,6 @@ use clap::Args;
 use gannet_fit::parameters::{FreeParameter, parse_fixed};
 use gannet_fit::{Experiment, FitOptions, MAX_BOOTSTRAP};
 
-/// The most bootstrap resamples: each is a whole refit, so this is hours already.
-
 /// `gannet fit`'s flags.
 #[derive(Debug, Args)]
 #[command(after_long_help = AFTER_HELP)]
