@@ -55,112 +55,114 @@ fn a_neck_design_builds_its_chain() {
     assert!(e.contains("projectile.spring") && e.contains("neck"), "{e}");
 }
 
+/// Scenario files with one bad field each, and what the error must name.
+const BAD_FIELDS: &[(&str, &[&str])] = &[
+    (
+        "[nose]\nbeta_deg = 95\n[entry]\nspeed = 3\n",
+        &["nose.beta_deg", "95", "[5, 85]"],
+    ),
+    (
+        "[nose]\nbeta_deg = 0\n[entry]\nspeed = 3\n",
+        &["nose.beta_deg", "[5, 85]"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\ndiameter = -0.05\n[entry]\nspeed = 3\n",
+        &["nose.diameter", "-0.05", "[0.001, 10]"],
+    ),
+    (
+        "[nose]\nbeta_deg = nan\n[entry]\nspeed = 3\n",
+        &["nose.beta_deg", "NaN"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = inf\n",
+        &["entry.speed", "inf"],
+    ),
+    // Absurd values, refused by the law's range before any run (issue 18).
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = \"fast\"\n",
+        &["entry.speed", "fast", "line 4"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 1e300\n",
+        &["entry.speed", "1e300", "[0.001, 100] m/s"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 1e-300\n",
+        &["entry.speed", "1e-300", "[0.001, 100] m/s"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nheight = 5e-324\n",
+        &["entry.height", "5e-324", "[1e-6, 500] m"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nheight = 1.797e308\n",
+        &["entry.height", "1.797e308", "[1e-6, 500] m"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[water]\ng = 1e300\n[entry]\nspeed = 3\n",
+        &["water.g", "1e300", "[0, 1000]"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\nheight = 1\n",
+        &["entry", "exactly one"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\n",
+        &["entry", "exactly one"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = 0\n",
+        &["run.duration", "0", "(0, 1000]"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = -1\n",
+        &["run.duration", "-1"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = []\n",
+        &["N >= 1"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, -2]\nstiffness = 1\n",
+        &["projectile.masses[1]", "-2", "[1e-6, 1e6]"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = -1\n",
+        &["projectile.stiffness[0]", "-1", "[0, 1e12]"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = 1\ndamping = -3\n",
+        &["projectile.damping[0]", "-3"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"squishy\"\n",
+        &["projectile.spring", "squishy"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"firm\"\ndamping = -1\n",
+        &["projectile.damping", "-1"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\ncolour = 1\n[entry]\nspeed = 3\n",
+        &["unknown field", "colour"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[nose.fit]\ndecay = -1\n",
+        &["nose.fit.decay", "-1"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[water]\nrho = 0\n[entry]\nspeed = 3\n",
+        &["water.rho", "0"],
+    ),
+    (
+        "[nose]\nbeta_deg = 60\n[entry]\nheight = -1\n",
+        &["entry.height", "-1"],
+    ),
+];
+
 #[test]
 fn every_bad_field_is_named() {
-    let cases = [
-        (
-            "[nose]\nbeta_deg = 95\n[entry]\nspeed = 3\n",
-            &["nose.beta_deg", "95", "[5, 85]"][..],
-        ),
-        (
-            "[nose]\nbeta_deg = 0\n[entry]\nspeed = 3\n",
-            &["nose.beta_deg", "[5, 85]"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\ndiameter = -0.05\n[entry]\nspeed = 3\n",
-            &["nose.diameter", "-0.05", "[0.001, 10]"],
-        ),
-        (
-            "[nose]\nbeta_deg = nan\n[entry]\nspeed = 3\n",
-            &["nose.beta_deg", "NaN"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = inf\n",
-            &["entry.speed", "inf"],
-        ),
-        // Absurd values, refused by the law's range before any run (issue 18).
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = \"fast\"\n",
-            &["entry.speed", "fast", "line 4"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 1e300\n",
-            &["entry.speed", "1e300", "[0.001, 100] m/s"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 1e-300\n",
-            &["entry.speed", "1e-300", "[0.001, 100] m/s"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nheight = 5e-324\n",
-            &["entry.height", "5e-324", "[1e-6, 500] m"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nheight = 1.797e308\n",
-            &["entry.height", "1.797e308", "[1e-6, 500] m"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[water]\ng = 1e300\n[entry]\nspeed = 3\n",
-            &["water.g", "1e300", "[0, 1000]"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\nheight = 1\n",
-            &["entry", "exactly one"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\n",
-            &["entry", "exactly one"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = 0\n",
-            &["run.duration", "0", "(0, 1000]"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[run]\nduration = -1\n",
-            &["run.duration", "-1"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = []\n",
-            &["N >= 1"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, -2]\nstiffness = 1\n",
-            &["projectile.masses[1]", "-2", "[1e-6, 1e6]"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = -1\n",
-            &["projectile.stiffness[0]", "-1", "[0, 1e12]"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nmasses = [1, 2]\nstiffness = 1\ndamping = -3\n",
-            &["projectile.damping[0]", "-3"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"squishy\"\n",
-            &["projectile.spring", "squishy"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[projectile]\nspring = \"firm\"\ndamping = -1\n",
-            &["projectile.damping", "-1"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\ncolour = 1\n[entry]\nspeed = 3\n",
-            &["unknown field", "colour"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nspeed = 3\n[nose.fit]\ndecay = -1\n",
-            &["nose.fit.decay", "-1"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[water]\nrho = 0\n[entry]\nspeed = 3\n",
-            &["water.rho", "0"],
-        ),
-        (
-            "[nose]\nbeta_deg = 60\n[entry]\nheight = -1\n",
-            &["entry.height", "-1"],
-        ),
-    ];
-    for (text, needles) in cases {
+    for &(text, needles) in BAD_FIELDS {
         let e = err(text);
         for n in needles {
             assert!(
@@ -215,6 +217,41 @@ fn a_time_series_beyond_the_sample_limit_is_refused_with_the_way_out() {
     assert!(err(&format!("{BASE}[run]\nmax_samples = 0\n")).contains("run.max_samples"));
 }
 
+/// Wrong fields of a neck set by dotted path, and what the error must name.
+const WRONG_NECK_PATHS: &[(&str, &[&str])] = &[
+    (
+        "projectile.neck.stiffness_profile.geometrc",
+        &[
+            "geometrc",
+            "projectile.neck.stiffness_profile",
+            "{ geometric = r }",
+        ],
+    ),
+    (
+        "projectile.neck.damping_profile.3",
+        &[
+            "projectile.neck.damping_profile is a list of 3",
+            "damping_profile.2",
+        ],
+    ),
+    (
+        "projectile.neck.damping_profile.first",
+        &["projectile.neck.damping_profile.0"],
+    ),
+    (
+        "projectile.neck.stiffness.ratio",
+        &["projectile.neck.stiffness is 3000", "table"],
+    ),
+    (
+        "projectile.neck.stifness",
+        &["stifness", "stiffness_profile"],
+    ),
+    (
+        "projectile.neck.stiffness_profile.1",
+        &["projectile.neck.stiffness_profile = [..] in the base"],
+    ),
+];
+
 #[test]
 fn set_path_reaches_the_neck_profiles_and_names_a_wrong_field() {
     let base = format!(
@@ -234,39 +271,7 @@ fn set_path_reaches_the_neck_profiles_and_names_a_wrong_field() {
     let c = &s.projectile.chain().damping;
     assert!((c[2] / c[0] - 3.0).abs() < 1e-12 && c[0] == c[1], "{c:?}");
     // Wrong fields are named, with what is allowed.
-    for (path, needles) in [
-        (
-            "projectile.neck.stiffness_profile.geometrc",
-            &[
-                "geometrc",
-                "projectile.neck.stiffness_profile",
-                "{ geometric = r }",
-            ][..],
-        ),
-        (
-            "projectile.neck.damping_profile.3",
-            &[
-                "projectile.neck.damping_profile is a list of 3",
-                "damping_profile.2",
-            ],
-        ),
-        (
-            "projectile.neck.damping_profile.first",
-            &["projectile.neck.damping_profile.0"],
-        ),
-        (
-            "projectile.neck.stiffness.ratio",
-            &["projectile.neck.stiffness is 3000", "table"],
-        ),
-        (
-            "projectile.neck.stifness",
-            &["stifness", "stiffness_profile"],
-        ),
-        (
-            "projectile.neck.stiffness_profile.1",
-            &["projectile.neck.stiffness_profile = [..] in the base"],
-        ),
-    ] {
+    for &(path, needles) in WRONG_NECK_PATHS {
         let e = set(path, 1.5).unwrap_err().to_string();
         for n in needles {
             assert!(e.contains(n), "{path}: {e} should contain {n:?}");
