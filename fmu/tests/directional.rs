@@ -215,7 +215,7 @@ fn bad_directional_derivative_calls_are_errors_with_a_log() {
     assert_eq!(f.init(0.0, None), fmi2OK);
     assert_eq!(call(&[c_body], &[s], &[1.0], out.as_mut_ptr()), fmi2OK);
     assert!(out[0].is_finite());
-    let cases: [Case; 5] = [
+    let cases: [Case; 6] = [
         (&[c_body], &[f.vr("U0")], &[1.0], "U0 is a parameter"),
         (
             &[c_body],
@@ -236,6 +236,14 @@ fn bad_directional_derivative_calls_are_errors_with_a_log() {
             "x[2] is neither an output nor a state derivative",
         ),
         (&[c_body], &[s], &[f64::NAN], "seed 0 = NaN is not finite"),
+        // Two finite seeds of one known that add up to an infinite one: the derivative is not
+        // finite, and the host is told so instead of getting it with OK.
+        (
+            &[c_body],
+            &[s, s],
+            &[1e308, 1e308],
+            "the derivative of C_body is",
+        ),
     ];
     for (u, k, seed, why) in cases {
         out[0] = 7.0;

@@ -666,6 +666,34 @@ fn directional_and_adjoint_derivatives_are_transposes() {
         }
     }
     assert!(nonzero > nu, "the Jacobian is not all zero");
+    // An adjoint whose finite seeds overflow it: an error, the host's array left as it was.
+    let (i, j) = (0..nu)
+        .flat_map(|i| (0..nk).map(move |j| (i, j)))
+        .max_by(|a, b| jac[a.0][a.1].abs().total_cmp(&jac[b.0][b.1].abs()))
+        .unwrap();
+    assert!(jac[i][j].abs() > 1.0, "a partial above 1 to overflow");
+    let (twice, mut kept) = ([unknowns[i], unknowns[i]], [7.0]);
+    let s = unsafe {
+        fmi3GetAdjointDerivative(
+            f.c,
+            twice.as_ptr(),
+            2,
+            &knowns[j],
+            1,
+            [f64::MAX, f64::MAX].as_ptr(),
+            2,
+            kept.as_mut_ptr(),
+            1,
+        )
+    };
+    assert_eq!(s, fmi3Error, "{:?}", f.log());
+    assert!(
+        f.last_log()
+            .contains("the adjoint derivative with respect to"),
+        "{}",
+        f.last_log()
+    );
+    assert_eq!(kept, [7.0]);
     // Bad calls.
     let mut out = [0.0];
     let k0 = knowns[0];

@@ -105,9 +105,12 @@ impl Instance {
             full[k as usize] += s;
         }
         let out = self.tangent_of(&full)?;
-        for (o, &u) in sensitivity.iter_mut().zip(unknowns) {
-            *o = out[u as usize];
-        }
+        let result: Vec<f64> = unknowns.iter().map(|&u| out[u as usize]).collect();
+        self.finite(&result, unknowns, "the derivative of")?;
+        sensitivity
+            .iter_mut()
+            .zip(&result)
+            .for_each(|(o, r)| *o = *r);
         Ok(())
     }
 
@@ -122,7 +125,8 @@ impl Instance {
     ) -> Result<(), String> {
         self.check_request(unknowns, knowns, seed)?;
         let mut unit = vec![0.0; self.values.len()];
-        for (o, &k) in sensitivity.iter_mut().zip(knowns) {
+        let mut result = vec![0.0; knowns.len()];
+        for (o, &k) in result.iter_mut().zip(knowns) {
             unit[k as usize] = 1.0;
             let column = self.tangent_of(&unit)?;
             unit[k as usize] = 0.0;
@@ -132,6 +136,27 @@ impl Instance {
                 .map(|(&u, &s)| s * column[u as usize])
                 .sum();
         }
+        self.finite(&result, knowns, "the adjoint derivative with respect to")?;
+        sensitivity
+            .iter_mut()
+            .zip(&result)
+            .for_each(|(o, r)| *o = *r);
         Ok(())
+    }
+
+    /// Refuses a derivative that overflowed or is undefined at this state, as the value getters
+    /// refuse a value that is not finite: the host gets an error, never a NaN with OK, and its
+    /// array is left as it was.
+    fn finite(&self, sensitivity: &[f64], refs: &[u32], what: &str) -> Result<(), String> {
+        match sensitivity.iter().position(|v| !v.is_finite()) {
+            None => Ok(()),
+            Some(i) => {
+                let name = self.checked_name(refs[i], "variables")?;
+                Err(format!(
+                    "{what} {name} is {} at t = {} s: not finite at this state or for these seeds (allowed: a state and seeds whose derivatives are finite)",
+                    sensitivity[i], self.time
+                ))
+            }
+        }
     }
 }
