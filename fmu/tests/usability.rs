@@ -216,6 +216,14 @@ fn a_result_too_large_for_a_number_is_an_error_naming_the_input() {
         log.contains("not finite") && log.contains("velocity = 1e300") && log.contains("F_"),
         "{log}"
     );
+    // Saved and restored, the state still has no number to hand out (issue 18: the restore
+    // used to forget it, and fmi2GetReal answered NaN or inf with fmi2OK).
+    let mut st: gannet_fmu::fmi2::fmi2FMUstate = std::ptr::null_mut();
+    assert_eq!(unsafe { fmi2GetFMUstate(f.c, &mut st) }, fmi2OK);
+    assert_eq!(fmi2SetFMUstate(f.c, st), fmi2OK);
+    assert_eq!(unsafe { fmi2GetReal(f.c, &vr, 1, &mut v) }, fmi2Error);
+    assert!(f.last_log().contains("not finite"), "{}", f.last_log());
+    assert_eq!(unsafe { fmi2FreeFMUstate(f.c, &mut st) }, fmi2OK);
     // A sane input again: finite values, fmi2OK.
     assert_eq!(f.set("velocity", 3.0), fmi2OK);
     assert!(f.get("F_hydro").is_finite());

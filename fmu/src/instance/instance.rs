@@ -138,7 +138,7 @@ impl Instance {
 
     /// The first computed value (or derivative, if `derivatives_only`) that is not finite, named
     /// with the inputs it came from (the states, for a model without inputs).
-    fn find_not_finite(&self, derivatives_only: bool) -> Option<String> {
+    pub(super) fn find_not_finite(&self, derivatives_only: bool) -> Option<String> {
         let info = self.model.info();
         let refs = if derivatives_only {
             &info.derivatives

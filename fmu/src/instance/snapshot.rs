@@ -40,7 +40,13 @@ impl Instance {
         self.model = s.model.box_clone();
         self.dirty = s.dirty;
         self.outputs_stale = false;
-        self.not_finite = None;
+        // Values restored as computed are checked again: a state saved with no number to hand
+        // out must not come back as one whose NaN or inf the getters answer with OK.
+        self.not_finite = if s.dirty || self.state == ModelState::Instantiated {
+            None
+        } else {
+            self.find_not_finite(false)
+        };
     }
 
     /// The snapshot as bytes (JSON; every f64 of the value vector as its bit pattern).
