@@ -148,6 +148,14 @@ fn calls_out_of_order_are_errors_with_a_log() {
     );
     assert!(f.last_log().contains("currentCommunicationPoint"));
     assert_eq!(fmi2DoStep(f.c, 0.0, -1.0, 0), fmi2Error);
+    // A step is bounded as a run's duration is: a million seconds would not return for long.
+    assert_eq!(fmi2DoStep(f.c, 0.0, 1e6, 0), fmi2Error);
+    assert!(
+        f.last_log().contains("communicationStepSize = 1000000")
+            && f.last_log().contains("(0, 1000] s"),
+        "{}",
+        f.last_log()
+    );
     assert_eq!(fmi2DoStep(f.c, 0.0, 1e-3, 0), fmi2OK);
     assert_eq!(fmi2Terminate(f.c), fmi2OK);
     assert_eq!(fmi2DoStep(f.c, 1e-3, 1e-3, 0), fmi2Error);

@@ -11,9 +11,14 @@ use super::status::Status;
 /// step from the time the FMU is at, and outputs that can be handed out.
 pub fn check_step(inst: &mut Instance, function: &str, t: f64, h: f64) -> Checked<()> {
     only_for(inst, Interface::CoSimulation, function)?;
-    if !(h.is_finite() && h > 0.0) {
+    // One step is one run of the model over h: bounded as a run's duration is, so that a
+    // call's work is bounded too.
+    let longest = &gannet_core::parameters::DURATION;
+    if !(h.is_finite() && longest.range.contains(h)) {
         return fail(format!(
-            "communicationStepSize = {h} is out of range: allowed > 0"
+            "communicationStepSize = {h} is out of range: allowed {} s (a step is a run of the model, bounded as {} is)",
+            longest.range.interval(),
+            longest.key
         ));
     }
     if !t.is_finite() || (t - inst.time).abs() > 1e-9 * inst.time.abs().max(1.0) {
