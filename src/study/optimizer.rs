@@ -35,14 +35,7 @@ impl Variable {
             )
         };
         let (field, range) = s.split_once('=').ok_or_else(bad)?;
-        let (lo, hi) = range.split_once("..").ok_or_else(bad)?;
-        let (lo, hi): (f64, f64) = (
-            lo.trim().parse().map_err(|_| bad())?,
-            hi.trim().parse().map_err(|_| bad())?,
-        );
-        if !(lo.is_finite() && hi.is_finite() && lo < hi) {
-            return Err(bad());
-        }
+        let (lo, hi) = gannet_core::quantity::interval(range).ok_or_else(bad)?;
         Ok(Variable {
             field: field.trim().to_string(),
             lo,

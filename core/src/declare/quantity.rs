@@ -9,6 +9,14 @@
 
 use std::fmt;
 
+/// `LO..HI` as two finite numbers with `LO < HI`, the form of the CLI's ranges (`--vary`,
+/// `--window`); `None` for anything else.
+pub fn interval(text: &str) -> Option<(f64, f64)> {
+    let (lo, hi) = text.split_once("..")?;
+    let (lo, hi): (f64, f64) = (lo.trim().parse().ok()?, hi.trim().parse().ok()?);
+    (lo.is_finite() && hi.is_finite() && lo < hi).then_some((lo, hi))
+}
+
 /// A number as people write it: `0.052`, `1e-6`, `1e6`.
 pub fn number(v: f64) -> String {
     let a = v.abs();
@@ -269,6 +277,17 @@ mod tests {
     use super::*;
 
     use crate::declare::parameters::BETA;
+
+    #[test]
+    fn an_interval_is_two_finite_increasing_numbers() {
+        assert_eq!(interval(" -0.002 .. 0.03"), Some((-0.002, 0.03)));
+        assert_eq!(interval("2000..30000"), Some((2000.0, 30000.0)));
+        for bad in [
+            "1..1", "2..1", "1..", "..1", "1-2", "nan..1", "1..inf", "a..b",
+        ] {
+            assert_eq!(interval(bad), None, "{bad}");
+        }
+    }
 
     #[test]
     fn open_and_closed_ends() {

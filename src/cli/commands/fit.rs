@@ -173,16 +173,9 @@ fn resamples(s: &str) -> Result<usize, String> {
 
 /// `--window FROM..TO` (s).
 fn window(s: &str) -> Result<(f64, f64), String> {
-    let bad = || "allowed: FROM..TO in seconds from contact, FROM < TO, e.g. -0.002..0.03".into();
-    let (a, b) = s.split_once("..").ok_or_else(bad)?;
-    let (a, b): (f64, f64) = (
-        a.trim().parse().map_err(|_| bad())?,
-        b.trim().parse().map_err(|_| bad())?,
-    );
-    if !(a.is_finite() && b.is_finite() && a < b) {
-        return Err(bad());
-    }
-    Ok((a, b))
+    gannet_core::quantity::interval(s).ok_or_else(|| {
+        "allowed: FROM..TO in seconds from contact, FROM < TO, e.g. -0.002..0.03".into()
+    })
 }
 
 impl FitArgs {
