@@ -54,7 +54,7 @@ const FLAGS: [(&str, &str); 5] = [
     ("nose.beta_deg", "--cone"),
     ("projectile.spring", "--spring"),
     ("entry.speed", "--speed"),
-    ("world.dt", "--dt"),
+    ("run.rapier_dt", "--dt"),
     ("run.duration", "--duration"),
 ];
 

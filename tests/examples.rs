@@ -57,7 +57,7 @@ fn rapier_drop_agrees_with_gannet_simulate() {
     for (args, field) in [
         (&["--speed=-1"][..], "--speed: invalid entry.speed"),
         (&["--speed", "-1"], "--speed: invalid entry.speed"),
-        (&["--dt=0"], "--dt: invalid world.dt"),
+        (&["--dt=0"], "--dt: invalid run.rapier_dt"),
         (&["--duration=-1"], "--duration: invalid run.duration"),
         (&["--cone", "95"], "--cone: invalid nose.beta_deg: 95"),
         (&["--spedd", "3"], "--spedd"),

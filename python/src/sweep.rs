@@ -89,5 +89,6 @@ fn file_args(path: Option<PathBuf>) -> SweepArgs {
         out: PathBuf::from("sweep"),
         no_plots: true,
         shard: None,
+        engine: None,
     }
 }

@@ -91,7 +91,7 @@ pub fn vertical_drop(
 }
 
 /// `u0`, `dt` and `duration` in their declarations' ranges, and few enough steps.
-fn check_steps(u0: f64, dt: f64, duration: f64) -> Result<()> {
+pub(crate) fn check_steps(u0: f64, dt: f64, duration: f64) -> Result<()> {
     SPEED.check(u0)?;
     TIME_STEP.check(dt)?;
     DURATION.check(duration)?;

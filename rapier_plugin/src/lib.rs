@@ -41,8 +41,9 @@
 //! outputs), [`water`] and [`wetted`] (the water, a wetted nose and its force law),
 //! [`geometry`] (submerged volumes, one file a shape), [`hook`] (the per-step forces),
 //! [`projectile`] (the segmented projectile's builder), and the studies on top: [`drop`](mod@drop) (a
-//! vertical drop measured as the paper measures it) and [`compare`] (a drop beside the core's
-//! run).
+//! vertical drop measured as the paper measures it), [`scenario_drop`] (a scenario's drop,
+//! oblique or bending, measured into the core's metrics: a sweep's `engine = "rapier"`) and
+//! [`compare`] (a drop beside the core's run).
 
 pub mod compare;
 pub mod drop;
@@ -51,6 +52,7 @@ pub mod geometry;
 pub mod hook;
 pub mod projectile;
 pub mod quantities;
+pub mod scenario_drop;
 pub mod water;
 pub mod wetted;
 

@@ -10,6 +10,13 @@
 
 use gannet_core::quantity::{Bound, Quantity, Range};
 
+/// The inputs of a scene that a scenario also sets (its 3-D fields, `engine = "rapier"`),
+/// declared with the core's other inputs and named here as the plugin always named them:
+/// rapier's time step of a drop is the core's `run.rapier_dt`.
+pub use gannet_core::parameters::{
+    BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, RAPIER_TIME_STEP as TIME_STEP,
+};
+
 /// Length of a segment behind the nose (a cylinder of the nose's diameter), rear body first.
 pub static SEGMENT_LENGTH: Quantity = Quantity {
     key: "projectile.segment_lengths",
@@ -31,40 +38,6 @@ pub static NECK_SEGMENT_LENGTH: Quantity = Quantity {
     description: "length of each neck segment of a projectile built from a scenario",
     range: Range::POSITIVE,
     default: Some(0.02),
-};
-
-/// Bending stiffness of a link (a 3-D neck); the twist gets a torsion spring as stiff.
-pub static BENDING_STIFFNESS: Quantity = Quantity {
-    key: "projectile.bending_stiffness",
-    name: "k_bending",
-    symbol: "k_b,j",
-    unit: "N.m/rad",
-    description: "bending (and torsion) stiffness of a link between two segments",
-    range: Range::NON_NEGATIVE,
-    default: None,
-};
-
-/// Bending damping of a link (a 3-D neck), with its twist.
-pub static BENDING_DAMPING: Quantity = Quantity {
-    key: "projectile.bending_damping",
-    name: "c_bending",
-    symbol: "c_b,j",
-    unit: "N.m.s/rad",
-    description: "bending (and torsion) damping of a link between two segments",
-    range: Range::NON_NEGATIVE,
-    default: None,
-};
-
-/// Cross-flow drag coefficient `C_n` of a wetted nose, for velocity normal to its axis: an
-/// extension beyond the paper, off when 0.
-pub static CROSS_FLOW_DRAG: Quantity = Quantity {
-    key: "wetted.cross_flow_drag",
-    name: "C_n",
-    symbol: "C_n",
-    unit: "1",
-    description: "cross-flow drag coefficient, F_n = 0.5 rho C_n A_lat |v_n| v_n with A_lat the wetted side area (beyond the paper; 0: off)",
-    range: Range::NON_NEGATIVE,
-    default: Some(0.0),
 };
 
 /// The default of [`WaterEntryHook::set_added_mass_tolerance`](crate::hook::WaterEntryHook::set_added_mass_tolerance),
@@ -102,27 +75,8 @@ pub static CROSS_FLOW_FORCE: Quantity = Quantity::output(
     "magnitude of the cross-flow drag on the wetted nose, against the velocity normal to its axis (0 unless enabled)",
 );
 
-/// rapier's time step (`IntegrationParameters::dt`) of a drop ([`crate::drop::vertical_drop`]).
-pub static TIME_STEP: Quantity = Quantity {
-    key: "world.dt",
-    name: "dt",
-    symbol: "dt",
-    unit: "s",
-    description: "rapier's time step of a drop (a drop keeps one sample per step, at most run.max_samples)",
-    range: Range::POSITIVE,
-    default: Some(1e-5),
-};
-
-/// Every input the plugin adds.
-pub static INPUTS: [&Quantity; 7] = [
-    &SEGMENT_LENGTH,
-    &NECK_SEGMENT_LENGTH,
-    &BENDING_STIFFNESS,
-    &BENDING_DAMPING,
-    &CROSS_FLOW_DRAG,
-    &ADDED_MASS_TOLERANCE,
-    &TIME_STEP,
-];
+/// Every input the plugin adds (beside the core's it re-exports above).
+pub static INPUTS: [&Quantity; 3] = [&SEGMENT_LENGTH, &NECK_SEGMENT_LENGTH, &ADDED_MASS_TOLERANCE];
 
 /// Every output the plugin adds.
 pub static OUTPUTS: [&Quantity; 2] = [&AXIAL_VELOCITY, &CROSS_FLOW_FORCE];

@@ -588,9 +588,12 @@ fn bad_configurations_are_errors() {
     let e = drop(-1.0, 1e-5, 0.01);
     assert!(e.contains("entry.speed") && e.contains("-1"), "{e}");
     let e = drop(3.1, 0.0, 0.01);
-    assert!(e.contains("world.dt") && e.contains("> 0"), "{e}");
-    let e = drop(3.1, 1e-12, 0.1);
-    assert!(e.contains("world.dt") && e.contains("1e-8 s"), "{e}");
+    assert!(
+        e.contains("run.rapier_dt") && e.contains("[1e-7, 1e-3]"),
+        "{e}"
+    );
+    let e = drop(3.1, 1e-7, 10.0);
+    assert!(e.contains("run.rapier_dt") && e.contains("1e-6 s"), "{e}");
     let e = drop(3.1, 1e-5, f64::INFINITY);
     assert!(e.contains("run.duration"), "{e}");
 }
@@ -782,7 +785,7 @@ fn the_plugins_fields_are_checked_with_their_declarations() {
             sprung(0.5, 0.25, 0.06)
                 .link(10.0, 1.0)
                 .cross_flow_drag(-1.0),
-            "wetted.cross_flow_drag",
+            "nose.cross_flow_drag",
             &CROSS_FLOW_DRAG,
         ),
     ];

@@ -5,7 +5,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result};
 use clap::Args;
-use gannet_core::scenario::{EntrySpec, PerLink, Scenario, ScenarioSpec};
+use gannet_core::scenario::{PerLink, Scenario, ScenarioSpec};
 
 use super::flags::{self, name_the_flag};
 
@@ -95,10 +95,9 @@ impl DropArgs {
             spec.projectile.damping = Some(PerLink::All(c));
         }
         if self.speed.is_some() || self.height.is_some() {
-            spec.entry = EntrySpec {
-                speed: self.speed,
-                height: self.height,
-            };
+            // Only the speed or height: the entry's other fields (a tilt) stay.
+            spec.entry.speed = self.speed;
+            spec.entry.height = self.height;
         }
         if let Some(d) = self.duration {
             spec.run.duration = d;

@@ -1,14 +1,17 @@
 //! Many runs at once: a sweep run in parallel, one [`RunResult`] per run, and its CSV. Its
-//! figures are [`crate::figures::sweep`]'s.
+//! figures are [`crate::figures::sweep`]'s. A run is dropped where its sweep asks
+//! ([`Engine`]): in the core's 1-D model, or in the rapier scene
+//! ([`gannet_rapier::scenario_drop`]), whose metrics fill the same columns.
 
 use std::io::{IsTerminal, Write};
 use std::path::Path;
 
 use anyhow::{Context, Result, anyhow};
-use gannet_core::metrics::{self, Metrics};
+use gannet_core::metrics::{self, Metric, Metrics};
 use gannet_core::parameters::BETA;
-use gannet_core::scenario::{SPRING_KEY, Scenario, SweepRun};
+use gannet_core::scenario::{Engine, SPRING_KEY, Scenario, SweepRun};
 use gannet_core::simulate::simulate;
+use gannet_rapier::scenario_drop::NOT_AVAILABLE;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::*;
 
@@ -21,6 +24,8 @@ pub struct RunResult {
     pub scenario: Scenario,
     /// What the run measured.
     pub metrics: Metrics,
+    /// Where it was dropped.
+    pub engine: Engine,
 }
 
 impl RunResult {
@@ -108,7 +113,7 @@ pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {
     let out: Result<Vec<RunResult>> = runs
         .into_par_iter()
         .map(|r| {
-            let m = simulate(&r.scenario.projectile, r.scenario.entry, &r.scenario.run);
+            let m = drop(&r.scenario, r.engine);
             bar.inc(1);
             let settings = r
                 .settings
@@ -129,6 +134,7 @@ pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {
                 settings,
                 scenario: r.scenario,
                 metrics,
+                engine: r.engine,
             })
         })
         .collect();
@@ -136,8 +142,22 @@ pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {
     out
 }
 
+/// The metrics of `sc`'s drop in `engine`.
+fn drop(sc: &Scenario, engine: Engine) -> Result<Metrics> {
+    match engine {
+        Engine::OneD => Ok(simulate(&sc.projectile, sc.entry, &sc.run)?),
+        Engine::Rapier => Ok(gannet_rapier::scenario_drop::scenario_drop(sc)?),
+    }
+}
+
+/// Whether `engine` gives `metric` (the rapier scene not all: [`NOT_AVAILABLE`]).
+fn gives(engine: Engine, metric: &Metric) -> bool {
+    engine == Engine::OneD || !NOT_AVAILABLE.iter().any(|m| std::ptr::eq(*m, metric))
+}
+
 /// One CSV row of metrics per run: the swept fields, then every metric the core declares
-/// ([`gannet_core::metrics::ALL`]), headed with its unit; a metric the run has not got is empty.
+/// ([`gannet_core::metrics::ALL`]), headed with its unit; a metric the run has not got (or its
+/// engine cannot give, or that is not finite) is empty, "not available".
 /// The folder of `path` must exist.
 pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
     let file = crate::output::paths::create(path)?;
@@ -168,11 +188,11 @@ pub fn write_csv_to(results: &[RunResult], sink: impl Write, what: &str) -> Resu
             .map(|k| r.setting(k).unwrap_or("").trim_matches('"').to_string())
             .collect();
         row.push(m.peak_kind_body.name().into());
-        row.extend(
-            metrics::ALL
-                .iter()
-                .map(|q| (q.value)(m).map_or(String::new(), |x| format!("{x:.9e}"))),
-        );
+        row.extend(metrics::ALL.iter().map(|q| {
+            (q.value)(m)
+                .filter(|x| x.is_finite() && gives(r.engine, q))
+                .map_or(String::new(), |x| format!("{x:.9e}"))
+        }));
         w.write_record(&row).map_err(fail)?;
     }
     w.flush().with_context(|| format!("writing {what}"))?;

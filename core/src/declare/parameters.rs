@@ -257,6 +257,88 @@ pub static HEIGHT: Quantity = Quantity {
     default: None,
 };
 
+/// Tilt of the projectile's axis from vertical at impact, in the plane of the sideways speed,
+/// for a drop in the rapier scene (`engine = "rapier"`; the 1-D model drops along its axis).
+/// From 0 to 60 degrees: past 60 the entry is a skim (the cylinder's side lands on the water
+/// within a cone height) that the axial law does not describe, and the tip must enter first,
+/// below `90 - beta` (checked with the cone).
+pub static TILT: Quantity = Quantity {
+    key: "entry.tilt_deg",
+    name: "tilt_deg",
+    symbol: "theta",
+    unit: "deg",
+    description: "tilt of the axis from vertical at impact, below 90 - beta so that the tip enters first (rapier engine only)",
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(60.0)),
+    default: Some(0.0),
+};
+
+/// Horizontal speed at impact, added to `entry.speed` along the axis, in the direction the
+/// axis leans (rapier engine only). Bounded as `entry.speed` is: past 100 m/s the water's
+/// compressibility shapes the first load.
+pub static SIDEWAYS_SPEED: Quantity = Quantity {
+    key: "entry.sideways_speed",
+    name: "v_side",
+    symbol: "v_side",
+    unit: "m/s",
+    description: "horizontal speed at impact, added to entry.speed along the axis, positive the way the axis leans (rapier engine only)",
+    range: Range::between(Bound::Closed(-100.0), Bound::Closed(100.0)),
+    default: Some(0.0),
+};
+
+/// Bending (and torsion) stiffness of a link between two segments, a 3-D neck in rapier. No
+/// default: without it the links are locked in bending, the 1-D model's straight chain. At
+/// most 10^6 N m/rad: a steel rod of 1 cm diameter and 1 cm length bends at `EI/L` = 10^4 N
+/// m/rad, so beyond a link is straight for the slam and only stiffens the scene's steps.
+pub static BENDING_STIFFNESS: Quantity = Quantity {
+    key: "projectile.bending_stiffness",
+    name: "k_bending",
+    symbol: "k_b,j",
+    unit: "N.m/rad",
+    description: "bending (and torsion) stiffness of every link (rapier engine only; absent: links locked in bending, the 1-D chain)",
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e6)),
+    default: None,
+};
+
+/// Bending (and torsion) damping of a link, with [`BENDING_STIFFNESS`]. At most 10^3 N m s/rad:
+/// a 0.5 kg body 0.25 m long (10^-2 kg m^2) on the stiffest link is critically damped at
+/// `2 sqrt(k I)` = 200 N m s/rad.
+pub static BENDING_DAMPING: Quantity = Quantity {
+    key: "projectile.bending_damping",
+    name: "c_bending",
+    symbol: "c_b,j",
+    unit: "N.m.s/rad",
+    description: "bending (and torsion) damping of every link, with projectile.bending_stiffness (rapier engine only)",
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(1e3)),
+    default: Some(0.0),
+};
+
+/// Cross-flow drag coefficient `C_n` of the wetted nose, for velocity normal to its axis: an
+/// extension beyond the paper, off when 0 (rapier engine only). At most 10: a cylinder across
+/// a flow has 1.2, a flat plate 2.
+pub static CROSS_FLOW_DRAG: Quantity = Quantity {
+    key: "nose.cross_flow_drag",
+    name: "C_n",
+    symbol: "C_n",
+    unit: "1",
+    description: "cross-flow drag coefficient, F_n = 0.5 rho C_n A_lat |v_n| v_n with A_lat the wetted side area (beyond the paper; 0: off; rapier engine only)",
+    range: Range::between(Bound::Closed(0.0), Bound::Closed(10.0)),
+    default: Some(0.0),
+};
+
+/// rapier's time step of a drop in the scene. From 10^-7 s (a 0.1 s drop is then 10^6 steps)
+/// to 10^-3 s (the slam of an 80 deg cone at 2.2 m/s lasts 2 ms: coarser steps miss it); the
+/// rigid peaks converge below 2 10^-5 s (docs/rapier.md: -5.2 %, -1.8 %, -0.17 % at 8, 4 and
+/// 2 10^-5 s), hence the default 10^-5 s.
+pub static RAPIER_TIME_STEP: Quantity = Quantity {
+    key: "run.rapier_dt",
+    name: "dt",
+    symbol: "dt",
+    unit: "s",
+    description: "rapier's time step of a drop in the scene (rapier engine only; a drop keeps one sample per step, at most run.max_samples)",
+    range: Range::between(Bound::Closed(1e-7), Bound::Closed(1e-3)),
+    default: Some(1e-5),
+};
+
 /// Simulated time after impact; the paper's impulse window is 0.1 s. At most 1000 s: the slam
 /// is over in milliseconds, and a thousand seconds is a body sinking or floating long after
 /// the law has anything to say; the run's work grows with it ([`crate::simulate::entry`]'s
@@ -316,8 +398,19 @@ pub static SOLVER: Choice = Choice {
     default: "auto",
 };
 
+/// Where each case of a sweep is dropped (a sweep file's `engine`, `gannet sweep --engine`):
+/// the 1-D model of the core (`1d`) or the rapier3d scene of the plugin (`rapier`), which
+/// also takes the fields that only a 3-D drop has (oblique entry, bending necks).
+pub static ENGINE: Choice = Choice {
+    key: "engine",
+    name: "engine",
+    description: "sweep files only: where each case is dropped, the 1-D model (1d) or the rapier3d scene (rapier), which alone takes entry.tilt_deg, entry.sideways_speed, projectile.bending_*, nose.cross_flow_drag and run.rapier_dt",
+    values: &["1d", "rapier"],
+    default: "1d",
+};
+
 /// Every option that takes a word.
-pub static CHOICES: [&Choice; 1] = [&SOLVER];
+pub static CHOICES: [&Choice; 2] = [&SOLVER, &ENGINE];
 
 /// Interval of a sampled time series (CSV, plots).
 pub static OUTPUT_INTERVAL: Quantity = Quantity {
@@ -472,7 +565,7 @@ pub static USE_PROTOTYPE_MASSES: Switch = Switch {
 pub static SWITCHES: [&Switch; 2] = [&USE_PAPER_FIT, &USE_PROTOTYPE_MASSES];
 
 /// Every input, in the order the documentation lists them.
-pub static ALL: [&Quantity; 31] = [
+pub static ALL: [&Quantity; 37] = [
     &BETA,
     &DIAMETER,
     &BODY_LENGTH,
@@ -495,12 +588,18 @@ pub static ALL: [&Quantity; 31] = [
     &PROFILE_RATIO,
     &SPEED,
     &HEIGHT,
+    &TILT,
+    &SIDEWAYS_SPEED,
+    &BENDING_STIFFNESS,
+    &BENDING_DAMPING,
+    &CROSS_FLOW_DRAG,
     &DURATION,
     &RTOL,
     &ATOL,
     &MAX_STEP,
     &OUTPUT_INTERVAL,
     &MAX_SAMPLES,
+    &RAPIER_TIME_STEP,
     &DEPTH,
     &VELOCITY,
     &ACCELERATION,

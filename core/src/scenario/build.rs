@@ -11,6 +11,7 @@ use crate::model::projectile::Projectile;
 use crate::paper::presets::{self, PAPER_DAMPING, Spring};
 use crate::scenario::per_link::PerLink;
 use crate::scenario::spec::{ProjectileSpec, ScenarioSpec};
+use crate::scenario::three_d::{Engine, ThreeD};
 use crate::simulate::entry::{Entry, RunOptions};
 use crate::simulate::solver::SolverChoice;
 use crate::solve::system::Tolerances;
@@ -26,6 +27,8 @@ pub struct Scenario {
     pub max_samples: f64,
     /// The spring preset, when the projectile is a paper prototype.
     pub spring: Option<Spring>,
+    /// What only a drop in the rapier scene takes (the defaults for the 1-D engine).
+    pub three_d: ThreeD,
 }
 
 impl Scenario {
@@ -75,10 +78,18 @@ impl Scenario {
 }
 
 impl ScenarioSpec {
-    /// Check every field and build the projectile.
+    /// Check every field and build the projectile, for the core's 1-D model: a field only a
+    /// drop in the rapier scene takes ([`ThreeD`]) must be absent or its default.
     pub fn build(&self) -> Result<Scenario> {
+        self.build_for(Engine::OneD)
+    }
+
+    /// [`Self::build`] for the `engine` a sweep drops it with: the rapier scene takes the 3-D
+    /// fields too.
+    pub fn build_for(&self, engine: Engine) -> Result<Scenario> {
         let n = &self.nose;
         let beta = self.beta_deg()?;
+        let three_d = self.three_d(engine, beta)?;
         let nose = Nose::new(beta, n.diameter, n.h_body);
         nose.validate()?;
         let water = Water {
@@ -124,6 +135,7 @@ impl ScenarioSpec {
             output_interval: r.output_interval,
             max_samples: r.max_samples,
             spring,
+            three_d,
         })
     }
 

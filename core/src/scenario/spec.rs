@@ -29,6 +29,12 @@ pub struct ProjectileSpec {
     pub damping: Option<PerLink>,
     /// A neck described as a design (segments, masses, stiffness and damping profiles).
     pub neck: Option<NeckSpec>,
+    /// Bending (and torsion) stiffness of every link, N m/rad (rapier engine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bending_stiffness: Option<f64>,
+    /// Bending (and torsion) damping of every link, N m s/rad (rapier engine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub bending_damping: Option<f64>,
 }
 
 /// `[nose]`.
@@ -53,6 +59,9 @@ pub struct NoseSpec {
     /// into [`Self::fit_polynomials`] when the scenario is read ([`super::fit_table`]).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fit_table: Option<String>,
+    /// Cross-flow drag coefficient of the wetted nose (rapier engine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cross_flow_drag: Option<f64>,
 }
 
 impl Default for NoseSpec {
@@ -64,6 +73,7 @@ impl Default for NoseSpec {
             fit: FitOverrides::default(),
             fit_polynomials: None,
             fit_table: None,
+            cross_flow_drag: None,
         }
     }
 }
@@ -106,6 +116,12 @@ fn default_g() -> f64 {
 pub struct EntrySpec {
     pub speed: Option<f64>,
     pub height: Option<f64>,
+    /// Tilt of the axis from vertical (degrees; rapier engine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tilt_deg: Option<f64>,
+    /// Horizontal speed added at impact (m/s; rapier engine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sideways_speed: Option<f64>,
 }
 
 /// `[run]`.
@@ -130,6 +146,9 @@ pub struct RunSpec {
     /// Most samples a time series may hold ([`MAX_SAMPLES`]).
     #[serde(default = "default_max_samples")]
     pub max_samples: f64,
+    /// rapier's time step of a drop in the scene (s; rapier engine only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub rapier_dt: Option<f64>,
 }
 
 impl Default for RunSpec {
@@ -142,6 +161,7 @@ impl Default for RunSpec {
             output_interval: default_output_interval(),
             solver: default_solver(),
             max_samples: default_max_samples(),
+            rapier_dt: None,
         }
     }
 }

@@ -10,6 +10,7 @@ use crate::declare::error::{Error, Result, invalid};
 use crate::scenario::build::Scenario;
 use crate::scenario::fit_table::inline_fit_table;
 use crate::scenario::spec::{ScenarioSpec, parse_toml};
+use crate::scenario::three_d::Engine;
 
 /// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
 ///
@@ -87,9 +88,11 @@ fn set_element(
     Ok(())
 }
 
-/// A sweep file: a base scenario and the fields to vary.
+/// A sweep file: a base scenario and the fields to vary, and where its cases are dropped.
 ///
 /// ```toml
+/// engine = "1d"               # or "rapier": each case in the rapier3d scene
+///
 /// [base]                      # a scenario, as in a scenario file
 /// nose = { beta_deg = 60 }
 /// entry = { speed = 3.1 }
@@ -104,6 +107,9 @@ fn set_element(
 #[derive(Debug, Clone, Default, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SweepSpec {
+    /// Where each case is dropped ([`Engine`]'s words), the 1-D model when absent.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub engine: Option<String>,
     #[serde(default)]
     pub base: toml::Table,
     #[serde(default)]
@@ -115,11 +121,12 @@ pub struct SweepSpec {
 /// The fields one run of a sweep sets, by path, with their values.
 type Settings = Vec<(String, toml::Value)>;
 
-/// One run of a sweep: the values it set, and its scenario.
+/// One run of a sweep: the values it set, its scenario, and where it is dropped.
 #[derive(Debug, Clone)]
 pub struct SweepRun {
     pub settings: Vec<(String, toml::Value)>,
     pub scenario: Scenario,
+    pub engine: Engine,
 }
 
 /// The most runs a sweep may expand to: every run holds its scenario and metrics (a few kB)
@@ -141,6 +148,13 @@ impl SweepSpec {
         Ok(spec)
     }
 
+    /// Where the sweep's cases are dropped: its `engine` (checked), the 1-D model if none.
+    pub fn engine(&self) -> Result<Engine> {
+        self.engine
+            .as_deref()
+            .map_or(Ok(Engine::OneD), Engine::parse)
+    }
+
     /// How many runs [`Self::expand`] makes: the product of the grid's lengths, times the cases.
     pub fn run_count(&self) -> f64 {
         let grid: f64 = self.grid.values().map(|v| v.len() as f64).product();
@@ -158,9 +172,10 @@ impl SweepSpec {
                 format!("at most {MAX_SWEEP_RUNS} runs; split the grid into several sweeps"),
             ));
         }
+        let engine = self.engine()?;
         self.settings()?
             .into_iter()
-            .map(|settings| self.run(settings))
+            .map(|settings| self.run(settings, engine))
             .collect()
     }
 
@@ -172,11 +187,12 @@ impl SweepSpec {
         if n > MAX_SWEEP_RUNS as f64 {
             return self.expand();
         }
+        let engine = self.engine()?;
         self.settings()?
             .into_iter()
             .enumerate()
             .filter(|(i, _)| range.contains(i))
-            .map(|(_, settings)| self.run(settings))
+            .map(|(_, settings)| self.run(settings, engine))
             .collect()
     }
 
@@ -213,8 +229,8 @@ impl SweepSpec {
         Ok(combos)
     }
 
-    /// The run of the base with `settings` set, checked; its error names the run.
-    fn run(&self, settings: Settings) -> Result<SweepRun> {
+    /// The run of the base with `settings` set, checked for `engine`; its error names the run.
+    fn run(&self, settings: Settings, engine: Engine) -> Result<SweepRun> {
         let mut t = self.base.clone();
         for (k, v) in &settings {
             set_path(&mut t, k, v.clone())?;
@@ -228,7 +244,7 @@ impl SweepSpec {
             .collect::<Vec<_>>()
             .join(", ");
         let scenario = ScenarioSpec::from_table(t)
-            .and_then(|s| s.build())
+            .and_then(|s| s.build_for(engine))
             .map_err(|e| {
                 let why = match e {
                     Error::Parse(m) | Error::Sweep(m) => m,
@@ -236,6 +252,10 @@ impl SweepSpec {
                 };
                 Error::Sweep(format!("run [{label}]: {why}"))
             })?;
-        Ok(SweepRun { settings, scenario })
+        Ok(SweepRun {
+            settings,
+            scenario,
+            engine,
+        })
     }
 }

@@ -3,6 +3,7 @@
 //! shortening.
 
 use crate::declare::metrics::{Metrics, PeakKind};
+use crate::model::law::WaterEntryLaw;
 use crate::simulate::entry::IMPULSE_WINDOW;
 use crate::simulate::peaks::Peak;
 use crate::simulate::simulation::Simulation;
@@ -33,9 +34,6 @@ impl Simulation {
         let (body, nose, global) = (peaks.body, peaks.nose, peaks.global);
         let m1 = p.chain().masses[0];
         let mn = p.chain().masses[n - 1];
-        let g = law.water().g;
-        let area = law.nose().base_area();
-        let jerk_scale = 0.5 * law.water().rho * g * area * u0 * u0;
         let tstar = |t: f64| t * u0 / h;
         let (jerk_body, jerk_nose) = self.jerks(&peaks);
         let omega0 = p.omega0();
@@ -60,9 +58,8 @@ impl Simulation {
             t_star_global_max_body: global.map(|b| tstar(b.t)),
             jerk_body,
             jerk_nose,
-            // Scaled by g: not available without gravity.
-            jerk_star_body: jerk_body.filter(|_| g > 0.0).map(|j| j * m1 / jerk_scale),
-            jerk_star_nose: jerk_nose.filter(|_| g > 0.0).map(|j| j * mn / jerk_scale),
+            jerk_star_body: jerk_star(law, u0, m1, jerk_body),
+            jerk_star_nose: jerk_star(law, u0, mn, jerk_nose),
             impulse_body: impulse,
             impulse_per_mass: impulse.map(|i| i / m1),
             impulse_window,
@@ -117,13 +114,15 @@ impl Simulation {
     /// the nose's specific forces (the nose's is the body's for a rigid projectile).
     fn jerks(&self, peaks: &FirstPeaks) -> (Option<f64>, Option<f64>) {
         let m1 = self.p.chain().masses[0];
-        let jerk_body = peaks.body.map(|b| (b.value / m1 - self.f_impact[0]) / b.t);
+        let jerk_body = peaks
+            .body
+            .map(|b| jerk(b.value / m1, self.f_impact[0], b.t));
         let jerk_nose = if self.p.segments() == 1 {
             jerk_body
         } else {
             peaks
                 .nose_specific
-                .map(|b| (b.value - self.f_impact[1]) / b.t)
+                .map(|b| jerk(b.value, self.f_impact[1], b.t))
         };
         (jerk_body, jerk_nose)
     }
@@ -141,4 +140,20 @@ impl Simulation {
         };
         (impulse, window)
     }
+}
+
+/// The jerk to a first peak, `J = (f(t_pk) - f(0+)) / t_pk` (m/s^3), from the specific force
+/// at the peak `at_peak`, just after impact `at_impact` and the peak's time since impact `t_pk`
+/// (docs/model.md section 5).
+pub fn jerk(at_peak: f64, at_impact: f64, t_pk: f64) -> f64 {
+    (at_peak - at_impact) / t_pk
+}
+
+/// The paper's normalised jerk `J* = J m / (0.5 rho g A U0^2)` of a segment of mass `m` under
+/// `law` at impact speed `u0`, as the paper writes it (units s/m, Errata E4); scaled by `g`,
+/// it is not available without gravity.
+pub fn jerk_star(law: &WaterEntryLaw, u0: f64, m: f64, jerk: Option<f64>) -> Option<f64> {
+    let w = law.water();
+    let scale = 0.5 * w.rho * w.g * law.nose().base_area() * u0 * u0;
+    jerk.filter(|_| w.g > 0.0).map(|j| j * m / scale)
 }

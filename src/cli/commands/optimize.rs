@@ -146,10 +146,9 @@ fn best_toml(p: &Problem, best: &Evaluation, spec: &mut ScenarioSpec) -> Result<
             .max_by(|&i, &j| f(&best.metrics[i]).total_cmp(&f(&best.metrics[j])))
             .unwrap_or(0);
         let u = p.speeds[worst];
-        spec.entry = gannet_core::scenario::EntrySpec {
-            speed: Some(u),
-            height: None,
-        };
+        // Only the speed or height: the entry's other fields (a tilt) stay.
+        spec.entry.speed = Some(u);
+        spec.entry.height = None;
         comment.push_str(&format!(
             "# The entry is the speed where the objective is worst, {} m/s; give another to run\n\
              # the design at it.\n",
@@ -376,10 +375,9 @@ fn comparison_curves(best: &ScenarioSpec, speed: Option<f64>) -> Result<Vec<Curv
     let mut curves = vec![];
     for (label, mut s, look) in designs {
         if let Some(u) = speed {
-            s.entry = gannet_core::scenario::EntrySpec {
-                speed: Some(u),
-                height: None,
-            };
+            // Only the speed or height: the entry's other fields (a tilt) stay.
+            s.entry.speed = Some(u);
+            s.entry.height = None;
         }
         let Ok(mut sc) = s.build() else { continue };
         let h = sc.projectile.law().cone_height();
@@ -401,10 +399,9 @@ fn comparison_curves(best: &ScenarioSpec, speed: Option<f64>) -> Result<Vec<Curv
 fn neck_plots(p: &Problem, best: &ScenarioSpec, out: &Path) -> Result<Vec<PathBuf>> {
     let mut spec = best.clone();
     if let Some(&u) = p.speeds.first() {
-        spec.entry = gannet_core::scenario::EntrySpec {
-            speed: Some(u),
-            height: None,
-        };
+        // Only the speed or height: the entry's other fields (a tilt) stay.
+        spec.entry.speed = Some(u);
+        spec.entry.height = None;
     }
     let sc = spec.build()?;
     let title = format!("best design, {}", super::simulate::title(&sc));

@@ -83,6 +83,7 @@ fn table3(out: &Path) -> Result<Vec<Table3Result>> {
 /// The 90-run study: 10 cones x 3 springs x 3 speeds on the paper's prototypes.
 fn study_spec() -> Result<SweepSpec> {
     Ok(SweepSpec {
+        engine: None,
         base: toml::Table::try_from(ScenarioSpec::paper_default())?,
         grid: [
             (

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use gannet_core::scenario::{ScenarioSpec, SweepSpec};
+use gannet_core::scenario::{Engine, ScenarioSpec, SweepSpec};
 
 use crate::cli::flags::{self, field_of};
 use crate::figures;
@@ -58,6 +58,10 @@ pub struct SweepArgs {
     /// results.csv rows, from 1/N to N/N, are the unsharded rows, each run once.
     #[arg(long, value_name = "K/N")]
     pub shard: Option<Shard>,
+    /// Where each case is dropped: 1d (the 1-D model) or rapier (the rapier3d scene, which
+    /// takes oblique entries and bending necks); overrides the sweep file's `engine`.
+    #[arg(long, value_name = "1d|rapier")]
+    pub engine: Option<String>,
 }
 
 fn value(s: &str) -> toml::Value {
@@ -100,6 +104,11 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
         if let Some(e) = spec.base.get_mut("entry").and_then(|e| e.as_table_mut()) {
             e.remove("height");
         }
+    }
+    if let Some(e) = &a.engine {
+        // Checked here, so that a bad word is blamed on the flag.
+        Engine::parse(e).map_err(|err| anyhow::anyhow!("--engine: {err}"))?;
+        spec.engine = Some(e.clone());
     }
     for s in &a.set {
         let Some((k, vs)) = s.split_once('=') else {
@@ -149,6 +158,13 @@ fn figures(results: &[RunResult], dir: &Path) -> Result<Vec<PathBuf>> {
     let f = dir.join("fig10_jerk_vs_speed.png");
     figures::sweep::fig10(&all, &f)?;
     written.push(f);
+    if results.iter().any(|r| r.engine != Engine::OneD) {
+        // Fig. 8 reruns each design in the 1-D model for its energy: not the scene's drop.
+        crate::out!(
+            "no fig8_energy_vs_depth.png: its energy ledger is the 1-D model's, not the rapier scene's"
+        );
+        return Ok(written);
+    }
     let top = results.iter().map(|r| r.metrics.u0).fold(0.0, f64::max);
     let fast: Vec<&RunResult> = results.iter().filter(|r| r.metrics.u0 == top).collect();
     let depth = fast
