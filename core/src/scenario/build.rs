@@ -99,6 +99,7 @@ impl ScenarioSpec {
         let law = WaterEntryLaw::new(nose, self.fits(beta)?, water)?;
         let (chain, spring) = self.chain(beta)?;
         let projectile = Projectile::new(chain, law)?;
+        three_d.check_links(projectile.segments())?;
         let entry = match (self.entry.speed, self.entry.height) {
             (Some(u), None) => Entry::Speed(u),
             (None, Some(h)) => Entry::Height(h),

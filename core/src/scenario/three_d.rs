@@ -66,6 +66,21 @@ impl Default for ThreeD {
     }
 }
 
+impl ThreeD {
+    /// Bending links only on a projectile that has links (`segments` > 1): a rigid one has
+    /// none to bend, and a bending stiffness it ignored would be a request dropped unsaid.
+    pub fn check_links(&self, segments: usize) -> Result<()> {
+        match self.bending {
+            Some((k, _)) if segments == 1 => Err(BENDING_STIFFNESS.invalid(
+                None,
+                number(k),
+                "absent for a rigid projectile (one segment, no links to bend)",
+            )),
+            _ => Ok(()),
+        }
+    }
+}
+
 impl ScenarioSpec {
     /// The 3-D fields given, each by its quantity.
     fn three_d_fields(&self) -> [(&'static Quantity, Option<f64>); 6] {
@@ -201,6 +216,13 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(e.contains("only with projectile.bending_stiffness"), "{e}");
+        let e = r(|s| {
+            s.projectile.spring = Some("rigid".into());
+            s.projectile.bending_stiffness = Some(5.0);
+        })
+        .unwrap_err()
+        .to_string();
+        assert!(e.contains("absent for a rigid projectile"), "{e}");
         let e = r(|s| s.run.rapier_dt = Some(0.0)).unwrap_err().to_string();
         assert!(e.contains("run.rapier_dt"), "{e}");
         let t = r(|s| {
