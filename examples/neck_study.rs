@@ -30,7 +30,7 @@ use gannet::optimizer::{Aggregate, Constraint, Evaluation, Problem, Variable, me
 use gannet::plot::{self, Colour, Dash, LegendEntry, Look, Panel, Rule, Series};
 use gannet_core::metrics::Metrics;
 use gannet_core::presets::Spring;
-use gannet_core::scenario::{EntrySpec, ScenarioSpec};
+use gannet_core::scenario::ScenarioSpec;
 use gannet_core::simulate::{Sample, simulate, simulate_sampled};
 use gannet_rapier::drop::vertical_drop;
 use gannet_rapier::prelude::*;
@@ -358,10 +358,8 @@ fn out_dir(given: Option<&Path>) -> Result<PathBuf> {
 
 fn at_speed(spec: &ScenarioSpec, u: f64) -> ScenarioSpec {
     let mut s = spec.clone();
-    s.entry = EntrySpec {
-        speed: Some(u),
-        height: None,
-    };
+    s.entry.speed = Some(u);
+    s.entry.height = None;
     s
 }
 

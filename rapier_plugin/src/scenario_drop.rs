@@ -228,27 +228,28 @@ fn first_peak(
     }
 }
 
-/// The core's metrics of a drop of `p` at `u0` from its record.
-fn metrics_of(p: &Projectile, u0: f64, duration: f64, dt: f64, rec: &Record) -> Metrics {
-    let law = p.law();
-    let (n, q, h, lp) = (
-        p.segments(),
-        p.force_scale(u0),
-        law.cone_height(),
-        law.peak_depth(),
-    );
+/// The first peaks of a drop, how the body's and the nose's were found, the largest `C_body`
+/// and the jerks to the first peaks (m/s^3).
+struct Peaks {
+    body: (Option<Sample>, PeakKind),
+    nose: (Option<Sample>, PeakKind),
+    global: Option<Sample>,
+    jerk_body: Option<f64>,
+    jerk_nose: Option<f64>,
+}
+
+/// The peaks of `rec`, a drop of `p` at `u0`: of `C` by the core's rule at its scale 1 (`C` is
+/// a force over `q`), of the nose's specific force at `q / m_N`, as the core's trackers.
+fn peaks(p: &Projectile, u0: f64, rec: &Record) -> Peaks {
+    let (n, q, lp) = (p.segments(), p.force_scale(u0), p.law().peak_depth());
     let (m1, mn) = (p.chain().masses[0], p.chain().masses[n - 1]);
     let s = &rec.samples;
-    let (body, kind_body) = first_peak(s, |s| s.c_body, 1.0, lp);
-    let (nose, kind_nose) = first_peak(s, |s| s.c_nose, 1.0, lp);
+    let body = first_peak(s, |s| s.c_body, 1.0, lp);
     let (nose_f, _) = first_peak(s, |s| s.f_nose, q / mn, lp);
-    let global = s
-        .iter()
-        .copied()
-        .reduce(|a, b| if b.c_body > a.c_body { b } else { a });
     let first = s.first().copied();
     let finite = |x: f64| Some(x).filter(|x| x.is_finite());
     let jerk_body = body
+        .0
         .zip(first)
         .and_then(|(b, f)| finite(jerk(b.c_body * q / m1, f.c_body * q / m1, b.t)));
     let jerk_nose = match n {
@@ -257,9 +258,31 @@ fn metrics_of(p: &Projectile, u0: f64, duration: f64, dt: f64, rec: &Record) -> 
             .zip(first)
             .and_then(|(b, f)| finite(jerk(b.f_nose, f.f_nose, b.t))),
     };
+    Peaks {
+        body,
+        nose: first_peak(s, |s| s.c_nose, 1.0, lp),
+        global: s
+            .iter()
+            .copied()
+            .reduce(|a, b| if b.c_body > a.c_body { b } else { a }),
+        jerk_body,
+        jerk_nose,
+    }
+}
+
+/// The core's metrics of a drop of `p` at `u0` from its record.
+fn metrics_of(p: &Projectile, u0: f64, duration: f64, dt: f64, rec: &Record) -> Metrics {
+    let law = p.law();
+    let (n, q, h) = (p.segments(), p.force_scale(u0), law.cone_height());
+    let (m1, mn) = (p.chain().masses[0], p.chain().masses[n - 1]);
+    let pk = peaks(p, u0, rec);
+    let ((body, kind_body), (nose, kind_nose)) = (pk.body, pk.nose);
     let window = duration.min(IMPULSE_WINDOW);
-    let impulse = first.map(|_| {
-        s.iter()
+    let wet = !rec.samples.is_empty();
+    // The step means times the step: rapier's own integral of m_1 f_1.
+    let impulse = wet.then(|| {
+        rec.samples
+            .iter()
             .filter(|x| x.t <= window)
             .map(|x| x.c_body * q * dt)
             .sum::<f64>()
@@ -271,7 +294,7 @@ fn metrics_of(p: &Projectile, u0: f64, duration: f64, dt: f64, rec: &Record) -> 
         beta_deg: law.nose().beta_deg,
         u0,
         cone_height: h,
-        peak_depth: lp,
+        peak_depth: law.peak_depth(),
         peak_kind_body: kind_body,
         peak_kind_nose: kind_nose,
         c_max_body: body.map(|b| b.c_body),
@@ -280,15 +303,15 @@ fn metrics_of(p: &Projectile, u0: f64, duration: f64, dt: f64, rec: &Record) -> 
         depth_max_body: body.map(|b| b.depth),
         c_max_nose: nose.map(|b| b.c_nose),
         t_star_max_nose: nose.map(|b| tstar(b.t)),
-        c_global_max_body: global.map(|b| b.c_body),
-        t_star_global_max_body: global.map(|b| tstar(b.t)),
-        jerk_body,
-        jerk_nose,
-        jerk_star_body: jerk_star(law, u0, m1, jerk_body),
-        jerk_star_nose: jerk_star(law, u0, mn, jerk_nose),
+        c_global_max_body: pk.global.map(|b| b.c_body),
+        t_star_global_max_body: pk.global.map(|b| tstar(b.t)),
+        jerk_body: pk.jerk_body,
+        jerk_nose: pk.jerk_nose,
+        jerk_star_body: jerk_star(law, u0, m1, pk.jerk_body),
+        jerk_star_nose: jerk_star(law, u0, mn, pk.jerk_nose),
         impulse_body: impulse,
         impulse_per_mass: impulse.map(|i| i / m1),
-        impulse_window: first.map(|_| window),
+        impulse_window: wet.then_some(window),
         omega0,
         omega0_h_over_u0: omega0 * h / u0,
         eigenfrequencies: p.eigenfrequencies().to_vec(),

@@ -589,7 +589,7 @@ fn bad_configurations_are_errors() {
     assert!(e.contains("entry.speed") && e.contains("-1"), "{e}");
     let e = drop(3.1, 0.0, 0.01);
     assert!(
-        e.contains("run.rapier_dt") && e.contains("[1e-7, 1e-3]"),
+        e.contains("run.rapier_dt") && e.contains("[1e-7, 0.001]"),
         "{e}"
     );
     let e = drop(3.1, 1e-7, 10.0);

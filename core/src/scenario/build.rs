@@ -89,9 +89,9 @@ impl ScenarioSpec {
     pub fn build_for(&self, engine: Engine) -> Result<Scenario> {
         let n = &self.nose;
         let beta = self.beta_deg()?;
-        let three_d = self.three_d(engine, beta)?;
         let nose = Nose::new(beta, n.diameter, n.h_body);
         nose.validate()?;
+        let three_d = self.three_d(engine, beta)?;
         let water = Water {
             rho: self.water.rho,
             g: self.water.g,
