@@ -271,6 +271,14 @@ fn the_flag_overrides_the_file_and_shards_cover_the_rapier_cases() {
     assert!(scene.number(0, "steps [1]").unwrap() >= 2000.0);
     assert!(one_d.number(0, "steps [1]").unwrap() < 2000.0);
     assert!(scene.number(0, "ledger_max_residual [1]").is_none());
+    // A shard whose cases set fewer fields has the whole sweep's columns, those empty.
+    let neck = sweep(&dir, "neck", NECK, &[]);
+    let first = sweep(&dir, "neck_first", NECK, &["--shard", "1/4"]);
+    assert_eq!(first.lines, neck.lines[..2]);
+    assert!(
+        neck.lines[0]
+            .starts_with("entry.tilt_deg,entry.sideways_speed,projectile.bending_stiffness,")
+    );
     for n in [2, 4] {
         let mut joined = vec![];
         for k in 1..=n {

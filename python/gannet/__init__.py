@@ -245,11 +245,17 @@ def _sweep_source(path_or_spec: Union[PathLike, Mapping[str, Any]]) -> Tuple[Opt
     return os.fspath(path_or_spec), None
 
 
-def sweep(path_or_spec: Union[PathLike, Mapping[str, Any]]) -> pd.DataFrame:
-    """Run a sweep file (or a dict of its tables: ``base``, ``grid``, ``cases``) on every
-    core, as ``gannet sweep FILE`` does: the DataFrame of its results.csv, a row per run."""
+def sweep(
+    path_or_spec: Union[PathLike, Mapping[str, Any]], *, engine: Optional[str] = None
+) -> pd.DataFrame:
+    """Run a sweep file (or a dict of its tables: ``base``, ``grid``, ``cases``, and its
+    ``engine``) on every core, as ``gannet sweep FILE`` does: the DataFrame of its results.csv,
+    a row per run. ``engine`` (``"1d"`` or ``"rapier"``) replaces the sweep's own, as
+    ``gannet sweep --engine`` does: ``"rapier"`` drops each case in the rapier3d scene, which
+    takes oblique entries and bending necks (``entry.tilt_deg``, ``entry.sideways_speed``,
+    ``projectile.bending_stiffness``, ...), with the same columns."""
     path, spec = _sweep_source(path_or_spec)
-    return _read_csv(_gannet.sweep(path, spec))
+    return _read_csv(_gannet.sweep(path, spec, None, engine))
 
 
 def fit(

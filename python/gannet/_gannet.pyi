@@ -43,12 +43,17 @@ def sweep(
     path: Optional[str] = None,
     spec_json: Optional[str] = None,
     shard: Optional[Tuple[int, int]] = None,
+    engine: Optional[str] = None,
 ) -> bytes:
     """The sweep's results.csv text (with ``shard`` ``(K, N)``, of the K-th of N slices of its
-    runs, as ``gannet sweep --shard K/N``)."""
+    runs, as ``gannet sweep --shard K/N``; with ``engine``, ``"1d"`` or ``"rapier"``, its cases
+    dropped there, as ``--engine``)."""
 
-def sweep_plan(path: Optional[str] = None, spec_json: Optional[str] = None) -> Tuple[int, str]:
-    """The sweep's number of runs, and the sweep as JSON text for :func:`sweep` on any machine."""
+def sweep_plan(
+    path: Optional[str] = None, spec_json: Optional[str] = None, engine: Optional[str] = None
+) -> Tuple[int, str]:
+    """The sweep's number of runs, and the sweep (its ``engine`` replaced by the one given) as
+    JSON text for :func:`sweep` on any machine."""
 
 def fit(
     path: str,

@@ -45,6 +45,7 @@ def sweep(
     *,
     out: Optional[PathLike] = None,
     batches: Optional[int] = None,
+    engine: Optional[str] = None,
 ) -> pd.DataFrame:
     """Run a sweep file (or a dict of one) on a dask.distributed cluster: the DataFrame of its
     results.csv, equal to :func:`gannet.sweep`'s.
@@ -53,9 +54,10 @@ def sweep(
     of one single-threaded worker process per core runs the sweep and is closed after it.
     ``batches`` is the number of tasks (default: 8 per worker, at most one per run). With
     ``out``, a folder (made if missing), the finished batches are kept there and a later call
-    resumes from them."""
+    resumes from them. ``engine`` replaces the sweep's own, as :func:`gannet.sweep`'s: with
+    ``"rapier"`` each case is a 3-D drop of milliseconds, where a cluster pays off."""
     path, spec = _sweep_source(path_or_spec)
-    runs, spec_json = _gannet.sweep_plan(path, spec)
+    runs, spec_json = _gannet.sweep_plan(path, spec, engine)
     own = None
     if client is None:
         own = _local_cluster()

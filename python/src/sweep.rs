@@ -7,7 +7,7 @@ use anyhow::{Result, anyhow};
 use gannet::cli::commands::sweep::{SweepArgs, spec};
 use gannet::study::shard::Shard;
 use gannet::study::sweep as study;
-use gannet_core::scenario::SweepSpec;
+use gannet_core::scenario::{Engine, SweepSpec};
 use pyo3::prelude::*;
 use pyo3::types::PyBytes;
 
@@ -15,17 +15,19 @@ use crate::error::raise;
 use crate::scenario::table;
 
 /// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `shard`, `(K, N)`,
-/// only the K-th of N slices of its runs, as `gannet sweep --shard K/N`); its results.csv.
+/// only the K-th of N slices of its runs, as `gannet sweep --shard K/N`; with `engine`, its
+/// cases dropped there, as `--engine`); its results.csv.
 #[pyfunction]
-#[pyo3(signature = (path=None, spec_json=None, shard=None))]
+#[pyo3(signature = (path=None, spec_json=None, shard=None, engine=None))]
 pub fn sweep<'py>(
     py: Python<'py>,
     path: Option<PathBuf>,
     spec_json: Option<String>,
     shard: Option<(usize, usize)>,
+    engine: Option<String>,
 ) -> PyResult<Bound<'py, PyBytes>> {
     let csv = py
-        .detach(|| run(path, spec_json.as_deref(), shard))
+        .detach(|| run(read(path, spec_json.as_deref(), engine)?, shard))
         .map_err(raise)?;
     Ok(PyBytes::new(py, &csv))
 }
@@ -33,35 +35,46 @@ pub fn sweep<'py>(
 /// The sweep read and checked once (every run expanded): how many runs it has, and the sweep
 /// as JSON text (a fit table its base names read in) that [`sweep`] takes back on any machine.
 #[pyfunction]
-#[pyo3(signature = (path=None, spec_json=None))]
+#[pyo3(signature = (path=None, spec_json=None, engine=None))]
 pub fn sweep_plan(
     py: Python<'_>,
     path: Option<PathBuf>,
     spec_json: Option<String>,
+    engine: Option<String>,
 ) -> PyResult<(usize, String)> {
     py.detach(|| {
-        let spec = read(path, spec_json.as_deref())?;
+        let spec = read(path, spec_json.as_deref(), engine)?;
         let runs = spec.expand()?.len();
         Ok((runs, serde_json::to_string(&spec)?))
     })
     .map_err(raise)
 }
 
-/// The sweep of the file or of the table, as `gannet sweep` reads it.
-fn read(path: Option<PathBuf>, spec_json: Option<&str>) -> Result<SweepSpec> {
+/// The sweep of the file or of the table, as `gannet sweep` reads it, with its `engine`
+/// replaced by the one given (as `--engine` replaces it).
+fn read(
+    path: Option<PathBuf>,
+    spec_json: Option<&str>,
+    engine: Option<String>,
+) -> Result<SweepSpec> {
     match spec_json {
-        Some(text) => Ok(SweepSpec::from_toml(&toml::to_string(&table(text)?)?)?),
-        None => spec(&file_args(path)),
+        Some(text) => {
+            let mut spec = SweepSpec::from_toml(&toml::to_string(&table(text)?)?)?;
+            if let Some(e) = engine {
+                Engine::parse(&e).map_err(|err| anyhow!("engine: {err}"))?;
+                spec.engine = Some(e);
+            }
+            Ok(spec)
+        }
+        None => spec(&SweepArgs {
+            engine,
+            ..file_args(path)
+        }),
     }
 }
 
 /// The sweep's CSV (of one shard's runs, if asked), as `gannet sweep` writes it.
-fn run(
-    path: Option<PathBuf>,
-    spec_json: Option<&str>,
-    shard: Option<(usize, usize)>,
-) -> Result<Vec<u8>> {
-    let spec = read(path, spec_json)?;
+fn run(spec: SweepSpec, shard: Option<(usize, usize)>) -> Result<Vec<u8>> {
     // A batch builds only its own runs: the whole sweep was checked once, by `sweep_plan`.
     let runs = match shard {
         Some((index, count)) => {
@@ -74,7 +87,7 @@ fn run(
     };
     let results = study::run_all(runs)?;
     let mut csv = vec![];
-    study::write_csv_to(&results, &mut csv, "the sweep's results")?;
+    study::write_csv_to(&results, &spec.keys(), &mut csv, "the sweep's results")?;
     Ok(csv)
 }
 

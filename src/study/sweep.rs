@@ -155,24 +155,27 @@ fn gives(engine: Engine, metric: &Metric) -> bool {
     engine == Engine::OneD || !NOT_AVAILABLE.iter().any(|m| std::ptr::eq(*m, metric))
 }
 
-/// One CSV row of metrics per run: the swept fields, then every metric the core declares
+/// One CSV row of metrics per run: the swept fields `keys` (the sweep's,
+/// [`gannet_core::scenario::SweepSpec::keys`]; a run that does not set one has it empty), then
+/// every metric the core declares
 /// ([`gannet_core::metrics::ALL`]), headed with its unit; a metric the run has not got (or its
 /// engine cannot give, or that is not finite) is empty, "not available".
 /// The folder of `path` must exist.
-pub fn write_csv(results: &[RunResult], path: &Path) -> Result<()> {
+pub fn write_csv(results: &[RunResult], keys: &[String], path: &Path) -> Result<()> {
     let file = crate::output::paths::create(path)?;
-    write_csv_to(results, file, &path.display().to_string())
+    write_csv_to(results, keys, file, &path.display().to_string())
 }
 
 /// [`write_csv`]'s rows into `sink` (`what` names it in an error: a file's path). The Python
 /// package's sweeps write through this one writer, so their frames hold the CLI's digits.
-pub fn write_csv_to(results: &[RunResult], sink: impl Write, what: &str) -> Result<()> {
+pub fn write_csv_to(
+    results: &[RunResult],
+    keys: &[String],
+    sink: impl Write,
+    what: &str,
+) -> Result<()> {
     let mut w = csv::Writer::from_writer(std::io::BufWriter::new(sink));
-    let keys: Vec<String> = results
-        .first()
-        .map(|r| r.settings.iter().map(|(k, _)| k.clone()).collect())
-        .unwrap_or_default();
-    let mut head: Vec<String> = keys.clone();
+    let mut head: Vec<String> = keys.to_vec();
     head.push("peak_kind_body".into());
     head.extend(
         metrics::ALL

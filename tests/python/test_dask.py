@@ -92,6 +92,19 @@ def test_a_sweep_with_a_folder_resumes_from_its_finished_batches(client, expecte
         gannet.dask.sweep({**SPEC, "grid": {"nose.beta_deg": [45]}}, client, out=out)
 
 
+def test_a_rapier_sweep_on_the_cluster_is_the_sweep_s(client):
+    from test_package import RAPIER
+
+    expected = gannet.sweep(RAPIER)
+    got = gannet.dask.sweep(RAPIER, client, batches=3)
+    pdt.assert_frame_equal(got, expected, check_exact=True)
+    # The engine given to the cluster's sweep reaches its workers.
+    one_d = {k: v for k, v in RAPIER.items() if k != "engine"}
+    pdt.assert_frame_equal(
+        gannet.dask.sweep(one_d, client, batches=2, engine="rapier"), expected, check_exact=True
+    )
+
+
 def test_without_a_client_a_local_cluster_runs_it(expected):
     small = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [2.2, 5.4]}}
     pdt.assert_frame_equal(gannet.dask.sweep(small), gannet.sweep(small), check_exact=True)

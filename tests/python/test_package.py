@@ -244,3 +244,52 @@ def test_the_gil_is_released_while_the_law_computes():
     worker.join()
     assert done["out"]["F_hydro"].shape == (n,)
     assert wakes > 20
+
+
+# Three 3-D drops of 5 ms in the rapier scene (a few ms each): vertical, oblique, bending.
+RAPIER = {
+    "engine": "rapier",
+    "base": {
+        "nose": {"beta_deg": 45, "cross_flow_drag": 1.0},
+        "entry": {"speed": 3.1},
+        "projectile": {"spring": "firm"},
+        "run": {"duration": 0.005},
+    },
+    "cases": [
+        {"entry.tilt_deg": 0.0},
+        {"entry.tilt_deg": 20.0, "entry.sideways_speed": 1.0},
+        {"entry.tilt_deg": 20.0, "projectile.bending_stiffness": 2.0},
+    ],
+}
+
+
+def test_a_rapier_sweep_equals_the_cli_s_results_csv(cli, tmp_path):
+    f = tmp_path / "rapier.toml"
+    f.write_text(
+        'engine = "rapier"\n[base]\nnose = { beta_deg = 45, cross_flow_drag = 1.0 }\n'
+        'entry = { speed = 3.1 }\nprojectile = { spring = "firm" }\nrun = { duration = 0.005 }\n'
+        '[[cases]]\n"entry.tilt_deg" = 0.0\n'
+        '[[cases]]\n"entry.tilt_deg" = 20.0\n"entry.sideways_speed" = 1.0\n'
+        '[[cases]]\n"entry.tilt_deg" = 20.0\n"projectile.bending_stiffness" = 2.0\n'
+    )
+    cli.ok("sweep", f, "--out", tmp_path / "o", "--no-plots")
+    expected = read_csv(tmp_path / "o" / "results.csv")
+    got = gannet.sweep(RAPIER)
+    pdt.assert_frame_equal(got, expected, check_exact=True)
+    pdt.assert_frame_equal(gannet.sweep(f), expected, check_exact=True)
+    # What the scene cannot give is missing (NaN in the frame, empty in the CSV), the rest not.
+    assert got["ledger_max_residual [1]"].isna().all()
+    assert got["c_max_body [1]"].notna().all()
+    # The oblique drop is its own.
+    assert got["c_max_nose [1]"][1] != got["c_max_nose [1]"][0]
+
+
+def test_engine_replaces_the_sweep_s_own_and_the_1d_engine_refuses_3d_fields(cli, tmp_path):
+    one_d = {k: v for k, v in RAPIER.items() if k != "engine"}
+    pdt.assert_frame_equal(
+        gannet.sweep(one_d, engine="rapier"), gannet.sweep(RAPIER), check_exact=True
+    )
+    with pytest.raises(gannet.ScenarioError, match='entry.tilt_deg: 20 .*needs engine = "rapier"'):
+        gannet.sweep(RAPIER, engine="1d")
+    with pytest.raises(gannet.ScenarioError, match="one of 1d, rapier"):
+        gannet.sweep(RAPIER, engine="3d")

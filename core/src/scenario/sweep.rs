@@ -155,6 +155,19 @@ impl SweepSpec {
             .map_or(Ok(Engine::OneD), Engine::parse)
     }
 
+    /// The fields the sweep sets, each once, in the order its runs set them: the grid's,
+    /// then each case's not yet named. The columns of every run's settings, so that a slice of
+    /// the runs (a shard, a batch) has the columns of the whole, whichever cases it holds.
+    pub fn keys(&self) -> Vec<String> {
+        let mut keys: Vec<String> = self.grid.keys().cloned().collect();
+        for k in self.cases.iter().flat_map(|c| c.keys()) {
+            if !keys.contains(k) {
+                keys.push(k.clone());
+            }
+        }
+        keys
+    }
+
     /// How many runs [`Self::expand`] makes: the product of the grid's lengths, times the cases.
     pub fn run_count(&self) -> f64 {
         let grid: f64 = self.grid.values().map(|v| v.len() as f64).product();

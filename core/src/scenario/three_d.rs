@@ -152,6 +152,9 @@ mod tests {
     use super::*;
     use crate::paper::presets::Spring;
 
+    /// A change to a scenario.
+    type Edit = fn(&mut ScenarioSpec);
+
     fn spec(edit: impl Fn(&mut ScenarioSpec)) -> ScenarioSpec {
         let mut s = ScenarioSpec::prototype(45.0, Spring::Firm, 3.1);
         edit(&mut s);
@@ -160,7 +163,7 @@ mod tests {
 
     #[test]
     fn the_1d_engine_refuses_a_3d_field_naming_it() {
-        let cases: [(fn(&mut ScenarioSpec), &str); 6] = [
+        let cases: [(Edit, &str); 6] = [
             (|s| s.entry.tilt_deg = Some(20.0), "entry.tilt_deg: 20"),
             (
                 |s| s.entry.sideways_speed = Some(1.0),

@@ -111,7 +111,7 @@ fn study_runs(out: &Path, summary: &mut String) -> Result<Vec<RunResult>> {
     let ts = std::time::Instant::now();
     let results = study::run_all(spec.expand()?)?;
     let study_time = ts.elapsed().as_secs_f64();
-    study::write_csv(&results, &out.join("study.csv"))?;
+    study::write_csv(&results, &spec.keys(), &out.join("study.csv"))?;
     let _ = writeln!(
         summary,
         "\nStudy: {} runs (10 cones x 3 springs x 3 speeds) in {study_time:.3} s -> study.csv",

@@ -121,7 +121,8 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
 }
 
 pub fn run(a: &SweepArgs) -> Result<()> {
-    let mut runs = spec(a)?.expand()?;
+    let spec = spec(a)?;
+    let mut runs = spec.expand()?;
     if let Some(shard) = a.shard {
         runs = shard.take(runs)?;
     }
@@ -130,7 +131,7 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     let t = std::time::Instant::now();
     let results = study::run_all(runs)?;
     let csv = a.out.join("results.csv");
-    study::write_csv(&results, &csv)?;
+    study::write_csv(&results, &spec.keys(), &csv)?;
     crate::out!(
         "{n} runs in {:.2} s -> {}",
         t.elapsed().as_secs_f64(),
