@@ -246,14 +246,14 @@ def test_the_gil_is_released_while_the_law_computes():
     assert wakes > 20
 
 
-# Three 3-D drops of 5 ms in the rapier scene (a few ms each): vertical, oblique, bending.
+# Three 3-D drops of 10 ms in the rapier scene (a few ms each): vertical, oblique, bending.
 RAPIER = {
     "engine": "rapier",
     "base": {
         "nose": {"beta_deg": 45, "cross_flow_drag": 1.0},
         "entry": {"speed": 3.1},
         "projectile": {"spring": "firm"},
-        "run": {"duration": 0.005},
+        "run": {"duration": 0.01},
     },
     "cases": [
         {"entry.tilt_deg": 0.0},
@@ -267,7 +267,7 @@ def test_a_rapier_sweep_equals_the_cli_s_results_csv(cli, tmp_path):
     f = tmp_path / "rapier.toml"
     f.write_text(
         'engine = "rapier"\n[base]\nnose = { beta_deg = 45, cross_flow_drag = 1.0 }\n'
-        'entry = { speed = 3.1 }\nprojectile = { spring = "firm" }\nrun = { duration = 0.005 }\n'
+        'entry = { speed = 3.1 }\nprojectile = { spring = "firm" }\nrun = { duration = 0.01 }\n'
         '[[cases]]\n"entry.tilt_deg" = 0.0\n'
         '[[cases]]\n"entry.tilt_deg" = 20.0\n"entry.sideways_speed" = 1.0\n'
         '[[cases]]\n"entry.tilt_deg" = 20.0\n"projectile.bending_stiffness" = 2.0\n'
@@ -289,7 +289,7 @@ def test_engine_replaces_the_sweep_s_own_and_the_1d_engine_refuses_3d_fields(cli
     pdt.assert_frame_equal(
         gannet.sweep(one_d, engine="rapier"), gannet.sweep(RAPIER), check_exact=True
     )
-    with pytest.raises(gannet.ScenarioError, match='entry.tilt_deg: 20 .*needs engine = "rapier"'):
+    with pytest.raises(gannet.ScenarioError, match='nose.cross_flow_drag: 1 .*needs engine = "rapier"'):
         gannet.sweep(RAPIER, engine="1d")
     with pytest.raises(gannet.ScenarioError, match="one of 1d, rapier"):
         gannet.sweep(RAPIER, engine="3d")
