@@ -175,10 +175,8 @@ fn the_fragment_is_a_scenario_the_core_reads_with_the_fitted_law() {
         spec.entry.height == Some(0.25) && spec.entry.speed.is_none(),
         "{text}"
     );
-    spec.entry = gannet_core::scenario::EntrySpec {
-        speed: Some(3.0),
-        height: None,
-    };
+    spec.entry.speed = Some(3.0);
+    spec.entry.height = None;
     let s = spec.build().unwrap();
     let f = s.projectile.law().fits();
     let p = &fit.report.params;
