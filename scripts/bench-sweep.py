@@ -1,11 +1,13 @@
-"""Times a sweep of 20,000 1-D drops four ways: the CLI's `gannet sweep` (one thread and every
-core), and gannet.dask.sweep on a LocalCluster of 1 and of 2 single-threaded worker processes
-(the cluster's start not counted). Prints a Markdown table for docs/benchmarks.md.
+"""Times two sweeps four ways each: the CLI's `gannet sweep` on one thread and on two
+(RAYON_NUM_THREADS), and gannet.dask.sweep on a LocalCluster of 1 and of 2 single-threaded
+worker processes (the cluster's start not counted). The sweeps: 20,000 1-D drops, and 240 3-D
+drops in the rapier scene (oblique, bending). Each frame is checked equal to the CLI's
+results.csv. Prints the machine's load (`uptime`) before every figure and a Markdown table
+per sweep for docs/benchmarks.md.
 
-    .venv/bin/python scripts/bench-sweep.py target/release/gannet
+    .venv/bin/python scripts/bench-sweep.py target/release/gannet [1d|rapier]
 """
 
-import os
 import subprocess
 import sys
 import tempfile
@@ -17,7 +19,7 @@ import gannet.dask
 from distributed import Client, LocalCluster
 
 # 10 cones x 10 springs x 10 speeds x 20 body lengths = 20,000 runs.
-SPEC = {
+ONE_D = {
     "base": {"nose": {"beta_deg": 60}, "entry": {"speed": 3.1}, "run": {"duration": 0.05}},
     "grid": {
         "nose.beta_deg": [20 + 6 * k for k in range(10)],
@@ -27,12 +29,33 @@ SPEC = {
     },
 }
 
+# 3 cones x 2 springs x 5 tilts x 2 sideways speeds x 2 bending stiffnesses x 2 speeds = 240
+# drops of 20 ms in the rapier scene, in steps of 10 us (2,000 steps each).
+RAPIER = {
+    "engine": "rapier",
+    "base": {
+        "nose": {"beta_deg": 45, "cross_flow_drag": 1.0},
+        "entry": {"speed": 3.1},
+        "projectile": {"spring": "firm", "bending_damping": 0.05},
+        "run": {"duration": 0.02},
+    },
+    "grid": {
+        "nose.beta_deg": [30, 45, 60],
+        "projectile.spring": ["firm", "soft"],
+        "entry.tilt_deg": [0, 5, 10, 15, 20],
+        "entry.sideways_speed": [0.0, 1.0],
+        "projectile.bending_stiffness": [2.0, 200.0],
+        "entry.speed": [2.2, 5.4],
+    },
+}
+
 
 def toml(spec) -> str:
     def v(x):
         return f'"{x}"' if isinstance(x, str) else repr(x)
 
-    lines = ["[base]"]
+    lines = [f'engine = "{spec["engine"]}"'] if "engine" in spec else []
+    lines.append("[base]")
     for table, fields in spec["base"].items():
         lines.append(f"{table} = {{ " + ", ".join(f"{k} = {v(x)}" for k, x in fields.items()) + " }")
     lines.append("[grid]")
@@ -41,34 +64,55 @@ def toml(spec) -> str:
     return "\n".join(lines) + "\n"
 
 
+def load() -> str:
+    """The load averages of `uptime` (1, 5 and 15 minutes)."""
+    out = subprocess.run(["uptime"], capture_output=True, text=True).stdout
+    return out.rsplit("load average:", 1)[-1].strip()
+
+
 def timed(f):
     t = time.perf_counter()
     out = f()
     return time.perf_counter() - t, out
 
 
-def main(binary: str) -> None:
+def bench(binary: str, name: str, spec) -> None:
     tmp = Path(tempfile.mkdtemp())
     file = tmp / "sweep.toml"
-    file.write_text(toml(SPEC))
-    rows = {}
-    for threads in ("1", str(os.cpu_count())):
-        env = {**os.environ, "RAYON_NUM_THREADS": threads}
-        cmd = [binary, "sweep", str(file), "--out", str(tmp / f"cli{threads}"), "--no-plots"]
-        rows[f"CLI, {threads} thread(s)"], _ = timed(lambda: subprocess.run(cmd, env=env, check=True, capture_output=True))
-    rows["gannet.sweep (every core)"], expected = timed(lambda: gannet.sweep(file))
+    file.write_text(toml(spec))
+    rows = []
+    for threads in ("1", "2"):
+        env = {"RAYON_NUM_THREADS": threads, "PATH": "/usr/bin:/bin"}
+        out = tmp / f"cli{threads}"
+        cmd = [binary, "sweep", str(file), "--out", str(out), "--no-plots"]
+        before = load()
+        seconds, _ = timed(lambda: subprocess.run(cmd, env=env, check=True, capture_output=True))
+        rows.append((f"CLI, {threads} thread(s)", seconds, before))
+    expected = gannet._read_csv((tmp / "cli1" / "results.csv").read_bytes())
     for n in (1, 2):
         with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
                           dashboard_address=":0", env={"RAYON_NUM_THREADS": "1"}) as cluster, Client(cluster) as c:
             c.run(lambda: None)
+            before = load()
             seconds, got = timed(lambda: gannet.dask.sweep(file, c))
-            assert got.equals(expected)
-            rows[f"gannet.dask, {n} worker(s), {gannet.dask.BATCHES_PER_WORKER * n} batches"] = seconds
-    print(f"{len(expected)} runs")
-    print("| how | wall time (s) |\n| --- | --- |")
-    for k, s in rows.items():
-        print(f"| {k} | {s:.2f} |")
+            assert got.equals(expected), "the cluster's frame is the CLI's results.csv"
+            batches = gannet.dask.BATCHES_PER_WORKER * n
+            rows.append((f"gannet.dask, {n} worker(s), {batches} batches", seconds, before))
+    print(f"\n{name}: {len(expected)} runs")
+    print("| how | wall time (s) | load average before (1, 5, 15 min) |\n| --- | --- | --- |")
+    for how, s, before in rows:
+        print(f"| {how} | {s:.2f} | {before} |")
+    cli1, cli2, dask1, dask2 = (r[1] for r in rows)
+    print(f"\noverhead of 1 worker over the CLI on 1 thread: {100 * (dask1 / cli1 - 1):+.1f} %")
+    print(f"speed-up of 2 workers over 1: {dask1 / dask2:.2f}x (the CLI's second thread: {cli1 / cli2:.2f}x)")
+
+
+def main(binary: str, which: str = "both") -> None:
+    if which in ("both", "1d"):
+        bench(binary, "1-D drops", ONE_D)
+    if which in ("both", "rapier"):
+        bench(binary, "3-D drops in the rapier scene", RAPIER)
 
 
 if __name__ == "__main__":
-    main(sys.argv[1])
+    main(*sys.argv[1:])

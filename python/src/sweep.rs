@@ -44,7 +44,7 @@ pub fn sweep_plan(
 ) -> PyResult<(usize, String)> {
     py.detach(|| {
         let spec = read(path, spec_json.as_deref(), engine)?;
-        let runs = spec.expand()?.len();
+        let runs = study::check_all(&spec)?;
         Ok((runs, serde_json::to_string(&spec)?))
     })
     .map_err(raise)

@@ -9,7 +9,7 @@ use std::path::Path;
 use anyhow::{Context, Result, anyhow};
 use gannet_core::metrics::{self, Metric, Metrics};
 use gannet_core::parameters::BETA;
-use gannet_core::scenario::{Engine, SPRING_KEY, Scenario, SweepRun};
+use gannet_core::scenario::{Engine, SPRING_KEY, Scenario, SweepRun, SweepSpec};
 use gannet_core::simulate::simulate;
 use gannet_rapier::scenario_drop::NOT_AVAILABLE;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
@@ -97,6 +97,33 @@ fn spring_name(sc: &Scenario) -> String {
         ),
     }
 }
+
+/// Every run of `spec` built and checked, on every core, in slices of
+/// [`CHECK_SLICE`] runs: how many runs it has, or the error of its first bad run (in the
+/// sweep's order, as [`SweepSpec::expand`] names it). What a cluster's client does once before
+/// it sends out batches, so that a bad sweep is refused before any of it runs.
+pub fn check_all(spec: &SweepSpec) -> Result<usize> {
+    let n = spec.run_count();
+    if n > gannet_core::scenario::MAX_SWEEP_RUNS as f64 {
+        return Ok(spec.expand()?.len());
+    }
+    let n = n as usize;
+    let slices: Vec<Result<usize, gannet_core::Error>> = (0..n.div_ceil(CHECK_SLICE))
+        .into_par_iter()
+        .map(|k| {
+            let at = k * CHECK_SLICE;
+            spec.expand_range(at..at + CHECK_SLICE).map(|r| r.len())
+        })
+        .collect();
+    let mut total = 0;
+    for s in slices {
+        total += s?;
+    }
+    Ok(total)
+}
+
+/// The runs [`check_all`] builds at once on a core: a few hundred kB of scenarios.
+pub const CHECK_SLICE: usize = 256;
 
 /// Run every scenario in parallel, with a progress bar on a terminal.
 pub fn run_all(runs: Vec<SweepRun>) -> Result<Vec<RunResult>> {

@@ -193,20 +193,45 @@ impl SweepSpec {
     }
 
     /// The runs of [`Self::expand`] whose indices are in `range` (clipped to the runs there
-    /// are), in order, only those built and checked: one batch of a sweep split over workers,
-    /// the whole of which was expanded once before.
+    /// are), in order, only those built and checked: one batch of a sweep split over workers.
+    /// Each run's settings are found from its index ([`Self::settings_at`]), so that a batch
+    /// costs its own runs, not the whole sweep's.
     pub fn expand_range(&self, range: std::ops::Range<usize>) -> Result<Vec<SweepRun>> {
         let n = self.run_count();
         if n > MAX_SWEEP_RUNS as f64 {
             return self.expand();
         }
         let engine = self.engine()?;
-        self.settings()?
-            .into_iter()
-            .enumerate()
-            .filter(|(i, _)| range.contains(i))
-            .map(|(_, settings)| self.run(settings, engine))
+        self.check_grid()?;
+        (range.start..range.end.min(n as usize))
+            .map(|i| self.run(self.settings_at(i), engine))
             .collect()
+    }
+
+    /// Every list of the grid has a value.
+    fn check_grid(&self) -> Result<()> {
+        match self.grid.iter().find(|(_, v)| v.is_empty()) {
+            Some((key, _)) => Err(invalid(format!("grid.{key}"), "[]", "at least one value")),
+            None => Ok(()),
+        }
+    }
+
+    /// The values run `i` sets, as [`Self::settings`] orders the runs: the grid's combinations
+    /// with its last key varying fastest, each with every case (faster still). The grid's
+    /// lists must not be empty ([`Self::check_grid`]).
+    fn settings_at(&self, i: usize) -> Settings {
+        let cases = self.cases.len().max(1);
+        let (mut combo, case) = (i / cases, i % cases);
+        let mut picks: Settings = Vec::with_capacity(self.grid.len());
+        for (key, values) in self.grid.iter().rev() {
+            picks.push((key.clone(), values[combo % values.len()].clone()));
+            combo /= values.len();
+        }
+        picks.reverse();
+        if let Some(c) = self.cases.get(case) {
+            picks.extend(c.iter().map(|(k, v)| (k.clone(), v.clone())));
+        }
+        picks
     }
 
     /// The values each run sets: every combination of the grid's, each with every case's.

@@ -298,6 +298,24 @@ fn a_range_of_a_sweep_is_that_slice_of_its_runs() {
         let start = range.start.min(end);
         assert_eq!(settings(&part), settings(&all[start..end]), "{range:?}");
     }
+    // A range's runs are the whole's, in order, whatever the grid and cases.
+    let s = SweepSpec::from_toml("[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 60, 80]\n\"projectile.spring\" = [\"rigid\", \"firm\"]\n[[cases]]\n\"entry.speed\" = 2.2\n[[cases]]\n\"entry.speed\" = 5.4\n\"nose.h_body\" = 0.1\n").unwrap();
+    let all: Vec<_> = s
+        .expand()
+        .unwrap()
+        .into_iter()
+        .map(|r| r.settings)
+        .collect();
+    assert_eq!(all.len(), 12);
+    for (a, b) in [(0, 12), (3, 7), (11, 20)] {
+        let part: Vec<_> = s
+            .expand_range(a..b)
+            .unwrap()
+            .into_iter()
+            .map(|r| r.settings)
+            .collect();
+        assert_eq!(part, all[a..b.min(12)], "{a}..{b}");
+    }
     // Only the range's runs are built: an invalid run outside it does not stop it.
     let bad = SweepSpec::from_toml("[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n\"nose.beta_deg\" = [45, 120]\n").unwrap();
     assert_eq!(bad.expand_range(0..1).unwrap().len(), 1);
