@@ -1,11 +1,11 @@
 """Times two sweeps four ways each: the CLI's `gannet sweep` on one thread and on two
 (RAYON_NUM_THREADS), and gannet.dask.sweep on a LocalCluster of 1 and of 2 single-threaded
-worker processes (the cluster's start not counted). The sweeps: 20,000 1-D drops, and 240 3-D
-drops in the rapier scene (oblique, bending). Each frame is checked equal to the CLI's
-results.csv. Prints the machine's load (`uptime`) before every figure and a Markdown table
-per sweep for docs/benchmarks.md.
+worker processes (the cluster's start not counted), in interleaved rounds. The sweeps: 20,000
+1-D drops, and 240 3-D drops in the rapier scene (oblique, bending). Each frame is checked
+equal to the CLI's results.csv. Prints the machine's load (`uptime`) before every figure and a
+Markdown table per sweep for docs/benchmarks.md.
 
-    .venv/bin/python scripts/bench-sweep.py target/release/gannet [1d|rapier]
+    .venv/bin/python scripts/bench-sweep.py target/release/gannet [both|1d|rapier] [ROUNDS=3]
 """
 
 import subprocess
@@ -76,42 +76,64 @@ def timed(f):
     return time.perf_counter() - t, out
 
 
-def bench(binary: str, name: str, spec) -> None:
+def cli(binary: str, file: Path, out: Path, threads: str) -> float:
+    env = {"RAYON_NUM_THREADS": threads, "PATH": "/usr/bin:/bin"}
+    cmd = [binary, "sweep", str(file), "--out", str(out), "--no-plots"]
+    seconds, _ = timed(lambda: subprocess.run(cmd, env=env, check=True, capture_output=True))
+    return seconds
+
+
+def cluster(file: Path, n: int, expected) -> float:
+    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
+                      dashboard_address=":0", env={"RAYON_NUM_THREADS": "1"}) as c_, Client(c_) as c:
+        c.run(lambda: None)
+        seconds, got = timed(lambda: gannet.dask.sweep(file, c))
+    assert got.equals(expected), "the cluster's frame is the CLI's results.csv"
+    return seconds
+
+
+def bench(binary: str, name: str, spec, rounds: int) -> None:
+    """`rounds` rounds of the four ways, interleaved (the load of a shared machine moves);
+    each figure with the load before it."""
     tmp = Path(tempfile.mkdtemp())
     file = tmp / "sweep.toml"
     file.write_text(toml(spec))
-    rows = []
-    for threads in ("1", "2"):
-        env = {"RAYON_NUM_THREADS": threads, "PATH": "/usr/bin:/bin"}
-        out = tmp / f"cli{threads}"
-        cmd = [binary, "sweep", str(file), "--out", str(out), "--no-plots"]
-        before = load()
-        seconds, _ = timed(lambda: subprocess.run(cmd, env=env, check=True, capture_output=True))
-        rows.append((f"CLI, {threads} thread(s)", seconds, before))
-    expected = gannet._read_csv((tmp / "cli1" / "results.csv").read_bytes())
-    for n in (1, 2):
-        with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                          dashboard_address=":0", env={"RAYON_NUM_THREADS": "1"}) as cluster, Client(cluster) as c:
-            c.run(lambda: None)
+    hows = ["CLI, 1 thread", "CLI, 2 threads",
+            f"gannet.dask, 1 worker, {gannet.dask.BATCHES_PER_WORKER} batches",
+            f"gannet.dask, 2 workers, {2 * gannet.dask.BATCHES_PER_WORKER} batches"]
+    times = {h: [] for h in hows}
+    expected = None
+    for _ in range(rounds):
+        for how in hows:
             before = load()
-            seconds, got = timed(lambda: gannet.dask.sweep(file, c))
-            assert got.equals(expected), "the cluster's frame is the CLI's results.csv"
-            batches = gannet.dask.BATCHES_PER_WORKER * n
-            rows.append((f"gannet.dask, {n} worker(s), {batches} batches", seconds, before))
-    print(f"\n{name}: {len(expected)} runs")
-    print("| how | wall time (s) | load average before (1, 5, 15 min) |\n| --- | --- | --- |")
-    for how, s, before in rows:
-        print(f"| {how} | {s:.2f} | {before} |")
-    cli1, cli2, dask1, dask2 = (r[1] for r in rows)
-    print(f"\noverhead of 1 worker over the CLI on 1 thread: {100 * (dask1 / cli1 - 1):+.1f} %")
-    print(f"speed-up of 2 workers over 1: {dask1 / dask2:.2f}x (the CLI's second thread: {cli1 / cli2:.2f}x)")
+            if how.startswith("CLI"):
+                threads = how.split(", ")[1][0]
+                s = cli(binary, file, tmp / f"cli{threads}", threads)
+                if expected is None:
+                    expected = gannet._read_csv((tmp / "cli1" / "results.csv").read_bytes())
+            else:
+                s = cluster(file, int(how.split(", ")[1][0]), expected)
+            times[how].append((s, before))
+    print(f"\n{name}: {len(expected)} runs, {rounds} rounds")
+    print("| how | wall time (s), each round | load average before each (1 min) | median (s) |")
+    print("| --- | --- | --- | --- |")
+    med = {}
+    for how in hows:
+        ts = sorted(t for t, _ in times[how])
+        med[how] = ts[len(ts) // 2]
+        each = ", ".join(f"{t:.2f}" for t, _ in times[how])
+        loads = ", ".join(b.split(",")[0] for _, b in times[how])
+        print(f"| {how} | {each} | {loads} | {med[how]:.2f} |")
+    cli1, cli2, dask1, dask2 = (med[h] for h in hows)
+    print(f"\noverhead of 1 worker over the CLI on 1 thread (medians): {100 * (dask1 / cli1 - 1):+.1f} %")
+    print(f"speed-up of 2 workers over 1 (medians): {dask1 / dask2:.2f}x (the CLI's second thread: {cli1 / cli2:.2f}x)")
 
 
-def main(binary: str, which: str = "both") -> None:
+def main(binary: str, which: str = "both", rounds: str = "3") -> None:
     if which in ("both", "1d"):
-        bench(binary, "1-D drops", ONE_D)
+        bench(binary, "1-D drops", ONE_D, int(rounds))
     if which in ("both", "rapier"):
-        bench(binary, "3-D drops in the rapier scene", RAPIER)
+        bench(binary, "3-D drops in the rapier scene", RAPIER, int(rounds))
 
 
 if __name__ == "__main__":

@@ -49,6 +49,12 @@ def sweep(
     runs, as ``gannet sweep --shard K/N``; with ``engine``, ``"1d"`` or ``"rapier"``, its cases
     dropped there, as ``--engine``)."""
 
+def sweep_read(
+    path: Optional[str] = None, spec_json: Optional[str] = None, engine: Optional[str] = None
+) -> Tuple[int, str]:
+    """The sweep's number of runs and its JSON text, as :func:`sweep_plan`, with only its first
+    run built: :func:`sweep_plan` checks the others."""
+
 def sweep_plan(
     path: Optional[str] = None, spec_json: Optional[str] = None, engine: Optional[str] = None
 ) -> Tuple[int, str]:

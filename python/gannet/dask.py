@@ -57,7 +57,7 @@ def sweep(
     resumes from them. ``engine`` replaces the sweep's own, as :func:`gannet.sweep`'s: with
     ``"rapier"`` each case is a 3-D drop of milliseconds, where a cluster pays off."""
     path, spec = _sweep_source(path_or_spec)
-    runs, spec_json = _gannet.sweep_plan(path, spec, engine)
+    runs, spec_json = _gannet.sweep_read(path, spec, engine)
     own = None
     if client is None:
         own = _local_cluster()
@@ -68,7 +68,7 @@ def sweep(
         if folder is not None:
             count = _manifest(folder, spec_json, runs, count)
         done = _finished(folder, count)
-        done.update(_run(client, spec_json, count, done, folder))
+        done.update(_run(client, spec_json, count, done, folder, runs))
     finally:
         if own is not None:
             own[1].close()
@@ -95,14 +95,25 @@ def _workers(client: Any) -> int:
     return len(client.scheduler_info().get("workers", {}))
 
 
-def _run(client: Any, spec_json: str, count: int, done: Dict[int, bytes], folder) -> Dict[int, bytes]:
-    """Submit every batch not done; each one's rows as it arrives (kept in ``folder``)."""
+def _run(
+    client: Any, spec_json: str, count: int, done: Dict[int, bytes], folder, runs: int
+) -> Dict[int, bytes]:
+    """Submit every batch not done, check every run of the sweep while the first batches run
+    (a bad sweep cancels them and raises the CLI's error before any batch is kept), then each
+    batch's rows as it arrives (kept in ``folder``)."""
     from distributed import as_completed
 
     todo = [k for k in range(1, count + 1) if k not in done]
     futures = {
         client.submit(run_batch, spec_json, k, count, pure=False): k for k in todo
     }
+    try:
+        # Every run built and checked on the client's cores (the GIL released meanwhile).
+        checked, _ = _gannet.sweep_plan(None, spec_json)
+        assert checked == runs, (checked, runs)
+    except BaseException:
+        client.cancel(list(futures))
+        raise
     rows: Dict[int, bytes] = {}
     for future in as_completed(list(futures)):
         k = futures[future]

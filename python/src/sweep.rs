@@ -50,6 +50,31 @@ pub fn sweep_plan(
     .map_err(raise)
 }
 
+/// The sweep read, its engine's word and its grid's lists checked, its runs counted but not
+/// built: how many runs it has, and the sweep as JSON text for [`sweep`] and [`sweep_plan`].
+/// What a cluster's client needs to send out batches at once, [`sweep_plan`] checking every
+/// run meanwhile.
+#[pyfunction]
+#[pyo3(signature = (path=None, spec_json=None, engine=None))]
+pub fn sweep_read(
+    py: Python<'_>,
+    path: Option<PathBuf>,
+    spec_json: Option<String>,
+    engine: Option<String>,
+) -> PyResult<(usize, String)> {
+    py.detach(|| {
+        let spec = read(path, spec_json.as_deref(), engine)?;
+        spec.engine()?;
+        // The first run built: a sweep whose every run is bad stops here.
+        let runs = match spec.run_count() {
+            n if n > gannet_core::scenario::MAX_SWEEP_RUNS as f64 => spec.expand()?.len(),
+            n => spec.expand_range(0..1).map(|_| n as usize)?,
+        };
+        Ok((runs, serde_json::to_string(&spec)?))
+    })
+    .map_err(raise)
+}
+
 /// The sweep of the file or of the table, as `gannet sweep` reads it, with its `engine`
 /// replaced by the one given (as `--engine` replaces it).
 fn read(

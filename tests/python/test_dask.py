@@ -105,6 +105,18 @@ def test_a_rapier_sweep_on_the_cluster_is_the_sweep_s(client):
     )
 
 
+def test_a_bad_run_is_refused_with_the_cli_s_message(client, cli, tmp_path):
+    # The second run is bad: the client checks every run while the first batches run.
+    bad = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [3.1, -2]}}
+    with pytest.raises(gannet.ScenarioError) as e:
+        gannet.dask.sweep(bad, client, out=tmp_path / "bad", batches=4)
+    f = tmp_path / "bad.toml"
+    f.write_text('[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n'
+                 '"nose.beta_deg" = [45, 60]\n"entry.speed" = [3.1, -2]\n')
+    assert str(e.value) == cli.error("sweep", f, "--out", tmp_path / "o", "--no-plots")
+    assert not list((tmp_path / "bad").glob("batch-*.csv")), "no batch of a bad sweep is kept"
+
+
 def test_without_a_client_a_local_cluster_runs_it(expected):
     small = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [2.2, 5.4]}}
     pdt.assert_frame_equal(gannet.dask.sweep(small), gannet.sweep(small), check_exact=True)
