@@ -1,5 +1,5 @@
 """Times two sweeps four ways each: the CLI's `gannet sweep` on one thread and on two
-(RAYON_NUM_THREADS), and gannet.dask.sweep on a LocalCluster of 1 and of 2 single-threaded
+(RAYON_NUM_THREADS), and gannet.dask.sweep on gannet.dask.local_cluster's LocalCluster of 1 and of 2 single-threaded
 worker processes (the cluster's start not counted), in interleaved rounds. The sweeps: 20,000
 1-D drops, and 240 3-D drops in the rapier scene (oblique, bending). Each frame is checked
 equal to the CLI's results.csv. Prints the machine's load (`uptime`) before every figure and a
@@ -16,7 +16,7 @@ from pathlib import Path
 
 import gannet
 import gannet.dask
-from distributed import Client, LocalCluster
+from distributed import Client
 
 # 10 cones x 10 springs x 10 speeds x 20 body lengths = 20,000 runs.
 ONE_D = {
@@ -84,8 +84,7 @@ def cli(binary: str, file: Path, out: Path, threads: str) -> float:
 
 
 def cluster(file: Path, n: int, expected) -> float:
-    with LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                      dashboard_address=":0", env={"RAYON_NUM_THREADS": "1"}) as c_, Client(c_) as c:
+    with gannet.dask.local_cluster(n) as c_, Client(c_) as c:
         c.run(lambda: None)
         seconds, got = timed(lambda: gannet.dask.sweep(file, c))
     assert got.equals(expected), "the cluster's frame is the CLI's results.csv"

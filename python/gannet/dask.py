@@ -22,7 +22,7 @@ import pandas as pd
 
 from . import PathLike, _gannet, _read_csv, _sweep_source, ScenarioError
 
-__all__ = ["sweep"]
+__all__ = ["sweep", "local_cluster"]
 
 #: Batches per worker when the caller names no count: enough for the scheduler to balance
 #: uneven runs and to lose little to a dead worker, few enough that a task's overhead (about
@@ -76,18 +76,28 @@ def sweep(
     return _read_csv(_join([done[k] for k in range(1, count + 1)]))
 
 
-def _local_cluster():
-    from distributed import Client, LocalCluster
+def local_cluster(n_workers: Optional[int] = None, **kwargs: Any):
+    """A ``distributed.LocalCluster`` for sweeps, the one :func:`sweep` starts without a
+    client: ``n_workers`` single-threaded worker processes (one per core by default), each
+    keeping the Rust side to one thread (``RAYON_NUM_THREADS=1``; a sweep in one process
+    otherwise uses every core). Further keyword arguments go to ``LocalCluster``."""
+    from distributed import LocalCluster
 
-    # One thread per worker process, the Rust side's too (its sweep would otherwise use every
-    # core in each worker).
-    cluster = LocalCluster(
-        n_workers=os.cpu_count() or 1,
+    options = dict(
+        n_workers=n_workers or os.cpu_count() or 1,
         threads_per_worker=1,
         processes=True,
         dashboard_address=":0",
         env={"RAYON_NUM_THREADS": "1"},
     )
+    options.update(kwargs)
+    return LocalCluster(**options)
+
+
+def _local_cluster():
+    from distributed import Client
+
+    cluster = local_cluster()
     return cluster, Client(cluster)
 
 
