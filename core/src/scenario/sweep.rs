@@ -194,7 +194,7 @@ impl SweepSpec {
 
     /// The runs of [`Self::expand`] whose indices are in `range` (clipped to the runs there
     /// are), in order, only those built and checked: one batch of a sweep split over workers.
-    /// Each run's settings are found from its index ([`Self::settings_at`]), so that a batch
+    /// Each run's settings are found from its index (`settings_at`), so that a batch
     /// costs its own runs, not the whole sweep's.
     pub fn expand_range(&self, range: std::ops::Range<usize>) -> Result<Vec<SweepRun>> {
         let n = self.run_count();
