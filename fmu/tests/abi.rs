@@ -423,3 +423,30 @@ fn co_simulation_matches_the_native_solver() {
         );
     }
 }
+
+#[test]
+fn a_step_past_a_defined_stop_time_is_an_error() {
+    let f = Fmu::new(&projectile(2), CS);
+    assert_eq!(fmi2SetupExperiment(f.c, 0, 0.0, 0.0, 1, 0.01), fmi2OK);
+    assert_eq!(fmi2EnterInitializationMode(f.c), fmi2OK);
+    assert_eq!(fmi2ExitInitializationMode(f.c), fmi2OK);
+    // Three steps of a third of the stop time land on it within rounding (0.01 / 3 * 3 is not
+    // 0.01 exactly), as a host stepping by a fixed interval does: accepted.
+    let h = 0.01 / 3.0;
+    for k in 0..3 {
+        assert_eq!(fmi2DoStep(f.c, k as f64 * h, h, 0), fmi2OK, "{:?}", f.log());
+    }
+    let t = 3.0 * h;
+    assert_eq!(fmi2DoStep(f.c, t, 1e-3, 0), fmi2Error);
+    assert!(
+        f.last_log().contains("past stopTime = 0.01"),
+        "{}",
+        f.last_log()
+    );
+    // Refused before any work: the instance can still step (by nothing past the stop).
+    assert_eq!(fmi2DoStep(f.c, t, 1e-12, 0), fmi2OK, "{:?}", f.log());
+    // Without a stop time, the same step is taken.
+    let g = Fmu::new(&projectile(2), CS);
+    assert_eq!(g.init(0.0, None), fmi2OK);
+    assert_eq!(fmi2DoStep(g.c, 0.0, 0.011, 0), fmi2OK, "{:?}", g.log());
+}

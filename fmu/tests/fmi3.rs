@@ -838,3 +838,22 @@ fn a_scenario_fmu_takes_its_design_from_the_resource_path() {
         .join("\n");
     assert!(log.contains("resources/design.json"), "{log}");
 }
+
+#[test]
+fn a_step_past_a_defined_stop_time_is_an_error() {
+    let f = Fmu3::new(&projectile(2), CS);
+    assert_eq!(
+        fmi3EnterInitializationMode(f.c, 0, 0.0, 0.0, 1, 0.01),
+        fmi3OK
+    );
+    assert_eq!(fmi3ExitInitializationMode(f.c), fmi3OK);
+    assert_eq!(f.step(0.0, 0.009), fmi3OK, "{:?}", f.log());
+    assert_eq!(f.step(0.009, 0.002), fmi3Error);
+    assert!(
+        f.last_log().contains("past stopTime = 0.01"),
+        "{}",
+        f.last_log()
+    );
+    // Refused before any work: the step to the stop time itself is taken.
+    assert_eq!(f.step(0.009, 0.001), fmi3OK, "{:?}", f.log());
+}

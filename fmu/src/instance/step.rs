@@ -27,7 +27,22 @@ pub fn check_step(inst: &mut Instance, function: &str, t: f64, h: f64) -> Checke
             "currentCommunicationPoint = {t} but the FMU is at t = {now}"
         ));
     }
+    past_stop(inst, t, h)?;
     inst.refresh().map_err(Fail::Why)
+}
+
+/// A step may not end past the stop time the host defined (fmi2SetupExperiment's and
+/// fmi3EnterInitializationMode's `stopTime`): the standard lets the FMU refuse it, and a run
+/// bounded by its stop time keeps its work bounded. The slack, 1e-9 of the stop time (of 1 s
+/// below it), is wider than the rounding of a host that steps by a fixed interval towards the
+/// stop time (fmpy lands within `math.isclose`'s 1e-9 relative of it), so no such host is refused.
+fn past_stop(inst: &Instance, t: f64, h: f64) -> Checked<()> {
+    match inst.stop_time {
+        Some(stop) if t + h > stop + 1e-9 * stop.abs().max(1.0) => fail(format!(
+            "the step from t = {t} by {h} ends past stopTime = {stop}: a step may end at the stop time the experiment defined, not after it"
+        )),
+        _ => Ok(()),
+    }
 }
 
 /// Takes the step checked by [`check_step`]: the model advances its states, the outputs are
