@@ -420,6 +420,18 @@ fn memory_follows_the_request() {
     let m: serde_json::Value =
         serde_json::from_str(&ok(&["simulate", "--scenario", s, "--json"])).unwrap();
     assert_eq!(m["segments"], 100_000);
+    // Its CSV's rows are wide (six columns a segment): a series of more numbers than
+    // run.max_values is refused before anything is written, not let fill the disk.
+    std::fs::write(&f, chain(100_000) + "output_interval = 1e-5\n").unwrap();
+    let wide = d.join("wide.csv");
+    let e = fails(&["simulate", "--scenario", s, "--csv", wide.to_str().unwrap()]);
+    assert!(
+        e.contains("run.max_values: 3e8")
+            && e.contains("samples of 600024 columns")
+            && e.contains("raise run.max_values"),
+        "{e}"
+    );
+    assert!(!wide.exists());
     std::fs::write(&f, chain(1_000_001)).unwrap();
     let e = fails(&["simulate", "--scenario", s]);
     assert!(

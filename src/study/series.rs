@@ -4,7 +4,8 @@
 //!
 //! Nothing is held in memory that the request does not need: a CSV streams its rows to the
 //! file, a plot keeps the columns it draws at a bounded number of points, and a request for
-//! more samples than `run.max_samples` is refused before the run.
+//! more samples than `run.max_samples`, or more numbers than `run.max_values`, is refused
+//! before the run.
 
 use std::io::Write;
 use std::path::Path;
@@ -21,7 +22,10 @@ pub const PLOT_POINTS: usize = 20_000;
 /// Stream the time series of `sc`, every `sc.output_interval` seconds, to a CSV file at `path`
 /// (its folder must exist); the run's metrics.
 pub fn write_csv(sc: &Scenario, path: &Path) -> Result<Metrics> {
-    sc.sample_count(sc.output_interval)?;
+    sc.table_rows(
+        sc.output_interval,
+        observe::columns(sc.projectile.segments()).len(),
+    )?;
     let file = crate::output::paths::create(path)?;
     write_csv_to(sc, file, &path.display().to_string())
 }
@@ -31,10 +35,10 @@ pub fn write_csv(sc: &Scenario, path: &Path) -> Result<Metrics> {
 /// Python package's `simulate` write through this one writer, so their columns and digits are
 /// the same.
 pub fn write_csv_to(sc: &Scenario, sink: impl Write, what: &str) -> Result<Metrics> {
-    sc.sample_count(sc.output_interval)?;
     let p = &sc.projectile;
-    let u0 = sc.entry.impact_speed(p.law().water().g);
     let columns = observe::columns(p.segments());
+    sc.table_rows(sc.output_interval, columns.len())?;
+    let u0 = sc.entry.impact_speed(p.law().water().g);
     let mut w = csv::Writer::from_writer(std::io::BufWriter::new(sink));
     // A closed pipe (`--csv /dev/stdout | head`) ends the command quietly.
     let io_fail = |e: std::io::Error| match e.kind() {

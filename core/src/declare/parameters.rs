@@ -419,6 +419,20 @@ pub static MAX_SAMPLES: Quantity = Quantity {
     default: Some(1e7),
 };
 
+/// The most numbers a time series may hold, rows times columns: what bounds a CSV's size when a
+/// long neck widens its rows (2 N states and N forces per row). The default is the size of a
+/// two-segment CSV at `run.max_samples` (10^7 rows of 30 columns, some 6 GB), so that a long
+/// neck's series is not let grow past what the short projectile's already may.
+pub static MAX_VALUES: Quantity = Quantity {
+    key: "run.max_values",
+    name: "max_values",
+    symbol: "v_max",
+    unit: "1",
+    description: "most numbers of a time series, CSV rows times columns; more is refused before the run",
+    range: Range::above(Bound::Closed(1.0)),
+    default: Some(3e8),
+};
+
 /// Depth `S` of the nose tip below the undisturbed surface, an input of the law (down positive).
 pub static DEPTH: Quantity = Quantity {
     key: "depth",
@@ -472,7 +486,7 @@ pub static USE_PROTOTYPE_MASSES: Switch = Switch {
 pub static SWITCHES: [&Switch; 2] = [&USE_PAPER_FIT, &USE_PROTOTYPE_MASSES];
 
 /// Every input, in the order the documentation lists them.
-pub static ALL: [&Quantity; 31] = [
+pub static ALL: [&Quantity; 32] = [
     &BETA,
     &DIAMETER,
     &BODY_LENGTH,
@@ -501,6 +515,7 @@ pub static ALL: [&Quantity; 31] = [
     &MAX_STEP,
     &OUTPUT_INTERVAL,
     &MAX_SAMPLES,
+    &MAX_VALUES,
     &DEPTH,
     &VELOCITY,
     &ACCELERATION,

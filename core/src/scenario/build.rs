@@ -2,7 +2,7 @@
 //! field in its declared range.
 
 use crate::declare::error::{Result, invalid};
-use crate::declare::parameters::{DURATION, MAX_SAMPLES, OUTPUT_INTERVAL};
+use crate::declare::parameters::{DURATION, MAX_SAMPLES, MAX_VALUES, OUTPUT_INTERVAL};
 use crate::declare::quantity::number;
 use crate::model::chain::Chain;
 use crate::model::law::{Water, WaterEntryLaw};
@@ -24,6 +24,8 @@ pub struct Scenario {
     pub output_interval: f64,
     /// Most samples a time series may hold ([`MAX_SAMPLES`]).
     pub max_samples: f64,
+    /// Most numbers a time series may hold, rows times columns ([`MAX_VALUES`]).
+    pub max_values: f64,
     /// The spring preset, when the projectile is a paper prototype.
     pub spring: Option<Spring>,
 }
@@ -72,6 +74,29 @@ impl Scenario {
         }
         Ok(n as usize)
     }
+
+    /// The number of rows of a time series of `columns` columns every `every` seconds
+    /// ([`Self::sample_count`]), if its rows times columns are within `run.max_values`; else
+    /// the error that says the size and how to change it, before any run.
+    pub fn table_rows(&self, every: f64, columns: usize) -> Result<usize> {
+        let n = self.sample_count(every)?;
+        let values = n as f64 * columns as f64;
+        if values > self.max_values {
+            return Err(MAX_VALUES.invalid(
+                None,
+                number(self.max_values),
+                format!(
+                    "at least {}, the numbers of this series ({n} samples of {columns} columns); \
+                     raise {} in the scenario's [run], or coarsen {}, or shorten {}",
+                    number(values),
+                    MAX_VALUES.key,
+                    OUTPUT_INTERVAL.key,
+                    DURATION.key
+                ),
+            ));
+        }
+        Ok(n)
+    }
 }
 
 impl ScenarioSpec {
@@ -117,12 +142,14 @@ impl ScenarioSpec {
         run.validate()?;
         OUTPUT_INTERVAL.check(r.output_interval)?;
         MAX_SAMPLES.check(r.max_samples)?;
+        MAX_VALUES.check(r.max_values)?;
         Ok(Scenario {
             projectile,
             entry,
             run,
             output_interval: r.output_interval,
             max_samples: r.max_samples,
+            max_values: r.max_values,
             spring,
         })
     }

@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::declare::error::{Error, Result};
 use crate::declare::parameters::{
     ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, DURATION, GRAVITY, MAX_SAMPLES, MAX_STEP,
-    OUTPUT_INTERVAL, RTOL, SOLVER, SPEED,
+    MAX_VALUES, OUTPUT_INTERVAL, RTOL, SOLVER, SPEED,
 };
 use crate::model::fits::{FitOverrides, FitPolynomials, Fits};
 use crate::paper::presets::Spring;
@@ -130,6 +130,9 @@ pub struct RunSpec {
     /// Most samples a time series may hold ([`MAX_SAMPLES`]).
     #[serde(default = "default_max_samples")]
     pub max_samples: f64,
+    /// Most numbers a time series may hold, rows times columns ([`MAX_VALUES`]).
+    #[serde(default = "default_max_values")]
+    pub max_values: f64,
 }
 
 impl Default for RunSpec {
@@ -142,6 +145,7 @@ impl Default for RunSpec {
             output_interval: default_output_interval(),
             solver: default_solver(),
             max_samples: default_max_samples(),
+            max_values: default_max_values(),
         }
     }
 }
@@ -165,6 +169,9 @@ fn default_output_interval() -> f64 {
 }
 fn default_max_samples() -> f64 {
     MAX_SAMPLES.default_value()
+}
+fn default_max_values() -> f64 {
+    MAX_VALUES.default_value()
 }
 
 /// A whole scenario file. Every section may be left out and filled in later (by the CLI's

@@ -217,6 +217,28 @@ fn a_time_series_beyond_the_sample_limit_is_refused_with_the_way_out() {
     assert!(err(&format!("{BASE}[run]\nmax_samples = 0\n")).contains("run.max_samples"));
 }
 
+#[test]
+fn a_time_series_beyond_the_value_limit_is_refused_with_the_way_out() {
+    // Rows are within run.max_samples, but rows times columns are not within run.max_values.
+    let s = ScenarioSpec::from_toml(&format!("{BASE}[run]\nmax_values = 1e4\n"))
+        .unwrap()
+        .build()
+        .unwrap();
+    let rows = s.sample_count(1e-4).unwrap();
+    assert_eq!(s.table_rows(1e-4, 9).unwrap(), rows, "1001 x 9 numbers fit");
+    let e = s.table_rows(1e-4, 10).unwrap_err().to_string();
+    for needle in [
+        "run.max_values: 10000",
+        "at least 10010",
+        "1001 samples of 10 columns",
+        "raise run.max_values",
+        "run.output_interval",
+    ] {
+        assert!(e.contains(needle), "{needle}: {e}");
+    }
+    assert!(err(&format!("{BASE}[run]\nmax_values = 0.5\n")).contains("run.max_values"));
+}
+
 /// Wrong fields of a neck set by dotted path, and what the error must name.
 const WRONG_NECK_PATHS: &[(&str, &[&str])] = &[
     (

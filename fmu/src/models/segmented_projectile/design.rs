@@ -19,7 +19,8 @@ use gannet_core::fits::{FitOverrides, Fits};
 use gannet_core::law::Water;
 use gannet_core::nose::Nose;
 use gannet_core::parameters::{
-    ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, GRAVITY, MAX_SAMPLES, MAX_STEP, SOLVER, SPEED,
+    ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, GRAVITY, MAX_SAMPLES, MAX_STEP, MAX_VALUES, SOLVER,
+    SPEED,
 };
 use gannet_core::presets::{self, NECK_SEGMENT_MASS, PAPER_DAMPING, Spring};
 use gannet_core::quantity::number;
@@ -215,6 +216,13 @@ fn run_notes(r: &RunSpec) -> Vec<String> {
             "{} = {} is not in the FMU: how many samples to keep is the host's",
             MAX_SAMPLES.key,
             number(r.max_samples)
+        ));
+    }
+    if r.max_values != default.max_values {
+        notes.push(format!(
+            "{} = {} is not in the FMU: how many samples to keep is the host's",
+            MAX_VALUES.key,
+            number(r.max_values)
         ));
     }
     notes
