@@ -11,6 +11,7 @@ use crate::nuisance::{
 };
 use crate::parameters::{FreeParameter, field_value, set_field};
 use crate::problem::{Point, PreparedTrial};
+use crate::record::Record;
 
 /// What the preparation needs from the options.
 #[derive(Debug, Clone, PartialEq)]
@@ -92,10 +93,12 @@ pub fn prepare_trials(
     prep: &Preparation<'_>,
 ) -> Result<(Vec<PreparedTrial>, Point)> {
     let fields: Vec<String> = prep.free.iter().map(|p| p.field.clone()).collect();
+    let records = read_records(exp, MAX_EXPERIMENT_SAMPLES)?;
     let out: Vec<(PreparedTrial, f64, f64)> = models
         .into_par_iter()
+        .zip(records)
         .enumerate()
-        .map(|(i, m)| prepare_trial(exp, i, m, &fields, globals, prep))
+        .map(|(i, (m, r))| prepare_trial(exp, i, m, r, &fields, globals, prep))
         .collect::<Result<_>>()?;
     let prepared: Vec<(&PreparedTrial, f64)> = out.iter().map(|(t, t0, _)| (t, *t0)).collect();
     check_window_inside(&prepared, prep.window)?;
@@ -113,6 +116,32 @@ pub fn prepare_trials(
         })
         .collect();
     Ok((trials, point))
+}
+
+/// The most samples all of an experiment's records may hold together: a fit keeps each record's
+/// clock and reading (16 bytes a sample), so this bounds its memory at about 500 MB however many
+/// records an experiment lists. The authors' 35 records of the 45 degree cone hold 0.56 million.
+pub const MAX_EXPERIMENT_SAMPLES: usize = 30_000_000;
+
+/// Every trial's record, read one after the other so that at most one record is being read at
+/// a time and the total is refused as soon as it passes `limit` ([`MAX_EXPERIMENT_SAMPLES`]).
+fn read_records(exp: &Experiment, limit: usize) -> Result<Vec<Record>> {
+    let mut total = 0;
+    let mut records = Vec::with_capacity(exp.trials.len());
+    for i in 0..exp.trials.len() {
+        let record = exp.read_record(i)?;
+        total += record.time.len();
+        if total > limit {
+            return Err(input(format!(
+                "{}: the records up to this one hold {total} samples, above the limit of \
+                 {limit} for all of an experiment's records together: fit fewer \
+                 trials at once, or trim the records to the drops",
+                record.source
+            )));
+        }
+        records.push(record);
+    }
+    Ok(records)
 }
 
 /// Refuse a fit window that runs past either end of a record (around its detected contact),
@@ -164,11 +193,11 @@ fn prepare_trial(
     exp: &Experiment,
     i: usize,
     model: TrialModel,
+    record: Record,
     fields: &[String],
     globals: &[f64],
     prep: &Preparation<'_>,
 ) -> Result<(PreparedTrial, f64, f64)> {
-    let record = exp.read_record(i)?;
     let scenario = model.scenario(fields, globals)?;
     let g = scenario.projectile.law().water().g;
     let clock = record.clock();
@@ -310,4 +339,37 @@ pub fn contact_estimate(
         window.0,
         window.1
     )))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn records_past_the_experiments_sample_limit_are_refused_before_the_rest_is_read() {
+        let dir = std::env::temp_dir().join(format!("gannet-fit-limit-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let record: String = (0..100)
+            .map(|k| format!("{},1\n", k as f64 * 1e-3))
+            .collect();
+        for name in ["a.csv", "b.csv"] {
+            std::fs::write(dir.join(name), &record).unwrap();
+        }
+        // The third record does not exist: refusing at the second, it is never opened.
+        let text = "[base]\nnose.beta_deg = 45\n[record]\n\
+                    [[trials]]\nfile = \"a.csv\"\nentry.speed = 2\n\
+                    [[trials]]\nfile = \"b.csv\"\nentry.speed = 3\n\
+                    [[trials]]\nfile = \"missing.csv\"\nentry.speed = 4\n";
+        let exp = Experiment::from_toml(text, &dir.join("exp.toml")).unwrap();
+        let e = read_records(&exp, 150).unwrap_err().to_string();
+        assert!(
+            e.contains("b.csv") && e.contains("200 samples") && e.contains("limit of 150"),
+            "{e}"
+        );
+        assert!(!e.contains('\n'));
+        // Within the limit, every record is read, in the trials' order.
+        let e = read_records(&exp, 1000).unwrap_err().to_string();
+        assert!(e.contains("missing.csv"), "{e}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
 }
