@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 use crate::declare::error::{Error, Result};
 use crate::declare::parameters::{
     ATOL, BETA, BODY_LENGTH, DENSITY, DIAMETER, DURATION, GRAVITY, MAX_SAMPLES, MAX_STEP,
-    OUTPUT_INTERVAL, RTOL, SOLVER, SPEED,
+    MAX_VALUES, OUTPUT_INTERVAL, RTOL, SOLVER, SPEED,
 };
 use crate::model::fits::{FitOverrides, FitPolynomials, Fits};
 use crate::paper::presets::Spring;
@@ -146,6 +146,9 @@ pub struct RunSpec {
     /// Most samples a time series may hold ([`MAX_SAMPLES`]).
     #[serde(default = "default_max_samples")]
     pub max_samples: f64,
+    /// Most numbers a time series may hold, rows times columns ([`MAX_VALUES`]).
+    #[serde(default = "default_max_values")]
+    pub max_values: f64,
     /// rapier's time step of a drop in the scene (s; rapier engine only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub rapier_dt: Option<f64>,
@@ -161,6 +164,7 @@ impl Default for RunSpec {
             output_interval: default_output_interval(),
             solver: default_solver(),
             max_samples: default_max_samples(),
+            max_values: default_max_values(),
             rapier_dt: None,
         }
     }
@@ -185,6 +189,9 @@ fn default_output_interval() -> f64 {
 }
 fn default_max_samples() -> f64 {
     MAX_SAMPLES.default_value()
+}
+fn default_max_values() -> f64 {
+    MAX_VALUES.default_value()
 }
 
 /// A whole scenario file. Every section may be left out and filled in later (by the CLI's
