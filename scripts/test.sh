@@ -81,6 +81,27 @@ cargo clippy --workspace --all-targets --locked -- -D warnings
 RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked "${features[@]}"
 cargo test --workspace --release --locked "${features[@]}"
 
+# --- Fuzzing (issue 18) ------------------------------------------------------------------------
+# The tests above replayed every fuzz target's seeds and regressions on stable
+# (fuzz/tests/replay.rs). Where the nightly toolchain and cargo-fuzz can be had, each target also
+# runs briefly under libFuzzer (10 s each), failing on a crash, a leak, a hang or memory past its
+# bound; docs/reliability.md has the long runs.
+fuzz_start=$SECONDS
+fuzz_log=target/fuzz-brief.log
+if command -v rustup >/dev/null 2>&1 && rustup toolchain install nightly --profile minimal >/dev/null 2>&1 &&
+  { cargo +nightly fuzz --version 2>/dev/null | grep -qx 'cargo-fuzz 0.13.1' ||
+    cargo install cargo-fuzz --version 0.13.1 --locked >/dev/null 2>&1; }; then
+  if ! bash scripts/fuzz.sh all 10 >"$fuzz_log" 2>&1; then
+    tail -n 40 "$fuzz_log" >&2
+    echo "fuzzing: a target failed (its input is in fuzz/libfuzzer/artifacts/); log: $fuzz_log" >&2
+    exit 1
+  fi
+  echo "fuzzing: every target 10 s under libFuzzer, no finding; built and run in $((SECONDS - fuzz_start)) s"
+else
+  echo "fuzzing: no nightly toolchain or cargo-fuzz here; the fuzz corpora were replayed on stable only"
+fi
+# --- end of the fuzzing block ------------------------------------------------------------------
+
 # fmpy, pinned in tests/fmpy/requirements.txt (numpy, matplotlib for examples/fmpy_drop.py,
 # pytest).
 python3 -m venv .venv

@@ -45,6 +45,55 @@ const FIT: &[&str] = &["fit/src/lib.rs"];
 const CLI: &[&str] = &["src/lib.rs", "src/main.rs"];
 /// The crate root of gannet-python, the Python package's extension module.
 const PYTHON: &[&str] = &["python/src/lib.rs"];
+/// The crate root of gannet-fuzz, the fuzz harnesses.
+const FUZZ: &[&str] = &["fuzz/src/lib.rs"];
+
+/// Every crate the checks above read, by the folder of its manifest.
+const CHECKED: [(&str, &[&str]); 7] = [
+    ("core", CORE),
+    ("fmu", FMU),
+    ("rapier_plugin", RAPIER),
+    ("fit", FIT),
+    (".", CLI),
+    ("python", PYTHON),
+    ("fuzz", FUZZ),
+];
+
+/// Every member of the workspace (the root manifest's `members`) is checked: a new crate
+/// cannot be forgotten here.
+#[test]
+fn every_workspace_member_is_checked() {
+    let manifest: toml::Table =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("Cargo.toml"))
+            .expect("the workspace manifest")
+            .parse()
+            .expect("TOML");
+    let members = manifest["workspace"]["members"]
+        .as_array()
+        .expect("members");
+    for m in members {
+        let m = m.as_str().expect("a path");
+        assert!(
+            CHECKED.iter().any(|(dir, _)| *dir == m),
+            "workspace member {m} is not in tests/structure.rs's CHECKED"
+        );
+    }
+    for (_, roots) in CHECKED {
+        for r in roots {
+            assert!(workspace_file(Path::new(r)).is_some(), "no crate root {r}");
+        }
+    }
+}
+
+#[test]
+fn fuzz_functions_are_short() {
+    assert_functions_are_short(FUZZ);
+}
+
+#[test]
+fn fuzz_has_no_import_circles() {
+    assert_no_import_circles(FUZZ);
+}
 
 #[test]
 fn core_functions_are_short() {

@@ -55,6 +55,30 @@ fn quiet_on_a_closed_pipe() {
     }));
 }
 
+/// The command line `args` (after the program's name) parsed and checked as `gannet` checks it
+/// before any work, nothing run or written: `Ok` if it would run (or print help), else the one
+/// line it would print as its error. Simulate, sweep and law are checked through every refusal
+/// they make up front (their scenarios, runs, grids, output paths); the other commands as far
+/// as their flags. The fuzz harness (fuzz/harness) drives the real parser through it.
+pub fn check(args: impl IntoIterator<Item = std::ffi::OsString>) -> Result<(), String> {
+    use clap::CommandFactory;
+    let args: Vec<std::ffi::OsString> = args.into_iter().collect();
+    let first = args.first().map(|a| a.to_string_lossy().into_owned());
+    let cli = match Cli::try_parse_from(std::iter::once("gannet".into()).chain(args)) {
+        Ok(c) => c,
+        Err(e) => {
+            return report::usage_line(&e, &Cli::command(), first.as_deref()).map_or(Ok(()), Err);
+        }
+    };
+    match &cli.command {
+        Command::Simulate(a) => commands::simulate::check(a).map(drop),
+        Command::Sweep(a) => commands::sweep::runs(a).map(drop),
+        Command::Law(a) => commands::law::check(a).map(drop),
+        _ => Ok(()),
+    }
+    .map_err(|e| report::one_line(&format!("{e:#}")))
+}
+
 /// Parse the command line, run its subcommand, and say how it ended: exit code 0, or 2 with a
 /// one-line error (a usage error, or a run's).
 pub fn main() -> ExitCode {

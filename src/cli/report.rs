@@ -29,13 +29,23 @@ pub fn one_line(message: &str) -> String {
 /// and where the help is (the subcommand's, when the command line names one). Help and version
 /// are printed as clap prints them, exit code 0.
 pub fn usage_error(e: clap::Error, cmd: &clap::Command) -> ExitCode {
+    match usage_line(&e, cmd, std::env::args().nth(1).as_deref()) {
+        Some(line) => error(&line),
+        None => {
+            let _ = e.print();
+            ExitCode::SUCCESS
+        }
+    }
+}
+
+/// The one line [`usage_error`] prints for clap's error `e` on the command line whose first
+/// argument is `first` (the subcommand's help is named when it names one); `None` for help and
+/// version, which are not errors.
+pub fn usage_line(e: &clap::Error, cmd: &clap::Command, first: Option<&str>) -> Option<String> {
     use clap::error::ErrorKind;
     let name = cmd.get_name();
     match e.kind() {
-        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
-            let _ = e.print();
-            return ExitCode::SUCCESS;
-        }
+        ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => return None,
         ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand => {
             let subs: Vec<&str> = cmd
                 .get_subcommands()
@@ -47,7 +57,7 @@ pub fn usage_error(e: clap::Error, cmd: &clap::Command) -> ExitCode {
                 Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
                 None => "one".to_string(),
             };
-            return error(&format!(
+            return Some(format!(
                 "a subcommand is needed: {list} (see {name} --help)"
             ));
         }
@@ -61,14 +71,12 @@ pub fn usage_error(e: clap::Error, cmd: &clap::Command) -> ExitCode {
             parts.push(line.strip_prefix("tip: ").unwrap_or(line).to_string());
         }
     }
-    let sub = std::env::args()
-        .nth(1)
-        .filter(|a| cmd.get_subcommands().any(|c| c.get_name() == a));
+    let sub = first.filter(|a| cmd.get_subcommands().any(|c| c.get_name() == *a));
     let help = match sub {
         Some(s) => format!("{name} {s} --help"),
         None => format!("{name} --help"),
     };
-    error(&format!("{} (see {help})", parts.join("\n")))
+    Some(one_line(&format!("{} (see {help})", parts.join("\n"))))
 }
 
 /// A command-line program's `main`: parse `A` (a usage error in one line), run it (an error in

@@ -58,16 +58,23 @@ const MAX_POINTS: usize = 1_000_000;
 
 /// Evaluate the law on the grid `--depth` x `--velocity`; print a table, or JSON.
 pub fn run(a: &LawArgs) -> Result<()> {
-    // An error about the nose starts with the flag that set the field.
-    let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())
-        .map_err(|e| name_the_flag(e, |flag| NOSE_FLAGS.contains(&flag)))?;
-    let points = grid(a)?;
-    finite_forces(&law, &points)?;
+    let (law, points) = check(a)?;
     if a.json {
         crate::out!("{}", serde_json::to_string(&json_rows(&law, &points))?);
         return Ok(());
     }
     crate::output::stdout::print(&table(&law, &points))
+}
+
+/// Every refusal before anything is printed: the law of the nose and the grid's points, each
+/// force on them finite.
+pub fn check(a: &LawArgs) -> Result<(WaterEntryLaw, Vec<(f64, f64)>)> {
+    // An error about the nose starts with the flag that set the field.
+    let law = WaterEntryLaw::paper(Nose::new(a.cone, a.diameter, a.h_body), Water::default())
+        .map_err(|e| name_the_flag(e, |flag| NOSE_FLAGS.contains(&flag)))?;
+    let points = grid(a)?;
+    finite_forces(&law, &points)?;
+    Ok((law, points))
 }
 
 /// The grid's points `(depth, velocity)`, depth by depth, each value checked against its

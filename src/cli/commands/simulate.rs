@@ -35,17 +35,7 @@ pub struct SimulateArgs {
 
 /// Run the drop; print its metrics (text or JSON), and write the CSV and the plots asked for.
 pub fn run(a: &SimulateArgs) -> Result<()> {
-    // Every refusal before any work: the paths, the scenario, the size of the time series.
-    if let Some(f) = &a.csv {
-        crate::output::paths::output_file("--csv", f, None)?;
-    }
-    if let Some(f) = &a.plot {
-        crate::output::paths::output_file("--plot", f, Some("png"))?;
-    }
-    let sc = a.drop.scenario()?;
-    if a.csv.is_some() {
-        sc.sample_count(sc.output_interval)?;
-    }
+    let sc = check(a)?;
     // The metrics come from the solver's own trackers: nothing is sampled unless asked.
     let m = match &a.csv {
         Some(f) => series::write_csv(&sc, f)?,
@@ -62,6 +52,22 @@ pub fn run(a: &SimulateArgs) -> Result<()> {
         return Ok(());
     }
     crate::output::stdout::print(&text(&sc, &m))
+}
+
+/// Every refusal before any work, nothing run or written: the paths, the scenario, the size of
+/// the time series; the scenario to run.
+pub fn check(a: &SimulateArgs) -> Result<Scenario> {
+    if let Some(f) = &a.csv {
+        crate::output::paths::output_file("--csv", f, None)?;
+    }
+    if let Some(f) = &a.plot {
+        crate::output::paths::output_file("--plot", f, Some("png"))?;
+    }
+    let sc = a.drop.scenario()?;
+    if a.csv.is_some() {
+        sc.sample_count(sc.output_interval)?;
+    }
+    Ok(sc)
 }
 
 /// `--json`'s line: the metrics as one JSON object (SI units), with the scenario's spring (its

@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use gannet_core::scenario::{ScenarioSpec, SweepSpec};
+use gannet_core::scenario::{ScenarioSpec, SweepRun, SweepSpec};
 
 use crate::cli::flags::{self, field_of};
 use crate::figures;
@@ -111,11 +111,17 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
     Ok(spec)
 }
 
-pub fn run(a: &SweepArgs) -> Result<()> {
+/// The runs the sweep makes (of its shard), each checked, before any is run or anything written.
+pub fn runs(a: &SweepArgs) -> Result<Vec<SweepRun>> {
     let mut runs = spec(a)?.expand()?;
     if let Some(shard) = a.shard {
         runs = shard.take(runs)?;
     }
+    Ok(runs)
+}
+
+pub fn run(a: &SweepArgs) -> Result<()> {
+    let runs = runs(a)?;
     crate::output::paths::output_folder("--out", &a.out)?;
     let n = runs.len();
     let t = std::time::Instant::now();

@@ -1,0 +1,52 @@
+#!/usr/bin/env bash
+# Run the fuzz targets under libFuzzer (cargo-fuzz, nightly): scripts/fuzz.sh [TARGET|all] [SECONDS]
+#
+#   scripts/fuzz.sh                  every target for 60 s each
+#   scripts/fuzz.sh fmi2_calls 600   one target for 10 minutes
+#   FUZZ_RUNS=1000000 scripts/fuzz.sh scenario 1200
+#                                    stop at 10^6 inputs or 20 minutes, whichever comes first
+#
+# Each target starts from its checked-in seeds (fuzz/corpus/TARGET), the inputs that once
+# failed (fuzz/regressions/TARGET) and, for the TOML readers, examples/; what it finds new is
+# kept in target/fuzz-corpus/TARGET (not committed). A crash, a leak, a hang past -timeout or
+# memory past -rss_limit_mb ends the run with the input in fuzz/libfuzzer/artifacts/TARGET/ and
+# this script fails. Extra libFuzzer flags: FUZZ_FLAGS="-jobs=2 ...". Needs the nightly
+# toolchain and cargo-fuzz: `rustup toolchain install nightly --profile minimal` and
+# `cargo install cargo-fuzz --version 0.13.1 --locked`. See docs/reliability.md.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+targets=(scenario sweep cli experiment record_csv record_mat fmu_state fmi2_calls fmi3_calls)
+which=${1:-all}
+seconds=${2:-60}
+if [[ $which != all ]]; then
+  [[ " ${targets[*]} " == *" $which "* ]] || {
+    echo "scripts/fuzz.sh: no target $which (allowed: all, ${targets[*]})" >&2
+    exit 2
+  }
+  targets=("$which")
+fi
+
+fuzz_dir=fuzz/libfuzzer
+# One build of every target first (with the sanitizer, optimised, debug assertions on).
+cargo +nightly fuzz build -O --fuzz-dir "$fuzz_dir"
+
+for t in "${targets[@]}"; do
+  work=target/fuzz-corpus/$t
+  mkdir -p "$work" "$fuzz_dir/artifacts/$t" "fuzz/regressions/$t"
+  seeds=("fuzz/corpus/$t" "fuzz/regressions/$t")
+  dict=()
+  case $t in
+    scenario | sweep | experiment) seeds+=(examples) dict=(-dict="$fuzz_dir/toml.dict") ;;
+    cli) dict=(-dict="$fuzz_dir/cli.dict") ;;
+  esac
+  limits=(-rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10)
+  runs=()
+  [[ -n ${FUZZ_RUNS:-} ]] && runs=(-runs="$FUZZ_RUNS")
+  echo "fuzz $t: ${seconds} s${FUZZ_RUNS:+ or $FUZZ_RUNS inputs}" >&2
+  # stdin from /dev/null: an input naming /dev/stdin reads nothing rather than waiting.
+  # shellcheck disable=SC2086
+  cargo +nightly fuzz run -O --fuzz-dir "$fuzz_dir" "$t" "$work" "${seeds[@]}" -- \
+    -max_total_time="$seconds" "${runs[@]}" "${limits[@]}" "${dict[@]}" \
+    -artifact_prefix="$fuzz_dir/artifacts/$t/" -print_final_stats=1 ${FUZZ_FLAGS:-} </dev/null
+done
