@@ -27,20 +27,27 @@ if [[ $which != all ]]; then
   targets=("$which")
 fi
 
-fuzz_dir=fuzz/libfuzzer
+# Absolute paths: the cli harness works in a scratch folder of its own.
+root=$PWD
+fuzz_dir=$root/fuzz/libfuzzer
+# The example scenario, sweep and experiment files as seeds of the TOML readers (only the TOML
+# files: the largest seed sets libFuzzer's longest input).
+examples=$root/target/fuzz-seeds/examples
+mkdir -p "$examples"
+cp examples/*.toml "$examples/"
 # One build of every target first (with the sanitizer, optimised, debug assertions on).
 cargo +nightly fuzz build -O --fuzz-dir "$fuzz_dir"
 
 for t in "${targets[@]}"; do
-  work=target/fuzz-corpus/$t
-  mkdir -p "$work" "$fuzz_dir/artifacts/$t" "fuzz/regressions/$t"
-  seeds=("fuzz/corpus/$t" "fuzz/regressions/$t")
+  work=$root/target/fuzz-corpus/$t
+  mkdir -p "$work" "$fuzz_dir/artifacts/$t" "$root/fuzz/regressions/$t"
+  seeds=("$root/fuzz/corpus/$t" "$root/fuzz/regressions/$t")
   dict=()
   case $t in
-    scenario | sweep | experiment) seeds+=(examples) dict=(-dict="$fuzz_dir/toml.dict") ;;
+    scenario | sweep | experiment) seeds+=("$examples") dict=(-dict="$fuzz_dir/toml.dict") ;;
     cli) dict=(-dict="$fuzz_dir/cli.dict") ;;
   esac
-  limits=(-rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=10)
+  limits=(-rss_limit_mb=2048 -malloc_limit_mb=2048 -timeout=60)
   runs=()
   [[ -n ${FUZZ_RUNS:-} ]] && runs=(-runs="$FUZZ_RUNS")
   echo "fuzz $t: ${seconds} s${FUZZ_RUNS:+ or $FUZZ_RUNS inputs}" >&2

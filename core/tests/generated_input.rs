@@ -131,3 +131,14 @@ fn mutated_scenario_and_sweep_files_never_panic() {
         "{accepted} accepted, {refused} refused"
     );
 }
+
+/// A fit table file that never ends (`/dev/zero`, which reports no size) is read only to the
+/// scenario files' limit and refused in one line naming it, not read until memory runs out
+/// (found by the `scenario` fuzz target; fuzz/regressions/scenario/fit-table-dev-zero).
+#[test]
+fn a_fit_table_without_end_is_refused_at_the_file_limit() {
+    let text = "nose.beta_deg = 45\nentry.speed = 3\nnose.fit_table = \"/dev/zero\"\n";
+    let e = ScenarioSpec::from_toml(text).unwrap_err().to_string();
+    assert!(!e.contains('\n'), "{e}");
+    assert!(e.contains("fit table /dev/zero") && e.contains("8 MiB"), "{e}");
+}

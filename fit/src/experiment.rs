@@ -25,7 +25,8 @@
 
 use std::path::{Path, PathBuf};
 
-use gannet_core::scenario::fit_table::inline_fit_table;
+use gannet_core::scenario::fit_table::{inline_fit_table, read_capped};
+use gannet_core::scenario::spec::MAX_FILE_BYTES;
 use gannet_core::scenario::{ScenarioSpec, set_path};
 
 use crate::error::{Result, input, io_message, one_line};
@@ -60,13 +61,20 @@ pub struct Experiment {
 impl Experiment {
     /// Read and check an experiment file.
     pub fn from_file(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path).map_err(|e| {
+        let text = read_capped(path).map_err(|e| {
             input(format!(
                 "{}: cannot read: {}",
                 path.display(),
                 io_message(&e)
             ))
         })?;
+        if text.len() > MAX_FILE_BYTES {
+            return Err(input(format!(
+                "{}: more than {} MiB, above the limit for an experiment file",
+                path.display(),
+                MAX_FILE_BYTES >> 20
+            )));
+        }
         Self::from_toml(&text, path)
     }
 

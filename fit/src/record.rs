@@ -155,6 +155,33 @@ pub fn check_length(place: &str, n: usize) -> Result<()> {
     Ok(())
 }
 
+/// The bytes of the record file `path`, at most [`MAX_BYTES`]: the read stops one byte past the
+/// limit, so that a device or a file that grows (which report no size: `/dev/zero`) costs no
+/// more memory than a file at the limit.
+pub fn read_capped(path: &std::path::Path) -> Result<Vec<u8>> {
+    use std::io::Read;
+    let cannot = |e: std::io::Error| {
+        input(format!(
+            "{}: cannot read: {}",
+            path.display(),
+            io_message(&e)
+        ))
+    };
+    let mut bytes = vec![];
+    std::fs::File::open(path)
+        .map_err(cannot)?
+        .take(MAX_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() as u64 > MAX_BYTES {
+        return Err(input(format!(
+            "{}: more than {MAX_BYTES} bytes, above the limit for a record file",
+            path.display()
+        )));
+    }
+    Ok(bytes)
+}
+
 /// Refuse a file larger than [`MAX_BYTES`] before reading it.
 pub fn check_file_size(path: &std::path::Path) -> Result<()> {
     let meta = std::fs::metadata(path).map_err(|e| {

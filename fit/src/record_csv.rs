@@ -5,21 +5,21 @@
 
 use std::path::Path;
 
-use crate::error::{Result, input, io_message};
+use crate::error::{Result, input};
 use crate::record::{
-    Column, Record, RecordFormat, check_file_size, check_length, first_non_increasing,
+    Column, Record, RecordFormat, check_file_size, check_length, first_non_increasing, read_capped,
 };
 
 /// Read the time and force columns of `path` as `format` says.
 pub fn read_csv(path: &Path, format: &RecordFormat) -> Result<Record> {
     let file = path.display().to_string();
     check_file_size(path)?;
+    let bytes = read_capped(path)?;
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)
         .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(|e| input(format!("{file}: cannot read: {}", csv_message(&e))))?;
+        .from_reader(&bytes[..]);
     let mut rows = reader.records();
     let mut time = vec![];
     let mut reading = vec![];
@@ -103,13 +103,5 @@ fn cell(file: &str, row: &csv::StringRecord, line: u64, i: usize, field: &str) -
         _ => Err(input(format!(
             "{file}: line {line}: {text:?} in column {i} is not a finite number ({field})"
         ))),
-    }
-}
-
-/// A CSV reader's error as a user reads it (an I/O error without the OS's number).
-fn csv_message(e: &csv::Error) -> String {
-    match e.kind() {
-        csv::ErrorKind::Io(io) => io_message(io),
-        _ => e.to_string(),
     }
 }

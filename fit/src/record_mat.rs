@@ -11,9 +11,10 @@
 use std::io::Read;
 use std::path::Path;
 
-use crate::error::{Result, input, io_message};
+use crate::error::{Result, input};
 use crate::record::{
     Column, MAX_BYTES, Record, RecordFormat, check_file_size, check_length, first_non_increasing,
+    read_capped,
 };
 
 /// The tag of a compressed element (`miCOMPRESSED`).
@@ -27,8 +28,7 @@ const HEADER: usize = 128;
 pub fn read_mat(path: &Path, variable: &str, format: &RecordFormat) -> Result<Record> {
     let file = path.display().to_string();
     check_file_size(path)?;
-    let bytes = std::fs::read(path)
-        .map_err(|e| input(format!("{file}: cannot read: {}", io_message(&e))))?;
+    let bytes = read_capped(path)?;
     check_element_sizes(&file, &bytes)?;
     let mat = matfile::MatFile::parse(&bytes[..]).map_err(|e| {
         input(format!(

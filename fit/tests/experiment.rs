@@ -130,3 +130,14 @@ fn a_base_reads_its_fit_table_relative_to_the_experiment() {
         "{err}"
     );
 }
+
+/// An experiment file that never ends (`/dev/zero`) is read only to the limit of a TOML file
+/// and refused in one line.
+#[test]
+fn an_experiment_file_without_end_is_refused_at_the_limit() {
+    let e = gannet_fit::Experiment::from_file(std::path::Path::new("/dev/zero"))
+        .unwrap_err()
+        .to_string();
+    assert!(!e.contains('\n'), "{e}");
+    assert!(e.contains("/dev/zero: more than 8 MiB"), "{e}");
+}

@@ -196,3 +196,19 @@ fn the_authors_mat_and_csv_files_agree() {
     assert!((dt * 4032.0 - 1.0).abs() < 5e-3, "{dt}");
     assert!(clock.windows(2).all(|w| ((w[1] - w[0]) - dt).abs() < 1e-12));
 }
+
+/// A record file that never ends (`/dev/zero`, which reports no size) is read only to the
+/// record limit and refused in one line, as CSV and as a MAT-file, not read until memory runs
+/// out (found by the `experiment` fuzz target; fuzz/regressions/experiment/*-dev-zero).
+#[test]
+fn a_record_without_end_is_refused_at_the_limit() {
+    let dev_zero = std::path::Path::new("/dev/zero");
+    let f = format(Column::Index(0), Column::Index(1));
+    for e in [
+        read_csv(dev_zero, &f).unwrap_err().to_string(),
+        read_mat(dev_zero, "x", &f).unwrap_err().to_string(),
+    ] {
+        assert!(!e.contains('\n'), "{e}");
+        assert!(e.contains("/dev/zero: more than 536870912 bytes"), "{e}");
+    }
+}

@@ -3,13 +3,14 @@
 //! and put in the scenario inline, so that everything after (building, sweeping, packaging
 //! an FMU) sees one self-contained scenario.
 
+use std::io::Read;
 use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
 use crate::declare::error::{Error, Result, invalid};
 use crate::model::fits::FitPolynomials;
-use crate::scenario::spec::{ScenarioSpec, parse_toml};
+use crate::scenario::spec::{MAX_FILE_BYTES, ScenarioSpec, parse_toml};
 
 /// Where a scenario names its fit table file.
 pub const FIT_TABLE_KEY: &str = "nose.fit_table";
@@ -31,7 +32,7 @@ impl ScenarioSpec {
     /// Read the scenario file `path`: parsed, with a fit table it names
     /// (`nose.fit_table`) read relative to the file's folder. An error names the file.
     pub fn from_file(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
+        let text = read_capped(path)
             .map_err(|e| Error::Parse(format!("cannot read {}: {e}", path.display())))?;
         let dir = path.parent().unwrap_or(Path::new(""));
         Self::from_toml_in(&text, Some(dir))
@@ -59,6 +60,18 @@ impl ScenarioSpec {
         self.nose.fit_polynomials = Some(read_table(&name, &path)?);
         Ok(())
     }
+}
+
+/// The text of the file at `path`, read to at most one byte past [`MAX_FILE_BYTES`] (which
+/// [`parse_toml`] then refuses): a device or a file that grows reports no size, and
+/// `/dev/zero` would otherwise be read until memory runs out. For every TOML file a scenario,
+/// a sweep or an experiment reads.
+pub fn read_capped(path: &Path) -> std::io::Result<String> {
+    let mut text = String::new();
+    std::fs::File::open(path)?
+        .take(MAX_FILE_BYTES as u64 + 1)
+        .read_to_string(&mut text)?;
+    Ok(text)
 }
 
 /// In a scenario's TOML table (a sweep's or an experiment's `[base]`, read from a file in the
@@ -109,7 +122,7 @@ fn table_path(name: &str, dir: Option<&Path>) -> Result<PathBuf> {
 
 /// The fit table in the file at `path` (named `name` in the scenario), checked.
 fn read_table(name: &str, path: &Path) -> Result<FitPolynomials> {
-    let text = std::fs::read_to_string(path).map_err(|e| {
+    let text = read_capped(path).map_err(|e| {
         invalid(
             FIT_TABLE_KEY,
             format!("{name:?}"),
