@@ -140,5 +140,8 @@ fn a_fit_table_without_end_is_refused_at_the_file_limit() {
     let text = "nose.beta_deg = 45\nentry.speed = 3\nnose.fit_table = \"/dev/zero\"\n";
     let e = ScenarioSpec::from_toml(text).unwrap_err().to_string();
     assert!(!e.contains('\n'), "{e}");
-    assert!(e.contains("fit table /dev/zero") && e.contains("8 MiB"), "{e}");
+    assert!(
+        e.contains("fit table /dev/zero") && e.contains("8 MiB"),
+        "{e}"
+    );
 }

@@ -4,7 +4,7 @@
 
 /// Reals a hostile host tries, chosen by one byte: extremes, non-finite values, zeros, and a
 /// few in the models' own ranges so that sequences also reach the physics.
-const HOSTILE: [f64; 24] = [
+pub const HOSTILE: [f64; 24] = [
     0.0,
     -0.0,
     f64::MIN_POSITIVE,

@@ -2,7 +2,7 @@
 //! by the core's scenario rules, `[record]`, `[[trials]]`, each trial's scenario built), then
 //! the records of its first trials. The scratch folder holds `r.csv` and `r.mat`, small valid
 //! records that the seeds name. Accepted: each record as
-//! [`check_record`](crate::record_csv::check_record) says. Refused: one line.
+//! [`check_record`] says. Refused: one line.
 
 use gannet_fit::Experiment;
 

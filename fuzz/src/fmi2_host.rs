@@ -1,4 +1,4 @@
-//! An FMI 2.0 host in process: an instance of a [`Model`](crate::fmu::Model) through
+//! An FMI 2.0 host in process: an instance of a [`Model`] through
 //! `fmi2Instantiate`, its log, the FMU states it holds, and every call's status checked.
 
 use std::ffi::{c_char, c_void};

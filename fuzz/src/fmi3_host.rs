@@ -1,4 +1,4 @@
-//! An FMI 3.0 host in process: an instance of a [`Model`](crate::fmu::Model) through
+//! An FMI 3.0 host in process: an instance of a [`Model`] through
 //! `fmi3InstantiateModelExchange` or `fmi3InstantiateCoSimulation`, its log, the FMU states it
 //! holds, and every call's status checked.
 

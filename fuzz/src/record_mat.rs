@@ -1,7 +1,7 @@
 //! Target `record_mat`: a MATLAB 5 MAT-file's bytes through `gannet fit`'s MAT reader (the
 //! memory guard, then the `matfile` crate), with one of a few `[record]` layouts and variable
 //! names (the first two bytes choose). Accepted: a record as
-//! [`check_record`](crate::record_csv::check_record) says. Refused: one line.
+//! [`check_record`] says. Refused: one line.
 
 use gannet_fit::record_mat::read_mat;
 

@@ -255,3 +255,22 @@ fn generated_seeds_are_checked_in() {
         );
     }
 }
+
+/// The bytes the call seeds use for reals decode to the reals they are meant to be.
+#[test]
+fn the_seeds_reals_are_the_ones_meant() {
+    use gannet_fuzz::bytes::HOSTILE;
+    for (byte, meant) in [
+        (ZERO, 0.0),
+        (E4, 1e-4),
+        (E3, 1e-3),
+        (ONE, 1.0),
+        (SPEED, 3.1),
+    ] {
+        assert_eq!(
+            HOSTILE[byte as usize].to_bits(),
+            f64::to_bits(meant),
+            "byte {byte}"
+        );
+    }
+}
