@@ -1193,3 +1193,37 @@ fn the_last_messages_name_what_is_wrong() {
         assert_eq!(j["designs"], 1, "--max-evaluations {n}");
     }
 }
+
+/// The dry check the fuzz harness drives (`gannet::cli::command_line::check`, every refusal
+/// before any work, nothing run) refuses what the command refuses, with the very line it
+/// prints, and accepts what it would run.
+#[test]
+fn the_dry_check_refuses_as_the_command_does() {
+    let refused: [&[&str]; 8] = [
+        &["simulate", "--spring", "-100"],
+        &["simulate", "--speed", "1e300"],
+        &["simulate", "--plot", "noext"],
+        &["sweep", "--set", "nose.nothing=1,2", "--no-plots"],
+        &["law", "--cone", "100", "--depth", "0.01", "--velocity", "3"],
+        &["simulate", "--no-such-flag"],
+        &["bounce"],
+        &[],
+    ];
+    for args in refused {
+        let line = gannet::cli::command_line::check(args.iter().map(Into::into))
+            .expect_err(&format!("{args:?} is refused"));
+        assert_eq!(fails(args), format!("error: {line}\n"), "{args:?}");
+    }
+    let accepted: [&[&str]; 3] = [
+        &["simulate", "--cone", "45"],
+        &["law", "--depth", "0.01", "--velocity", "3"],
+        &["fit", "--help"],
+    ];
+    for args in accepted {
+        assert_eq!(
+            gannet::cli::command_line::check(args.iter().map(Into::into)),
+            Ok(()),
+            "{args:?}"
+        );
+    }
+}
