@@ -10,7 +10,8 @@
 # failed (fuzz/regressions/TARGET) and, for the TOML readers, examples/; what it finds new is
 # kept in target/fuzz-corpus/TARGET (not committed). A crash, a leak, a hang past -timeout or
 # memory past -rss_limit_mb ends the run with the input in fuzz/libfuzzer/artifacts/TARGET/ and
-# this script fails. Extra libFuzzer flags: FUZZ_FLAGS="-jobs=2 ...". Needs the nightly
+# this script fails. Extra libFuzzer flags: FUZZ_FLAGS="-jobs=2 ..."; FUZZ_BUILD=dev builds
+# without optimisation (faster to build, slower to run). Needs the nightly
 # toolchain and cargo-fuzz: `rustup toolchain install nightly --profile minimal` and
 # `cargo install cargo-fuzz --version 0.13.1 --locked`. See docs/reliability.md.
 set -euo pipefail
@@ -35,8 +36,12 @@ fuzz_dir=$root/fuzz/libfuzzer
 examples=$root/target/fuzz-seeds/examples
 mkdir -p "$examples"
 cp examples/*.toml "$examples/"
-# One build of every target first (with the sanitizer, optimised, debug assertions on).
-cargo +nightly fuzz build -O --fuzz-dir "$fuzz_dir"
+# One build of every target first, with the sanitizer and debug assertions on: optimised, or
+# with FUZZ_BUILD=dev unoptimised (quicker to build, each input slower to run: what the brief
+# run of scripts/test.sh uses).
+profile=(-O)
+[[ ${FUZZ_BUILD:-} == dev ]] && profile=(--dev)
+cargo +nightly fuzz build "${profile[@]}" --fuzz-dir "$fuzz_dir"
 
 for t in "${targets[@]}"; do
   work=$root/target/fuzz-corpus/$t
@@ -53,7 +58,7 @@ for t in "${targets[@]}"; do
   echo "fuzz $t: ${seconds} s${FUZZ_RUNS:+ or $FUZZ_RUNS inputs}" >&2
   # stdin from /dev/null: an input naming /dev/stdin reads nothing rather than waiting.
   # shellcheck disable=SC2086
-  cargo +nightly fuzz run -O --fuzz-dir "$fuzz_dir" "$t" "$work" "${seeds[@]}" -- \
+  cargo +nightly fuzz run "${profile[@]}" --fuzz-dir "$fuzz_dir" "$t" "$work" "${seeds[@]}" -- \
     -max_total_time="$seconds" "${runs[@]}" "${limits[@]}" "${dict[@]}" \
     -artifact_prefix="$fuzz_dir/artifacts/$t/" -print_final_stats=1 ${FUZZ_FLAGS:-} </dev/null
 done

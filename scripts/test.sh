@@ -91,7 +91,7 @@ fuzz_log=target/fuzz-brief.log
 if command -v rustup >/dev/null 2>&1 && rustup toolchain install nightly --profile minimal >/dev/null 2>&1 &&
   { cargo +nightly fuzz --version 2>/dev/null | grep -qx 'cargo-fuzz 0.13.1' ||
     cargo install cargo-fuzz --version 0.13.1 --locked >/dev/null 2>&1; }; then
-  if ! bash scripts/fuzz.sh all 10 >"$fuzz_log" 2>&1; then
+  if ! FUZZ_BUILD=dev bash scripts/fuzz.sh all 10 >"$fuzz_log" 2>&1; then
     tail -n 40 "$fuzz_log" >&2
     echo "fuzzing: a target failed (its input is in fuzz/libfuzzer/artifacts/); log: $fuzz_log" >&2
     exit 1
