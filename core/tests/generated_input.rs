@@ -134,7 +134,7 @@ fn mutated_scenario_and_sweep_files_never_panic() {
 
 /// A fit table file that never ends (`/dev/zero`, which reports no size) is read only to the
 /// scenario files' limit and refused in one line naming it, not read until memory runs out
-/// (found by the `scenario` fuzz target; fuzz/regressions/scenario/fit-table-dev-zero).
+/// (found with the `scenario` fuzz target: fuzz/regressions/scenario/fit-table-dev-zero).
 #[test]
 fn a_fit_table_without_end_is_refused_at_the_file_limit() {
     let text = "nose.beta_deg = 45\nentry.speed = 3\nnose.fit_table = \"/dev/zero\"\n";

@@ -197,9 +197,10 @@ fn the_authors_mat_and_csv_files_agree() {
     assert!(clock.windows(2).all(|w| ((w[1] - w[0]) - dt).abs() < 1e-12));
 }
 
-/// A record file that never ends (`/dev/zero`, which reports no size) is read only to the
-/// record limit and refused in one line, as CSV and as a MAT-file, not read until memory runs
-/// out (found by the `experiment` fuzz target; fuzz/regressions/experiment/*-dev-zero).
+/// A record file that never ends (`/dev/zero`, which reports no size; or a `.mat` link to it)
+/// is read only to the record limit and refused in one line, as CSV and as a MAT-file, not
+/// read until memory runs out (the CSV case found with the `experiment` fuzz target:
+/// fuzz/regressions/experiment/csv-record-dev-zero; the MAT reader read alike).
 #[test]
 fn a_record_without_end_is_refused_at_the_limit() {
     let dev_zero = std::path::Path::new("/dev/zero");
