@@ -145,3 +145,32 @@ fn a_fit_table_without_end_is_refused_at_the_file_limit() {
         "{e}"
     );
 }
+
+/// A quoted key holding a newline is named escaped, so that the error stays one line (found
+/// by the `scenario` fuzz target: fuzz/regressions/scenario/field-name-with-a-newline).
+#[test]
+fn a_key_with_a_newline_is_named_on_one_line() {
+    let e = ScenarioSpec::from_toml("\"entry.a\\nb\" = 5.4\n")
+        .unwrap_err()
+        .to_string();
+    assert!(!e.contains('\n'), "{e}");
+    assert!(e.contains("entry.a\\nb"), "{e}");
+}
+
+/// A sweep key holding a newline is named escaped in the runs' errors (found with the `sweep`
+/// fuzz target after the scenario's: fuzz/regressions/sweep/*-with-a-newline).
+#[test]
+fn a_sweep_key_with_a_newline_is_named_on_one_line() {
+    for text in [
+        "[grid]\n\"nose.a\\nb\" = [1]\n",
+        "[grid]\n\"projectile.masses\\n.0\" = [1]\n",
+        "[grid]\n\"nose\\n.x\" = []\n",
+    ] {
+        let e = SweepSpec::from_toml(text)
+            .and_then(|s| s.expand())
+            .map(|_| ())
+            .unwrap_err()
+            .to_string();
+        assert!(!e.contains('\n'), "{text}: {e}");
+    }
+}

@@ -215,8 +215,9 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
 /// A TOML error in one line: where it is in `text`, the field it is about, what is wrong.
 pub(super) fn toml_error(text: &str, e: toml::de::Error, field: Option<&str>) -> Error {
     let message = e.message().trim().replace('\n', "; ");
+    // A quoted key may hold a newline (`"a\nb" = 1`): the field is named escaped, on one line.
     let message = match field {
-        Some(f) if !message.contains(f) => format!("{f}: {message}"),
+        Some(f) if !message.contains(f) => format!("{}: {message}", f.escape_debug()),
         _ => message,
     };
     match e.span() {

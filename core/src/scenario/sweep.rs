@@ -29,7 +29,8 @@ pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Resu
     // `at` is where the walk is, `done` the parts of the path it has walked.
     let mut at = table;
     for (i, p) in parents.iter().enumerate() {
-        let done = parts[..=i].join(".");
+        // Escaped: a quoted key may hold a newline, and a message is one line.
+        let done = parts[..=i].join(".").escape_debug().to_string();
         if parts[i + 1].parse::<usize>().is_ok() && !at.contains_key(*p) {
             return Err(invalid(
                 "sweep key",
@@ -185,7 +186,11 @@ impl SweepSpec {
         let mut combos: Vec<Settings> = vec![vec![]];
         for (key, values) in &self.grid {
             if values.is_empty() {
-                return Err(invalid(format!("grid.{key}"), "[]", "at least one value"));
+                return Err(invalid(
+                    format!("grid.{}", key.escape_debug()),
+                    "[]",
+                    "at least one value",
+                ));
             }
             combos = combos
                 .into_iter()
@@ -222,8 +227,10 @@ impl SweepSpec {
         let label = settings
             .iter()
             .map(|(k, v)| match v {
-                toml::Value::Float(x) => format!("{k}={}", crate::quantity::number(*x)),
-                v => format!("{k}={v}"),
+                toml::Value::Float(x) => {
+                    format!("{}={}", k.escape_debug(), crate::quantity::number(*x))
+                }
+                v => format!("{}={v}", k.escape_debug()),
             })
             .collect::<Vec<_>>()
             .join(", ");
