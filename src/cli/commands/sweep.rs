@@ -4,7 +4,7 @@ use std::path::{Path, PathBuf};
 
 use anyhow::{Context, Result, bail};
 use clap::Args;
-use gannet_core::scenario::{Engine, ScenarioSpec, SweepSpec};
+use gannet_core::scenario::{Engine, ScenarioSpec, SweepRun, SweepSpec};
 
 use crate::cli::flags::{self, field_of};
 use crate::figures;
@@ -120,12 +120,19 @@ pub fn spec(a: &SweepArgs) -> Result<SweepSpec> {
     Ok(spec)
 }
 
-pub fn run(a: &SweepArgs) -> Result<()> {
+/// The sweep and the runs it makes (of its shard), each checked, before any is run or anything
+/// written.
+pub fn runs(a: &SweepArgs) -> Result<(SweepSpec, Vec<SweepRun>)> {
     let spec = spec(a)?;
     let mut runs = spec.expand()?;
     if let Some(shard) = a.shard {
         runs = shard.take(runs)?;
     }
+    Ok((spec, runs))
+}
+
+pub fn run(a: &SweepArgs) -> Result<()> {
+    let (spec, runs) = runs(a)?;
     crate::output::paths::output_folder("--out", &a.out)?;
     let n = runs.len();
     let t = std::time::Instant::now();
