@@ -444,6 +444,9 @@ fn memory_follows_the_request() {
 /// abort or Rust's Debug text.
 #[test]
 fn bad_inputs_are_one_line_errors() {
+    // A file without end is read only to a bound, then refused in one line.
+    let e = fails(&["fmu", "--check", "/dev/zero"]);
+    assert!(e.contains("/dev/zero: larger than 256 MiB"), "{e}");
     let d = scratch("fuzz");
     let dir = d.to_str().unwrap().to_string();
     let bad_toml = d.join("bad.toml");

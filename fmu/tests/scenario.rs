@@ -287,6 +287,11 @@ fn the_binary_takes_the_design_from_its_resources_and_the_host_overrides_it() {
     std::fs::write(other.join("design.json"), "{}").unwrap();
     let e = from_token(&guid, Some(&other)).err().unwrap();
     assert!(e.contains("design.json is not a gannet design"), "{e}");
+    // A design without end (a device) is read only to the bound, and named.
+    std::fs::remove_file(other.join("design.json")).unwrap();
+    std::os::unix::fs::symlink("/dev/zero", other.join("design.json")).unwrap();
+    let e = from_token(&guid, Some(&other)).err().unwrap();
+    assert!(e.contains("design.json is larger than 8 MiB"), "{e}");
     // The default FMUs need no resources, wherever the host says they are.
     let default = gannet_fmu::models::packages(5).unwrap().pop().unwrap();
     let g = description::guid(default.model.info(), Some(5));

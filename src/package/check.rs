@@ -7,12 +7,33 @@ use anyhow::{Context, Result, bail};
 
 use super::portable::Requirements;
 
+/// The most bytes `--check` reads of a file, or inflates of one library in an FMU: far above
+/// any FMU's (a few MB; tens with every platform), so that a device (`/dev/zero`) or a zip bomb
+/// is refused instead of read until memory runs out.
+const MAX_CHECK_BYTES: u64 = 256 << 20;
+
+/// All of `r`, if it holds at most [`MAX_CHECK_BYTES`]; else the error naming `what`.
+fn read_capped(r: impl std::io::Read, what: &str) -> Result<Vec<u8>> {
+    let mut bytes = vec![];
+    std::io::Read::read_to_end(&mut r.take(MAX_CHECK_BYTES + 1), &mut bytes)
+        .with_context(|| format!("reading {what}"))?;
+    if bytes.len() as u64 > MAX_CHECK_BYTES {
+        bail!(
+            "{what}: larger than {} MiB, more than any FMU or library it holds: not checked",
+            MAX_CHECK_BYTES >> 20
+        );
+    }
+    Ok(bytes)
+}
+
 /// What `gannet fmu --check` prints for each linux64 binary of each FMU (or for a shared
 /// library given directly); an error naming how many are not portable.
 pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
     let (mut total, mut bad) = (0, 0);
     for path in paths {
-        let data = std::fs::read(path).with_context(|| format!("reading {}", path.display()))?;
+        let file =
+            std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
+        let data = read_capped(file, &path.display().to_string())?;
         let binaries = if data.starts_with(b"\x7fELF") {
             vec![(path.display().to_string(), data)]
         } else {
@@ -81,8 +102,7 @@ fn linux64_binaries(fmu: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
             "binaries/aarch64-linux/",
         ];
         if linux.iter().any(|d| name.starts_with(d)) && name.ends_with(".so") {
-            let mut so = vec![];
-            std::io::Read::read_to_end(&mut f, &mut so)?;
+            let so = read_capped(&mut f, &name)?;
             out.push((name, so));
         }
     }

@@ -24,6 +24,8 @@ use gannet_core::parameters::{
 };
 use gannet_core::presets::{self, NECK_SEGMENT_MASS, PAPER_DAMPING, Spring};
 use gannet_core::quantity::number;
+use gannet_core::scenario::fit_table::read_capped;
+use gannet_core::scenario::spec::MAX_FILE_BYTES;
 use gannet_core::scenario::{RunSpec, ScenarioSpec};
 use gannet_core::simulate::Entry;
 use serde::{Deserialize, Serialize};
@@ -152,11 +154,20 @@ impl Design {
     /// it cannot be read or is not a design.
     pub fn read(resources: &Path) -> std::result::Result<Option<Design>, String> {
         let path = resources.join(RESOURCE);
-        let text = match std::fs::read_to_string(&path) {
+        // Read to a bound (the core's for scenario files, far above a design of the most
+        // segments an FMU takes): a resource folder the host points at may hold anything.
+        let text = match read_capped(&path) {
             Ok(t) => t,
             Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(None),
             Err(e) => return Err(format!("reading {}: {e}", path.display())),
         };
+        if text.len() > MAX_FILE_BYTES {
+            return Err(format!(
+                "{} is larger than {} MiB, more than any design holds",
+                path.display(),
+                MAX_FILE_BYTES >> 20
+            ));
+        }
         serde_json::from_str(&text)
             .map(Some)
             .map_err(|e| format!("{} is not a gannet design: {e}", path.display()))
