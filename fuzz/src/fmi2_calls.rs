@@ -10,6 +10,7 @@ use gannet_fmu::fmi2::*;
 use crate::bytes::Bytes;
 use crate::fmi2_host::Host2;
 use crate::fmu::{Model, model};
+use crate::state_calls::states;
 
 /// The most calls of one sequence, and the most values of one call's arrays.
 pub const MOST_CALLS: usize = 256;
@@ -35,7 +36,7 @@ const CALLS: [Call; 22] = [
     |h, _, _| Some(_ = h.ok("event mode", fmi2EnterEventMode(h.c))),
     new_discrete_states,
     |h, _, _| Some(_ = h.ok("continuous", fmi2EnterContinuousTimeMode(h.c))),
-    states,
+    |h, _, b| states(h, b),
     directional,
     |h, _, _| Some(_ = h.ok("terminate", fmi2Terminate(h.c))),
     |h, _, _| Some(_ = h.ok("reset", fmi2Reset(h.c))),
@@ -165,70 +166,6 @@ fn new_discrete_states(h: &mut Host2, _: &Model, _: &mut Bytes) -> Option<()> {
         crate::check::finite("the next event time", &[info.nextEventTime]);
     }
     Some(())
-}
-
-/// Get, set, serialise and deserialise, or free an FMU state.
-fn states(h: &mut Host2, _: &Model, b: &mut Bytes) -> Option<()> {
-    match b.below(4)? {
-        0 if h.states.len() < 4 => {
-            let mut st = std::ptr::null_mut();
-            if h.ok("get state", unsafe { fmi2GetFMUstate(h.c, &mut st) }) {
-                h.states.push(st);
-            }
-        }
-        1 => {
-            let st = h
-                .states
-                .get(b.below(4)?)
-                .copied()
-                .unwrap_or(std::ptr::null_mut());
-            h.ok("set state", fmi2SetFMUstate(h.c, st));
-        }
-        2 if !h.states.is_empty() => {
-            let st = h.states[b.below(h.states.len())?];
-            let bytes = unsafe { serialize(h, st) }?;
-            deserialize(h, &bytes);
-        }
-        _ => {
-            if let Some(mut st) = h.states.pop() {
-                h.ok("free state", unsafe { fmi2FreeFMUstate(h.c, &mut st) });
-            }
-        }
-    }
-    Some(())
-}
-
-/// State `st` serialised; `None` if the FMU refused.
-///
-/// # Safety
-/// `st` is NULL or a state of `h`'s instance, not freed.
-pub unsafe fn serialize(h: &Host2, st: fmi2FMUstate) -> Option<Vec<u8>> {
-    let mut size = 0;
-    if !h.ok("state size", unsafe {
-        fmi2SerializedFMUstateSize(h.c, st, &mut size)
-    }) {
-        return None;
-    }
-    assert!(size <= 1 << 20, "a serialised state of {size} bytes");
-    let mut bytes = vec![0u8; size];
-    let s = unsafe { fmi2SerializeFMUstate(h.c, st, bytes.as_mut_ptr() as *mut fmi2Byte, size) };
-    h.ok("serialize", s).then_some(bytes)
-}
-
-/// `bytes` deserialised and set; every value it gives finite. Its own serialisation then
-/// deserialises to the same bytes again.
-pub fn deserialize(h: &mut Host2, bytes: &[u8]) -> Option<Vec<u8>> {
-    let mut st = std::ptr::null_mut();
-    let s = unsafe {
-        fmi2DeSerializeFMUstate(h.c, bytes.as_ptr() as *const fmi2Byte, bytes.len(), &mut st)
-    };
-    if !h.ok("fmi2DeSerializeFMUstate", s) {
-        return None;
-    }
-    h.ok("set state", fmi2SetFMUstate(h.c, st));
-    let again = unsafe { serialize(h, st) };
-    h.ok("free state", unsafe { fmi2FreeFMUstate(h.c, &mut st) });
-    again
 }
 
 fn directional(h: &mut Host2, m: &Model, b: &mut Bytes) -> Option<()> {

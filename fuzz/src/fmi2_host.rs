@@ -7,6 +7,7 @@ use gannet_fmu::exports::*;
 use gannet_fmu::fmi2::*;
 
 use crate::fmu::{Log, Model, check_log, log_of, text};
+use crate::state_calls::StateCalls;
 
 /// The host logger. The C type is variadic; gannet always passes ("%s", message), which on the
 /// x86_64 and aarch64 C ABIs arrives in the same registers as this fixed-argument function (as
@@ -88,5 +89,49 @@ impl Drop for Host2 {
             unsafe { fmi2FreeFMUstate(self.c, &mut s) };
         }
         fmi2FreeInstance(self.c);
+    }
+}
+
+impl StateCalls for Host2 {
+    type State = fmi2FMUstate;
+    fn held(&mut self) -> &mut Vec<fmi2FMUstate> {
+        &mut self.states
+    }
+    fn none() -> fmi2FMUstate {
+        std::ptr::null_mut()
+    }
+    fn get(&mut self) -> Option<fmi2FMUstate> {
+        let mut st = std::ptr::null_mut();
+        self.ok("get state", unsafe { fmi2GetFMUstate(self.c, &mut st) })
+            .then_some(st)
+    }
+    fn set(&mut self, st: fmi2FMUstate) {
+        self.ok("set state", fmi2SetFMUstate(self.c, st));
+    }
+    fn free(&mut self, mut st: fmi2FMUstate) {
+        self.ok("free state", unsafe { fmi2FreeFMUstate(self.c, &mut st) });
+    }
+    unsafe fn size(&self, st: fmi2FMUstate) -> Option<usize> {
+        let mut size = 0;
+        let s = unsafe { fmi2SerializedFMUstateSize(self.c, st, &mut size) };
+        self.ok("state size", s).then_some(size)
+    }
+    unsafe fn write(&self, st: fmi2FMUstate, bytes: &mut [u8]) -> bool {
+        let s = unsafe {
+            fmi2SerializeFMUstate(self.c, st, bytes.as_mut_ptr() as *mut fmi2Byte, bytes.len())
+        };
+        self.ok("serialize", s)
+    }
+    fn read(&mut self, bytes: &[u8]) -> Option<fmi2FMUstate> {
+        let mut st = std::ptr::null_mut();
+        let s = unsafe {
+            fmi2DeSerializeFMUstate(
+                self.c,
+                bytes.as_ptr() as *const fmi2Byte,
+                bytes.len(),
+                &mut st,
+            )
+        };
+        self.ok("fmi2DeSerializeFMUstate", s).then_some(st)
     }
 }

@@ -11,6 +11,7 @@ use crate::bytes::Bytes;
 use crate::fmi2_calls::{MOST_CALLS, len, vrs};
 use crate::fmi3_host::{Host3, Kind};
 use crate::fmu::{Model, model};
+use crate::state_calls::states;
 
 type Call = fn(&mut Host3, &Model, &mut Bytes) -> Option<()>;
 
@@ -31,7 +32,7 @@ const CALLS: [Call; 22] = [
     update_discrete_states,
     |h, _, _| Some(_ = h.ok("continuous", fmi3EnterContinuousTimeMode(h.c))),
     |h, _, _| Some(_ = h.ok("step mode", fmi3EnterStepMode(h.c))),
-    states,
+    |h, _, b| states(h, b),
     |h, m, b| derivative(h, m, b, false),
     |h, m, b| derivative(h, m, b, true),
     |h, _, _| Some(_ = h.ok("terminate", fmi3Terminate(h.c))),
@@ -150,67 +151,6 @@ fn update_discrete_states(h: &mut Host3, _: &Model, _: &mut Bytes) -> Option<()>
         crate::check::finite("the next event time", &[next]);
     }
     Some(())
-}
-
-/// Get, set, serialise and deserialise, or free an FMU state.
-fn states(h: &mut Host3, _: &Model, b: &mut Bytes) -> Option<()> {
-    match b.below(4)? {
-        0 if h.states.len() < 4 => {
-            let mut st = std::ptr::null_mut();
-            if h.ok("get state", unsafe { fmi3GetFMUState(h.c, &mut st) }) {
-                h.states.push(st);
-            }
-        }
-        1 => {
-            let st = h
-                .states
-                .get(b.below(4)?)
-                .copied()
-                .unwrap_or(std::ptr::null_mut());
-            h.ok("set state", fmi3SetFMUState(h.c, st));
-        }
-        2 if !h.states.is_empty() => {
-            let st = h.states[b.below(h.states.len())?];
-            let bytes = unsafe { serialize(h, st) }?;
-            deserialize(h, &bytes);
-        }
-        _ => {
-            if let Some(mut st) = h.states.pop() {
-                h.ok("free state", unsafe { fmi3FreeFMUState(h.c, &mut st) });
-            }
-        }
-    }
-    Some(())
-}
-
-/// State `st` serialised; `None` if the FMU refused.
-///
-/// # Safety
-/// `st` is NULL or a state of `h`'s instance, not freed.
-pub unsafe fn serialize(h: &Host3, st: fmi3FMUState) -> Option<Vec<u8>> {
-    let mut size = 0;
-    if !h.ok("state size", unsafe {
-        fmi3SerializedFMUStateSize(h.c, st, &mut size)
-    }) {
-        return None;
-    }
-    assert!(size <= 1 << 20, "a serialised state of {size} bytes");
-    let mut bytes = vec![0u8; size];
-    let s = unsafe { fmi3SerializeFMUState(h.c, st, bytes.as_mut_ptr(), size) };
-    h.ok("serialize", s).then_some(bytes)
-}
-
-/// `bytes` deserialised and set; its own serialisation, if the FMU gives one.
-pub fn deserialize(h: &mut Host3, bytes: &[u8]) -> Option<Vec<u8>> {
-    let mut st = std::ptr::null_mut();
-    let s = unsafe { fmi3DeserializeFMUState(h.c, bytes.as_ptr(), bytes.len(), &mut st) };
-    if !h.ok("fmi3DeserializeFMUState", s) {
-        return None;
-    }
-    h.ok("set state", fmi3SetFMUState(h.c, st));
-    let again = unsafe { serialize(h, st) };
-    h.ok("free state", unsafe { fmi3FreeFMUState(h.c, &mut st) });
-    again
 }
 
 /// A directional (tangent) or adjoint derivative.

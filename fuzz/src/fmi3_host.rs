@@ -8,6 +8,7 @@ use gannet_fmu::exports::fmi3::*;
 use gannet_fmu::fmi3::*;
 
 use crate::fmu::{Log, Model, check_log, log_of, text};
+use crate::state_calls::StateCalls;
 
 unsafe extern "C" fn logger(
     env: fmi3InstanceEnvironment,
@@ -101,5 +102,40 @@ impl Drop for Host3 {
             unsafe { fmi3FreeFMUState(self.c, &mut s) };
         }
         fmi3FreeInstance(self.c);
+    }
+}
+
+impl StateCalls for Host3 {
+    type State = fmi3FMUState;
+    fn held(&mut self) -> &mut Vec<fmi3FMUState> {
+        &mut self.states
+    }
+    fn none() -> fmi3FMUState {
+        std::ptr::null_mut()
+    }
+    fn get(&mut self) -> Option<fmi3FMUState> {
+        let mut st = std::ptr::null_mut();
+        self.ok("get state", unsafe { fmi3GetFMUState(self.c, &mut st) })
+            .then_some(st)
+    }
+    fn set(&mut self, st: fmi3FMUState) {
+        self.ok("set state", fmi3SetFMUState(self.c, st));
+    }
+    fn free(&mut self, mut st: fmi3FMUState) {
+        self.ok("free state", unsafe { fmi3FreeFMUState(self.c, &mut st) });
+    }
+    unsafe fn size(&self, st: fmi3FMUState) -> Option<usize> {
+        let mut size = 0;
+        let s = unsafe { fmi3SerializedFMUStateSize(self.c, st, &mut size) };
+        self.ok("state size", s).then_some(size)
+    }
+    unsafe fn write(&self, st: fmi3FMUState, bytes: &mut [u8]) -> bool {
+        let s = unsafe { fmi3SerializeFMUState(self.c, st, bytes.as_mut_ptr(), bytes.len()) };
+        self.ok("serialize", s)
+    }
+    fn read(&mut self, bytes: &[u8]) -> Option<fmi3FMUState> {
+        let mut st = std::ptr::null_mut();
+        let s = unsafe { fmi3DeserializeFMUState(self.c, bytes.as_ptr(), bytes.len(), &mut st) };
+        self.ok("fmi3DeserializeFMUState", s).then_some(st)
     }
 }

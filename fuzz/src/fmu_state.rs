@@ -11,7 +11,7 @@ use crate::bytes::Bytes;
 use crate::fmi2_host::Host2;
 use crate::fmi3_host::{Host3, Kind};
 use crate::fmu::{Model, model};
-use crate::{fmi2_calls, fmi3_calls};
+use crate::state_calls;
 
 pub fn run(data: &[u8]) {
     let mut b = Bytes::new(data);
@@ -35,11 +35,11 @@ fn fmi2(model: &Model, kind: i32, init: bool, bytes: &[u8]) {
         h.ok("enter init", fmi2EnterInitializationMode(h.c));
         h.ok("exit init", fmi2ExitInitializationMode(h.c));
     }
-    let Some(once) = fmi2_calls::deserialize(&mut h, bytes) else {
+    let Some(once) = state_calls::deserialize(&mut h, bytes) else {
         return;
     };
     every_value_2(&h, model);
-    let twice = fmi2_calls::deserialize(&mut h, &once);
+    let twice = state_calls::deserialize(&mut h, &once);
     assert_eq!(
         twice.as_deref(),
         Some(&once[..]),
@@ -71,14 +71,14 @@ fn fmi3(model: &Model, co_simulation: bool, init: bool, bytes: &[u8]) {
         );
         h.ok("exit init", fmi3::fmi3ExitInitializationMode(h.c));
     }
-    let Some(once) = fmi3_calls::deserialize(&mut h, bytes) else {
+    let Some(once) = state_calls::deserialize(&mut h, bytes) else {
         return;
     };
     let vrs: Vec<u32> = (0..model.variables as u32).collect();
     let mut v = vec![0.0; vrs.len()];
     let s = unsafe { fmi3::fmi3GetFloat64(h.c, vrs.as_ptr(), vrs.len(), v.as_mut_ptr(), v.len()) };
     h.values("fmi3GetFloat64 after a state", s, &v);
-    let twice = fmi3_calls::deserialize(&mut h, &once);
+    let twice = state_calls::deserialize(&mut h, &once);
     assert_eq!(
         twice.as_deref(),
         Some(&once[..]),

@@ -30,6 +30,7 @@ pub mod record_csv;
 pub mod record_mat;
 pub mod scenario;
 pub mod scratch;
+pub mod state_calls;
 pub mod sweep;
 
 /// A harness: the bytes of one input, a panic on a finding.

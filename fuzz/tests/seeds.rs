@@ -7,11 +7,10 @@
 use std::path::Path;
 
 use gannet_fmu::exports::*;
-use gannet_fuzz::fmi2_calls;
 use gannet_fuzz::fmi2_host::Host2;
-use gannet_fuzz::fmi3_calls;
 use gannet_fuzz::fmi3_host::{Host3, Kind};
 use gannet_fuzz::fmu::model;
+use gannet_fuzz::state_calls;
 
 // The fit crate's MAT-file writer, shared rather than written again.
 #[path = "../../fit/tests/common/mod.rs"]
@@ -207,7 +206,7 @@ fn state_seeds() -> Vec<(&'static str, String, Vec<u8>)> {
         let mut st = std::ptr::null_mut();
         assert!(h.ok("get", unsafe { fmi2GetFMUstate(h.c, &mut st) }));
         let mut bytes = vec![1 | 16, m];
-        bytes.extend(unsafe { fmi2_calls::serialize(&h, st) }.expect("a serialised state"));
+        bytes.extend(unsafe { state_calls::serialize(&h, st) }.expect("a serialised state"));
         unsafe { fmi2FreeFMUstate(h.c, &mut st) };
         all.push(("fmu_state", format!("fmi2-cs-model{m}"), bytes));
         let h = Host3::new(
@@ -230,7 +229,7 @@ fn state_seeds() -> Vec<(&'static str, String, Vec<u8>)> {
         let mut st = std::ptr::null_mut();
         assert!(h.ok("get", unsafe { fmi3::fmi3GetFMUState(h.c, &mut st) }));
         let mut bytes = vec![3 | 16, m];
-        bytes.extend(unsafe { fmi3_calls::serialize(&h, st) }.expect("a serialised state"));
+        bytes.extend(unsafe { state_calls::serialize(&h, st) }.expect("a serialised state"));
         unsafe { fmi3::fmi3FreeFMUState(h.c, &mut st) };
         all.push(("fmu_state", format!("fmi3-cs-model{m}"), bytes));
     }
