@@ -8,7 +8,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result, anyhow};
 use gannet_core::metrics::{self, Metric, Metrics};
-use gannet_core::parameters::BETA;
+use gannet_core::parameters::{BETA, HEIGHT, SPEED};
 use gannet_core::scenario::{Engine, SPRING_KEY, Scenario, SweepRun, SweepSpec};
 use gannet_core::simulate::simulate;
 use gannet_rapier::scenario_drop::NOT_AVAILABLE;
@@ -37,9 +37,10 @@ impl RunResult {
             .map(|(_, v)| v.as_str())
     }
 
-    /// The label of the design, without the entry (what a curve over U0 shares).
+    /// The label of the design, without the impact speed or height (what a curve over U0
+    /// shares). A 3-D entry's tilt and sideways speed stay in it: a curve is one way of entering.
     pub fn design(&self) -> String {
-        self.label(|k| !k.starts_with("entry."))
+        self.label(|k| !is_impact(k))
     }
 
     /// The swept settings that `keep` keeps, as `symbol=value`.
@@ -67,10 +68,16 @@ impl RunResult {
         spring_name(&self.scenario)
     }
 
-    /// What else the design varies, beyond its spring, its cone and its entry.
+    /// What else the design varies, beyond its spring, its cone and its impact speed or height.
     pub fn rest(&self) -> String {
-        self.label(|k| !k.starts_with("entry.") && k != BETA.key && k != SPRING_KEY)
+        self.label(|k| !is_impact(k) && k != BETA.key && k != SPRING_KEY)
     }
+}
+
+/// Whether `key` sets the impact itself (its speed or the drop height), what the figures put
+/// on their x axis or read from the metrics' `u0`.
+fn is_impact(key: &str) -> bool {
+    key == SPEED.key || key == HEIGHT.key
 }
 
 /// A swept field's short label: the declared symbol (`beta`), else the key's last part.
@@ -227,4 +234,24 @@ pub fn write_csv_to(
     }
     w.flush().with_context(|| format!("writing {what}"))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_3d_entry_is_part_of_the_design_and_the_impact_is_not() {
+        let spec = SweepSpec::from_toml(
+            "engine = \"rapier\"\n[base]\nnose.beta_deg = 45\nentry.speed = 3.1\n\
+             run.duration = 0.002\n[grid]\n\"entry.tilt_deg\" = [0, 10]\n\
+             \"entry.speed\" = [2, 3]\n",
+        )
+        .unwrap();
+        let runs = run_all(spec.expand().unwrap()).unwrap();
+        let designs: Vec<String> = runs.iter().map(|r| r.design()).collect();
+        // Two tilts, each a design (a curve over the speed), named by the tilt's symbol.
+        assert_eq!(designs, ["theta=0", "theta=10", "theta=0", "theta=10"]);
+        assert_eq!(runs[0].rest(), runs[0].design());
+    }
 }
