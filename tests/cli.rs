@@ -446,7 +446,24 @@ fn memory_follows_the_request() {
 fn bad_inputs_are_one_line_errors() {
     // A file without end is read only to a bound, then refused in one line.
     let e = fails(&["fmu", "--check", "/dev/zero"]);
-    assert!(e.contains("/dev/zero: larger than 256 MiB"), "{e}");
+    assert!(e.contains("/dev/zero: past 256 MiB"), "{e}");
+    // So is an FMU whose libraries inflate past it together, each under it (a zip bomb).
+    let bomb = scratch("zip-bomb").join("bomb.fmu");
+    {
+        use std::io::Write;
+        let mut z = zip::ZipWriter::new(std::fs::File::create(&bomb).unwrap());
+        let deflate = zip::write::SimpleFileOptions::default()
+            .compression_method(zip::CompressionMethod::Deflated);
+        let zeros = vec![0u8; 100 << 20];
+        for k in 0..3 {
+            z.start_file(format!("binaries/x86_64-linux/lib{k}.so"), deflate)
+                .unwrap();
+            z.write_all(&zeros).unwrap();
+        }
+        z.finish().unwrap();
+    }
+    let e = fails(&["fmu", "--check", bomb.to_str().unwrap()]);
+    assert!(e.contains("lib2.so: past 256 MiB"), "{e}");
     let d = scratch("fuzz");
     let dir = d.to_str().unwrap().to_string();
     let bad_toml = d.join("bad.toml");

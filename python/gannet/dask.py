@@ -56,6 +56,8 @@ def sweep(
     ``out``, a folder (made if missing), the finished batches are kept there and a later call
     resumes from them. ``engine`` replaces the sweep's own, as :func:`gannet.sweep`'s: with
     ``"rapier"`` each case is a 3-D drop of milliseconds, where a cluster pays off."""
+    if batches is not None and (not isinstance(batches, int) or batches < 1):
+        raise ValueError(f"batches = {batches!r}: allowed a whole number of at least 1")
     path, spec = _sweep_source(path_or_spec)
     runs, spec_json = _gannet.sweep_read(path, spec, engine)
     own = None
@@ -63,7 +65,8 @@ def sweep(
         own = _local_cluster()
         client = own[1]
     try:
-        count = batches or min(runs, BATCHES_PER_WORKER * max(1, _workers(client)))
+        wanted = batches or BATCHES_PER_WORKER * max(1, _workers(client))
+        count = max(1, min(runs, wanted))
         folder = None if out is None else Path(out)
         if folder is not None:
             count = _manifest(folder, spec_json, runs, count)
@@ -120,7 +123,8 @@ def _run(
     try:
         # Every run built and checked on the client's cores (the GIL released meanwhile).
         checked, _ = _gannet.sweep_plan(None, spec_json)
-        assert checked == runs, (checked, runs)
+        if checked != runs:
+            raise RuntimeError(f"the sweep has {checked} runs checked but {runs} read")
     except BaseException:
         client.cancel(list(futures))
         raise

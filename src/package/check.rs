@@ -12,14 +12,15 @@ use super::portable::Requirements;
 /// is refused instead of read until memory runs out.
 const MAX_CHECK_BYTES: u64 = 256 << 20;
 
-/// All of `r`, if it holds at most [`MAX_CHECK_BYTES`]; else the error naming `what`.
-fn read_capped(r: impl std::io::Read, what: &str) -> Result<Vec<u8>> {
+/// All of `r`, if it holds at most `limit` bytes; else the error naming `what` and the bound
+/// ([`MAX_CHECK_BYTES`], for a file and for all the libraries inflated from one FMU).
+fn read_capped(r: impl std::io::Read, what: &str, limit: u64) -> Result<Vec<u8>> {
     let mut bytes = vec![];
-    std::io::Read::read_to_end(&mut r.take(MAX_CHECK_BYTES + 1), &mut bytes)
+    std::io::Read::read_to_end(&mut r.take(limit + 1), &mut bytes)
         .with_context(|| format!("reading {what}"))?;
-    if bytes.len() as u64 > MAX_CHECK_BYTES {
+    if bytes.len() as u64 > limit {
         bail!(
-            "{what}: larger than {} MiB, more than any FMU or library it holds: not checked",
+            "{what}: past {} MiB (a file, or the libraries of one FMU together), more than any FMU holds: not checked",
             MAX_CHECK_BYTES >> 20
         );
     }
@@ -33,7 +34,7 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
     for path in paths {
         let file =
             std::fs::File::open(path).with_context(|| format!("reading {}", path.display()))?;
-        let data = read_capped(file, &path.display().to_string())?;
+        let data = read_capped(file, &path.display().to_string(), MAX_CHECK_BYTES)?;
         let binaries = if data.starts_with(b"\x7fELF") {
             vec![(path.display().to_string(), data)]
         } else {
@@ -93,6 +94,8 @@ pub fn check_fmus(paths: &[PathBuf]) -> Result<()> {
 fn linux64_binaries(fmu: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
     let mut z = zip::ZipArchive::new(std::io::Cursor::new(fmu)).context("not a zip file")?;
     let mut out = vec![];
+    // The bound is on all the libraries together, which are held until checked.
+    let mut left = MAX_CHECK_BYTES;
     for i in 0..z.len() {
         let mut f = z.by_index(i)?;
         let name = f.name().to_string();
@@ -102,7 +105,8 @@ fn linux64_binaries(fmu: &[u8]) -> Result<Vec<(String, Vec<u8>)>> {
             "binaries/aarch64-linux/",
         ];
         if linux.iter().any(|d| name.starts_with(d)) && name.ends_with(".so") {
-            let so = read_capped(&mut f, &name)?;
+            let so = read_capped(&mut f, &name, left)?;
+            left -= so.len() as u64;
             out.push((name, so));
         }
     }

@@ -120,3 +120,11 @@ def test_a_bad_run_is_refused_with_the_cli_s_message(client, cli, tmp_path):
 def test_without_a_client_a_local_cluster_runs_it(expected):
     small = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [2.2, 5.4]}}
     pdt.assert_frame_equal(gannet.dask.sweep(small), gannet.sweep(small), check_exact=True)
+
+
+def test_more_batches_than_runs_are_one_per_run_and_none_is_refused(client):
+    small = {"base": SPEC["base"], "grid": {"entry.speed": [2.2, 3.1, 4.2]}}
+    pdt.assert_frame_equal(gannet.dask.sweep(small, client, batches=50), gannet.sweep(small))
+    for bad in (0, -3, 2.5):
+        with pytest.raises(ValueError, match="batches"):
+            gannet.dask.sweep(small, client, batches=bad)

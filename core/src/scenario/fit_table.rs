@@ -67,11 +67,21 @@ impl ScenarioSpec {
 /// `/dev/zero` would otherwise be read until memory runs out. For every TOML file a scenario,
 /// a sweep or an experiment reads.
 pub fn read_capped(path: &Path) -> std::io::Result<String> {
-    let mut text = String::new();
+    let mut bytes = vec![];
     std::fs::File::open(path)?
         .take(MAX_FILE_BYTES as u64 + 1)
-        .read_to_string(&mut text)?;
-    Ok(text)
+        .read_to_end(&mut bytes)?;
+    if bytes.len() > MAX_FILE_BYTES {
+        // Too large, whatever it holds: the cut may have split a character, so the text is
+        // not checked as UTF-8 (a lossy copy is at least as long) and the size is refused.
+        return Ok(String::from_utf8_lossy(&bytes).into_owned());
+    }
+    String::from_utf8(bytes).map_err(|_| {
+        std::io::Error::new(
+            std::io::ErrorKind::InvalidData,
+            "stream did not contain valid UTF-8",
+        )
+    })
 }
 
 /// In a scenario's TOML table (a sweep's or an experiment's `[base]`, read from a file in the

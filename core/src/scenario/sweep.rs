@@ -212,7 +212,12 @@ impl SweepSpec {
     /// Every list of the grid has a value.
     fn check_grid(&self) -> Result<()> {
         match self.grid.iter().find(|(_, v)| v.is_empty()) {
-            Some((key, _)) => Err(invalid(format!("grid.{key}"), "[]", "at least one value")),
+            // Escaped: a quoted key may hold a newline, and an error is one line.
+            Some((key, _)) => Err(invalid(
+                format!("grid.{}", key.escape_debug()),
+                "[]",
+                "at least one value",
+            )),
             None => Ok(()),
         }
     }

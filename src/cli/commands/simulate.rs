@@ -65,7 +65,8 @@ pub fn check(a: &SimulateArgs) -> Result<Scenario> {
     }
     let sc = a.drop.scenario()?;
     if a.csv.is_some() {
-        sc.sample_count(sc.output_interval)?;
+        let columns = gannet_core::observe::columns(sc.projectile.segments()).len();
+        sc.table_rows(sc.output_interval, columns)?;
     }
     Ok(sc)
 }
