@@ -290,3 +290,47 @@ fn the_flag_overrides_the_file_and_shards_cover_the_rapier_cases() {
         assert_eq!(joined, all.lines[1..], "{n} shards");
     }
 }
+
+/// A vertical 4-segment neck, 30 and 45 deg cones: the nose's peak in the scene against the 1-D
+/// model's.
+const VERTICAL_NECK: &str = r#"
+[base]
+nose = { beta_deg = 45 }
+entry = { speed = 3.1 }
+projectile = { masses = [0.5268, 0.02, 0.02, 0.06428], stiffness = 24480, damping = 10 }
+run = { duration = 0.02 }
+[grid]
+"nose.beta_deg" = [30, 45]
+"#;
+
+#[test]
+fn a_vertical_necks_nose_peak_in_rapier_agrees_with_the_1d_model() {
+    let dir = scratch("sweep_rapier_vertical_neck");
+    let one_d = sweep(&dir, "oned", VERTICAL_NECK, &[]);
+    let rapier = sweep(&dir, "rapier", VERTICAL_NECK, &["--engine", "rapier"]);
+    // The nose's rise is smooth: its first peak is the 1-D model's, not a ripple on the rise.
+    // A ripple (the scene's added mass lagging the law and catching up every few steps) made
+    // the first "peak" come 1 ms early and the jerk 4 to 9 % high; the scene's own buoyancy
+    // moves a neck's peaks by up to 1.4 % (docs/rapier.md), its half-step timing 0.6 %.
+    let tolerance = [
+        ("c_max_nose [1]", 1.5e-2),
+        ("t_star_max_nose [1]", 1e-2),
+        ("jerk_nose [m/s3]", 1e-2),
+    ];
+    for i in 0..2 {
+        for (column, tol) in tolerance {
+            let (r, o) = (
+                rapier.number(i, column).unwrap(),
+                one_d.number(i, column).unwrap(),
+            );
+            eprintln!(
+                "row {i} {column}: rapier {r}, 1-D {o}, {:+.3} %",
+                100.0 * (r - o) / o
+            );
+            assert!(
+                ((r - o) / o).abs() < tol,
+                "row {i} {column}: rapier {r}, 1-D {o}"
+            );
+        }
+    }
+}

@@ -96,6 +96,10 @@ impl Scene {
         world.integration_parameters.dt = d3.dt;
         world.gravity = Vector::new(0.0, -w.g, 0.0);
         let mut hook = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y).density(w.rho));
+        // The added mass rapier holds follows the law every step: a tolerance lets it lag and
+        // catch up every few steps, a sawtooth on the nose's specific force whose every tooth
+        // would pass the first-peak rule (4 to 9 % in a neck's nose jerk at 1e-3).
+        hook.set_added_mass_tolerance(0.0)?;
         let tilt = d3.tilt_deg.to_radians();
         let axis = Vector::new(tilt.sin(), -tilt.cos(), 0.0);
         let at_impact = axis * u0 + Vector::new(d3.sideways_speed, 0.0, 0.0);
