@@ -72,7 +72,7 @@ pub fn vertical_drop(
     dt: f64,
     duration: f64,
 ) -> Result<DropResult> {
-    check_steps(u0, dt, duration)?;
+    check_steps(u0, dt, duration, MAX_SAMPLES.default_value())?;
     let links = builder.chain();
     let mut scene = Scene::new(builder, u0, dt)?;
     let projectile = scene.core_model(links, beta_deg, masses)?;
@@ -90,13 +90,12 @@ pub fn vertical_drop(
     })
 }
 
-/// `u0`, `dt` and `duration` in their declarations' ranges, and few enough steps.
-pub(crate) fn check_steps(u0: f64, dt: f64, duration: f64) -> Result<()> {
+/// `u0`, `dt` and `duration` in their declarations' ranges, and at most `limit` steps (one
+/// sample each: `run.max_samples`).
+pub(crate) fn check_steps(u0: f64, dt: f64, duration: f64, limit: f64) -> Result<()> {
     SPEED.check(u0)?;
     TIME_STEP.check(dt)?;
     DURATION.check(duration)?;
-    // One sample per step: at most the core's limit of a time series.
-    let limit = MAX_SAMPLES.default_value();
     if duration / dt > limit {
         return Err(TIME_STEP
             .invalid(

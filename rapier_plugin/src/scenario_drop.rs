@@ -73,7 +73,7 @@ struct Record {
 pub fn scenario_drop(sc: &Scenario) -> Result<Metrics> {
     let p = &sc.projectile;
     let u0 = sc.entry.impact_speed(p.law().water().g);
-    check_steps(u0, sc.three_d.dt, sc.run.duration)?;
+    check_steps(u0, sc.three_d.dt, sc.run.duration, sc.max_samples)?;
     let mut scene = Scene::new(sc, u0)?;
     let record = scene.run(p, u0, sc.three_d.dt, sc.run.duration)?;
     Ok(metrics_of(p, u0, sc.run.duration, sc.three_d.dt, &record))

@@ -6,8 +6,8 @@
 
 use crate::declare::error::{Result, invalid};
 use crate::declare::parameters::{
-    BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, ENGINE, RAPIER_TIME_STEP, SIDEWAYS_SPEED,
-    TILT,
+    BENDING_DAMPING, BENDING_STIFFNESS, CROSS_FLOW_DRAG, DURATION, ENGINE, MAX_SAMPLES,
+    RAPIER_TIME_STEP, SIDEWAYS_SPEED, TILT,
 };
 use crate::declare::quantity::{Quantity, number};
 use crate::scenario::spec::ScenarioSpec;
@@ -137,13 +137,40 @@ impl ScenarioSpec {
                 ),
             ));
         }
+        let dt = self.run.rapier_dt.unwrap_or(d.dt);
+        if engine == Engine::Rapier {
+            self.check_rapier_steps(dt)?;
+        }
         Ok(ThreeD {
             tilt_deg,
             sideways_speed: self.entry.sideways_speed.unwrap_or(d.sideways_speed),
             bending,
             cross_flow_drag: self.nose.cross_flow_drag.unwrap_or(d.cross_flow_drag),
-            dt: self.run.rapier_dt.unwrap_or(d.dt),
+            dt,
         })
+    }
+
+    /// A drop in the scene keeps one sample per step of `dt`: at most `run.max_samples` of
+    /// them, checked with the scenario, so that a sweep or a cluster's client refuses such a
+    /// case before any case runs.
+    fn check_rapier_steps(&self, dt: f64) -> Result<()> {
+        let r = &self.run;
+        if r.duration / dt > r.max_samples {
+            return Err(RAPIER_TIME_STEP.invalid(
+                None,
+                format!("{} s", number(dt)),
+                format!(
+                    "at least {} / {} = {} s: a drop in the rapier scene keeps one sample per \
+                     step; raise {} or shorten {}",
+                    DURATION.key,
+                    MAX_SAMPLES.key,
+                    number(r.duration / r.max_samples),
+                    MAX_SAMPLES.key,
+                    DURATION.key
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 
@@ -243,5 +270,33 @@ mod tests {
                 .to_string()
                 .contains("one of 1d, rapier")
         );
+    }
+}
+
+#[cfg(test)]
+mod step_tests {
+    use super::*;
+    use crate::paper::presets::Spring;
+
+    #[test]
+    fn a_rapier_drop_of_more_steps_than_samples_is_refused_with_the_scenario() {
+        let with = |max_samples: f64| {
+            let mut s = ScenarioSpec::prototype(45.0, Spring::Firm, 3.1);
+            s.run.duration = 0.03;
+            s.run.max_samples = max_samples;
+            s
+        };
+        // 3000 steps of the default 1e-5 s.
+        let e = with(1000.0)
+            .build_for(Engine::Rapier)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("invalid run.rapier_dt: 1e-5 s") && e.contains("raise run.max_samples"),
+            "{e}"
+        );
+        assert!(with(4000.0).build_for(Engine::Rapier).is_ok());
+        // The 1-D model samples nothing unless asked: no such bound.
+        assert!(with(1000.0).build_for(Engine::OneD).is_ok());
     }
 }
