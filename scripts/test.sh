@@ -88,17 +88,19 @@ cargo test --workspace --release --locked "${features[@]}"
 # bound; docs/reliability.md has the long runs.
 fuzz_start=$SECONDS
 fuzz_log=target/fuzz-brief.log
-if command -v rustup >/dev/null 2>&1 && rustup toolchain install nightly --profile minimal >/dev/null 2>&1 &&
+fuzz_install_log=target/fuzz-install.log
+if command -v rustup >/dev/null 2>&1 && rustup toolchain install nightly --profile minimal >"$fuzz_install_log" 2>&1 &&
   { cargo +nightly fuzz --version 2>/dev/null | grep -qx 'cargo-fuzz 0.13.1' ||
-    cargo install cargo-fuzz --version 0.13.1 --locked >/dev/null 2>&1; }; then
-  if ! FUZZ_BUILD=dev bash scripts/fuzz.sh all 10 >"$fuzz_log" 2>&1; then
+    cargo install cargo-fuzz --version 0.13.1 --locked >>"$fuzz_install_log" 2>&1; }; then
+  # A fixed seed: the same change fuzzes the same inputs, so a finding can be repeated.
+  if ! FUZZ_BUILD=dev FUZZ_FLAGS=-seed=1 bash scripts/fuzz.sh all 10 >"$fuzz_log" 2>&1; then
     tail -n 40 "$fuzz_log" >&2
     echo "fuzzing: a target failed (its input is in fuzz/libfuzzer/artifacts/); log: $fuzz_log" >&2
     exit 1
   fi
   echo "fuzzing: every target 10 s under libFuzzer, no finding; built and run in $((SECONDS - fuzz_start)) s"
 else
-  echo "fuzzing: no nightly toolchain or cargo-fuzz here; the fuzz corpora were replayed on stable only"
+  echo "fuzzing: no nightly toolchain or cargo-fuzz here (why: $fuzz_install_log); the fuzz corpora were replayed on stable only"
 fi
 # --- end of the fuzzing block ------------------------------------------------------------------
 
