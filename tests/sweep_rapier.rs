@@ -109,16 +109,7 @@ fn a_vertical_rigid_drop_in_rapier_agrees_with_the_1d_model() {
             rapier.rows[i]["peak_kind_body"],
             one_d.rows[i]["peak_kind_body"]
         );
-        for (column, tol) in tolerance {
-            let (r, o) = (
-                rapier.number(i, column).unwrap(),
-                one_d.number(i, column).unwrap(),
-            );
-            assert!(
-                ((r - o) / o).abs() < tol,
-                "row {i} {column}: rapier {r}, 1-D {o}"
-            );
-        }
+        agree(&rapier, &one_d, i, &tolerance);
         // The design's numbers are the core's, to the digit.
         for column in [
             "u0 [m/s]",
@@ -318,19 +309,21 @@ fn a_vertical_necks_nose_peak_in_rapier_agrees_with_the_1d_model() {
         ("jerk_nose [m/s3]", 1e-2),
     ];
     for i in 0..2 {
-        for (column, tol) in tolerance {
-            let (r, o) = (
-                rapier.number(i, column).unwrap(),
-                one_d.number(i, column).unwrap(),
-            );
-            eprintln!(
-                "row {i} {column}: rapier {r}, 1-D {o}, {:+.3} %",
-                100.0 * (r - o) / o
-            );
-            assert!(
-                ((r - o) / o).abs() < tol,
-                "row {i} {column}: rapier {r}, 1-D {o}"
-            );
-        }
+        agree(&rapier, &one_d, i, &tolerance);
+    }
+}
+
+/// Row `i`'s `column`s in rapier within their relative tolerance of the 1-D model's.
+fn agree(rapier: &Results, one_d: &Results, i: usize, tolerance: &[(&str, f64)]) {
+    for &(column, tol) in tolerance {
+        let (r, o) = (
+            rapier.number(i, column).unwrap(),
+            one_d.number(i, column).unwrap(),
+        );
+        assert!(
+            ((r - o) / o).abs() < tol,
+            "row {i} {column}: rapier {r}, 1-D {o} ({:+.3} %)",
+            100.0 * (r - o) / o
+        );
     }
 }
