@@ -1,9 +1,10 @@
 """Times two sweeps four ways each: the CLI's `gannet sweep` on one thread and on two
-(RAYON_NUM_THREADS), and gannet.dask.sweep on gannet.dask.local_cluster's LocalCluster of 1 and of 2 single-threaded
-worker processes (the cluster's start not counted), in interleaved rounds. The sweeps: 20,000
-1-D drops, and 240 3-D drops in the rapier scene (oblique, bending). Each frame is checked
-equal to the CLI's results.csv. Prints the machine's load (`uptime`) before every figure and a
-Markdown table per sweep for docs/benchmarks.md.
+(RAYON_NUM_THREADS), and gannet.dask.sweep on gannet.dask.local_cluster's LocalCluster of 1
+and of 2 single-threaded worker processes (the cluster's start not counted), in interleaved
+rounds, each round's ratios taken within it. The sweeps: 20,000 1-D drops, and 240 3-D drops
+in the rapier scene (oblique, bending). Each frame is checked equal to the CLI's results.csv.
+Prints the machine's load (`uptime`) before every figure and Markdown tables per sweep for
+docs/benchmarks.md.
 
     .venv/bin/python scripts/bench-sweep.py target/release/gannet [both|1d|rapier] [ROUNDS=3]
 """
@@ -12,6 +13,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from statistics import median
 from pathlib import Path
 
 import gannet
@@ -92,40 +94,54 @@ def cluster(file: Path, n: int, expected) -> float:
 
 
 def bench(binary: str, name: str, spec, rounds: int) -> None:
-    """`rounds` rounds of the four ways, interleaved (the load of a shared machine moves);
-    each figure with the load before it."""
+    """`rounds` rounds of the four ways; each figure with the load before it. The machine's
+    speed drifts from one minute to the next, so each round's ratios (one worker over the CLI
+    on one thread, one worker over two, the CLI on one thread over two) are taken within the
+    round, whose order is reversed every other round so that a drift inside one does not favour
+    a side; the medians of those ratios are the figures."""
     tmp = Path(tempfile.mkdtemp())
     file = tmp / "sweep.toml"
     file.write_text(toml(spec))
     hows = ["CLI, 1 thread", "CLI, 2 threads",
             f"gannet.dask, 1 worker, {gannet.dask.BATCHES_PER_WORKER} batches",
             f"gannet.dask, 2 workers, {2 * gannet.dask.BATCHES_PER_WORKER} batches"]
+    order = [hows[0], hows[2], hows[3], hows[1]]
     times = {h: [] for h in hows}
-    expected = None
-    for _ in range(rounds):
-        for how in hows:
+    expected = gannet._read_csv(_cli_csv(binary, file, tmp / "reference"))
+    for r in range(rounds):
+        for how in order if r % 2 == 0 else order[::-1]:
             before = load()
             if how.startswith("CLI"):
                 threads = how.split(", ")[1][0]
                 s = cli(binary, file, tmp / f"cli{threads}", threads)
-                if expected is None:
-                    expected = gannet._read_csv((tmp / "cli1" / "results.csv").read_bytes())
             else:
                 s = cluster(file, int(how.split(", ")[1][0]), expected)
             times[how].append((s, before))
     print(f"\n{name}: {len(expected)} runs, {rounds} rounds")
     print("| how | wall time (s), each round | load average before each (1 min) | median (s) |")
     print("| --- | --- | --- | --- |")
-    med = {}
     for how in hows:
-        ts = sorted(t for t, _ in times[how])
-        med[how] = ts[len(ts) // 2]
         each = ", ".join(f"{t:.2f}" for t, _ in times[how])
         loads = ", ".join(b.split(",")[0] for _, b in times[how])
-        print(f"| {how} | {each} | {loads} | {med[how]:.2f} |")
-    cli1, cli2, dask1, dask2 = (med[h] for h in hows)
-    print(f"\noverhead of 1 worker over the CLI on 1 thread (medians): {100 * (dask1 / cli1 - 1):+.1f} %")
-    print(f"speed-up of 2 workers over 1 (medians): {dask1 / dask2:.2f}x (the CLI's second thread: {cli1 / cli2:.2f}x)")
+        print(f"| {how} | {each} | {loads} | {median([t for t, _ in times[how]]):.2f} |")
+    cli1, cli2, dask1, dask2 = ([t for t, _ in times[h]] for h in hows)
+    overhead = [100 * (d / c - 1) for d, c in zip(dask1, cli1)]
+    speedup = [a / b for a, b in zip(dask1, dask2)]
+    cli_speedup = [a / b for a, b in zip(cli1, cli2)]
+    print("\n| ratio, within each round | each round | median |")
+    print("| --- | --- | --- |")
+    print(f"| overhead of 1 worker over the CLI on 1 thread | "
+          f"{', '.join(f'{x:+.1f} %' for x in overhead)} | {median(overhead):+.1f} % |")
+    print(f"| speed-up of 2 workers over 1 | "
+          f"{', '.join(f'{x:.2f}x' for x in speedup)} | {median(speedup):.2f}x |")
+    print(f"| speed-up of the CLI's second thread | "
+          f"{', '.join(f'{x:.2f}x' for x in cli_speedup)} | {median(cli_speedup):.2f}x |")
+
+
+def _cli_csv(binary: str, file: Path, out: Path) -> bytes:
+    """The CLI's results.csv of the sweep, the frame every cluster's is checked against."""
+    cli(binary, file, out, "2")
+    return (out / "results.csv").read_bytes()
 
 
 def main(binary: str, which: str = "both", rounds: str = "3") -> None:

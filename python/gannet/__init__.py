@@ -20,7 +20,7 @@ from __future__ import annotations
 import io
 import json
 import os
-from typing import Any, Dict, Iterable, Mapping, Optional, Tuple, Union
+from typing import Any, Dict, Iterable, List, Mapping, Optional, Sequence, Tuple, Union
 
 import numpy as np
 import pandas as pd
@@ -70,8 +70,28 @@ _ROUND_TRIP = {"float_precision": "round_trip"} if int(pd.__version__.split(".")
 
 
 def _read_csv(data: bytes) -> pd.DataFrame:
-    """The CLI's CSV text as a frame, each number parsed to the float it was written from."""
-    return pd.read_csv(io.BytesIO(data), **_ROUND_TRIP)
+    """The CLI's CSV text as a frame, each number parsed to the float it was written from, each
+    column's type inferred from the whole column (not from chunks of rows)."""
+    return pd.read_csv(io.BytesIO(data), low_memory=False, **_ROUND_TRIP)
+
+
+#: A sweep's results (or a slice of its runs) as ``_gannet.sweep`` gives them: the CSV text of
+#: its text columns, the names of its metric columns, and their float64 values.
+SweepColumns = Tuple[bytes, List[str], bytes]
+
+
+def _sweep_frame(parts: Sequence[SweepColumns]) -> pd.DataFrame:
+    """The frame of a sweep's results.csv from its slices in order: the text columns parsed
+    once over every row (so that a column's type is the whole column's, as ``read_csv`` of
+    results.csv infers it), the metric columns taken as they are, without a number parsed."""
+    head = parts[0][0].split(b"\n", 1)[0] + b"\n"
+    text = _read_csv(head + b"".join(t.split(b"\n", 1)[1] for t, _, _ in parts))
+    names = parts[0][1]
+    values = np.concatenate(
+        [np.frombuffer(v, dtype="<f8").reshape(len(names), -1) for _, _, v in parts], axis=1
+    )
+    metrics = pd.DataFrame(dict(zip(names, values)), index=text.index)
+    return pd.concat([text, metrics], axis=1)
 
 
 class Scenario:
@@ -255,7 +275,7 @@ def sweep(
     takes oblique entries and bending necks (``entry.tilt_deg``, ``entry.sideways_speed``,
     ``projectile.bending_stiffness``, ...), with the same columns."""
     path, spec = _sweep_source(path_or_spec)
-    return _read_csv(_gannet.sweep(path, spec, None, engine))
+    return _sweep_frame([_gannet.sweep(path, spec, None, engine)])
 
 
 def fit(

@@ -44,22 +44,25 @@ def sweep(
     spec_json: Optional[str] = None,
     shard: Optional[Tuple[int, int]] = None,
     engine: Optional[str] = None,
-) -> bytes:
-    """The sweep's results.csv text (with ``shard`` ``(K, N)``, of the K-th of N slices of its
+) -> Tuple[bytes, List[str], bytes]:
+    """The sweep's results.csv (with ``shard`` ``(K, N)``, of the K-th of N slices of its
     runs, as ``gannet sweep --shard K/N``; with ``engine``, ``"1d"`` or ``"rapier"``, its cases
-    dropped there, as ``--engine``)."""
+    dropped there, as ``--engine``) in columns: the CSV text of its text columns (the swept
+    fields and ``peak_kind_body``), the names of its metric columns, and their values as
+    little-endian float64 bytes, one column after another, each the number results.csv's text
+    reads back to (NaN where it is empty)."""
 
 def sweep_read(
     path: Optional[str] = None, spec_json: Optional[str] = None, engine: Optional[str] = None
 ) -> Tuple[int, str]:
-    """The sweep's number of runs and its JSON text, as :func:`sweep_plan`, with only its first
-    run built: :func:`sweep_plan` checks the others."""
-
-def sweep_plan(
-    path: Optional[str] = None, spec_json: Optional[str] = None, engine: Optional[str] = None
-) -> Tuple[int, str]:
     """The sweep's number of runs, and the sweep (its ``engine`` replaced by the one given) as
-    JSON text for :func:`sweep` on any machine."""
+    JSON text for :func:`sweep` and :func:`sweep_check` on any machine; only its first run
+    built: :func:`sweep_check` checks the others."""
+
+def sweep_check(spec_json: str, start: int, end: int) -> int:
+    """Runs ``start`` to ``end`` (excluded; clipped to the sweep's) of the sweep ``spec_json``
+    (:func:`sweep_read`'s JSON text) built and checked, not run: how many there are. The
+    first bad one raises :class:`ScenarioError` with the CLI's message."""
 
 def fit(
     path: str,

@@ -5,8 +5,8 @@ results.csv give, each run once.
 
 A worker that dies mid-sweep loses only its batches in flight, which the scheduler runs again
 elsewhere; a batch's rows are kept once, by its index. With ``out``, each finished batch is
-written to that folder as it arrives, and a later call with the same folder (after a crash, a
-stop, a lost cluster) runs only the batches not there.
+written to that folder (a numpy .npz) as it arrives, and a later call with the same folder
+(after a crash, a stop, a lost cluster) runs only the batches not there.
 
 Needs ``dask[distributed]`` (``pip install "./python[dask]"``).
 """
@@ -15,12 +15,16 @@ from __future__ import annotations
 
 import json
 import os
+import sys
+import threading
+from concurrent.futures import CancelledError
 from pathlib import Path
 from typing import Any, Dict, Mapping, Optional, Union
 
+import numpy as np
 import pandas as pd
 
-from . import PathLike, _gannet, _read_csv, _sweep_source, ScenarioError
+from . import PathLike, ScenarioError, SweepColumns, _gannet, _sweep_frame, _sweep_source
 
 __all__ = ["sweep", "local_cluster"]
 
@@ -33,9 +37,10 @@ BATCHES_PER_WORKER = 8
 MANIFEST = "manifest.json"
 
 
-def run_batch(spec_json: str, index: int, count: int) -> bytes:
+def run_batch(spec_json: str, index: int, count: int) -> SweepColumns:
     """One batch on a worker: the K-th (``index``, from 1) of ``count`` slices of the sweep's
-    runs, as the CSV text ``gannet sweep --shard K/N`` writes."""
+    runs, the rows ``gannet sweep --shard K/N`` writes, in columns (``_gannet.sweep``'s): its
+    numbers travel as float64, neither written as text on the worker nor parsed on the client."""
     return _gannet.sweep(None, spec_json, (index, count))
 
 
@@ -76,14 +81,15 @@ def sweep(
         if own is not None:
             own[1].close()
             own[0].close()
-    return _read_csv(_join([done[k] for k in range(1, count + 1)]))
+    return _sweep_frame([done[k] for k in range(1, count + 1)])
 
 
 def local_cluster(n_workers: Optional[int] = None, **kwargs: Any):
     """A ``distributed.LocalCluster`` for sweeps, the one :func:`sweep` starts without a
     client: ``n_workers`` single-threaded worker processes (one per core by default), each
     keeping the Rust side to one thread (``RAYON_NUM_THREADS=1``; a sweep in one process
-    otherwise uses every core). Further keyword arguments go to ``LocalCluster``."""
+    otherwise uses every core), with the package imported as it starts. Further keyword
+    arguments go to ``LocalCluster``."""
     from distributed import LocalCluster
 
     options = dict(
@@ -92,6 +98,8 @@ def local_cluster(n_workers: Optional[int] = None, **kwargs: Any):
         processes=True,
         dashboard_address=":0",
         env={"RAYON_NUM_THREADS": "1"},
+        # Imported as each worker starts, so that a sweep's first batches do not wait for it.
+        preload=["gannet.dask"],
     )
     options.update(kwargs)
     return LocalCluster(**options)
@@ -109,54 +117,138 @@ def _workers(client: Any) -> int:
 
 
 def _run(
-    client: Any, spec_json: str, count: int, done: Dict[int, bytes], folder, runs: int
-) -> Dict[int, bytes]:
-    """Submit every batch not done, check every run of the sweep while the first batches run
-    (a bad sweep cancels them and raises the CLI's error before any batch is kept), then each
-    batch's rows as it arrives (kept in ``folder``)."""
+    client: Any, spec_json: str, count: int, done: Dict[int, SweepColumns], folder, runs: int
+) -> Dict[int, SweepColumns]:
+    """Submit every batch not done, check every run of the sweep on the client while they run
+    (:class:`_Check`), then keep each batch's rows as it arrives (in ``folder`` too). A bad
+    run, found by the check or by a worker, cancels the batches, removes those kept and raises
+    the CLI's error: that of the sweep's first bad run."""
     from distributed import as_completed
 
     todo = [k for k in range(1, count + 1) if k not in done]
     futures = {
         client.submit(run_batch, spec_json, k, count, pure=False): k for k in todo
     }
+    check = _Check(client, spec_json, runs, list(futures))
+    check.start()
+    rows: Dict[int, SweepColumns] = {}
     try:
-        # Every run built and checked on the client's cores (the GIL released meanwhile).
-        checked, _ = _gannet.sweep_plan(None, spec_json)
-        if checked != runs:
-            raise RuntimeError(f"the sweep has {checked} runs checked but {runs} read")
-    except BaseException:
+        for future in as_completed(list(futures)):
+            k = futures[future]
+            try:
+                data = future.result()
+            except (ScenarioError, CancelledError) as e:
+                # A worker met a bad run (or the check found one and cancelled the batches).
+                check.halt()
+                if check.error is None:
+                    # The sweep's first bad run, as the CLI names it; else the batch's error.
+                    _gannet.sweep_check(spec_json, 0, runs)
+                    raise e
+                raise check.error from None
+            if k in rows:
+                continue
+            rows[k] = data
+            if folder is not None:
+                _keep(folder, k, count, data)
+    except BaseException as e:
         client.cancel(list(futures))
+        if folder is not None and isinstance(e, ScenarioError):
+            _forget(folder, count)
         raise
-    rows: Dict[int, bytes] = {}
-    for future in as_completed(list(futures)):
-        k = futures[future]
-        data = future.result()
-        if k in rows:
-            continue
-        rows[k] = data
-        if folder is not None:
-            _keep(folder, k, count, data)
+    finally:
+        check.halt()
+    # Every batch ran, so every run was built, and checked, on a worker: the check can stop.
     return rows
 
 
+#: The runs :class:`_Check` builds in one call: a few milliseconds of a 1-D sweep's, so that
+#: it stops soon when told.
+CHECK_SLICE = 1024
+
+
+class _Check(threading.Thread):
+    """Every run of the sweep built and checked on the client while the workers run them, in
+    order, slice by slice: a bad run found cancels the batches (``error`` holds the CLI's
+    error, that of the first bad run), so that a long sweep is refused early. On Linux the
+    thread runs at the lowest priority (nice 19): on a machine it shares with the workers it
+    takes only what they leave. It is told to stop once every batch has run: each of their
+    runs was then built, and so checked, on a worker."""
+
+    def __init__(self, client: Any, spec_json: str, runs: int, futures: list) -> None:
+        super().__init__(name="gannet-sweep-check", daemon=True)
+        self.error: Optional[BaseException] = None
+        self._client, self._spec_json, self._runs, self._futures = client, spec_json, runs, futures
+        self._halted = threading.Event()
+
+    def run(self) -> None:
+        _lowest_priority()
+        try:
+            for at in range(0, self._runs, CHECK_SLICE):
+                if self._halted.is_set():
+                    return
+                _gannet.sweep_check(self._spec_json, at, at + CHECK_SLICE)
+        except BaseException as e:  # passed to the caller's thread, which raises it
+            self.error = e
+            if not self._halted.is_set():
+                self._client.cancel(self._futures)
+
+    def halt(self) -> None:
+        """Stop after the slice being checked, and wait for that."""
+        self._halted.set()
+        if self.is_alive():
+            self.join()
+
+
+def _lowest_priority() -> None:
+    """The calling thread at nice 19, where the system sets a thread's priority (Linux; a
+    thread's id given to setpriority there is the thread). Elsewhere, or where it is refused,
+    it keeps its priority: the check then shares the cores evenly, as any thread."""
+    if sys.platform.startswith("linux"):
+        try:
+            os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), 19)
+        except OSError:
+            pass
+
+
 def _batch_file(folder: Path, k: int, count: int) -> Path:
-    return folder / f"batch-{k:05d}-of-{count:05d}.csv"
+    return folder / f"batch-{k:05d}-of-{count:05d}.npz"
 
 
-def _keep(folder: Path, k: int, count: int, data: bytes) -> None:
-    """Write a batch's rows whole or not at all (a crash leaves no half file behind)."""
+def _keep(folder: Path, k: int, count: int, data: SweepColumns) -> None:
+    """Write a batch's columns (a numpy .npz: ``text``, the CSV of its text columns as bytes;
+    ``names``; ``values``, its metric columns) whole or not at all: a crash leaves no half
+    file behind."""
+    text, names, values = data
     final = _batch_file(folder, k, count)
     part = final.with_suffix(".part")
-    part.write_bytes(data)
+    with open(part, "wb") as f:
+        np.savez(
+            f,
+            text=np.frombuffer(text, dtype=np.uint8),
+            names=np.array(names),
+            values=np.frombuffer(values, dtype="<f8").reshape(len(names), -1),
+        )
     os.replace(part, final)
 
 
-def _finished(folder: Optional[Path], count: int) -> Dict[int, bytes]:
+def _load(path: Path) -> SweepColumns:
+    """A batch :func:`_keep` wrote."""
+    with np.load(path, allow_pickle=False) as z:
+        return z["text"].tobytes(), [str(n) for n in z["names"]], z["values"].astype("<f8").tobytes()
+
+
+def _forget(folder: Path, count: int) -> None:
+    """The batches a bad sweep's folder holds, and its manifest, removed: the sweep cannot end."""
+    for k in range(1, count + 1):
+        _batch_file(folder, k, count).unlink(missing_ok=True)
+    (folder / MANIFEST).unlink(missing_ok=True)
+
+
+def _finished(folder: Optional[Path], count: int) -> Dict[int, SweepColumns]:
     if folder is None:
         return {}
     return {
-        k: _batch_file(folder, k, count).read_bytes()
+        k: _load(_batch_file(folder, k, count))
         for k in range(1, count + 1)
         if _batch_file(folder, k, count).is_file()
     }
@@ -177,10 +269,3 @@ def _manifest(folder: Path, spec_json: str, runs: int, count: int) -> int:
         return int(m["batches"])
     path.write_text(json.dumps({"sweep": json.loads(spec_json), "runs": runs, "batches": count}))
     return count
-
-
-def _join(parts) -> bytes:
-    """The batches' CSV texts as one: the first header, then every batch's rows in order."""
-    header = parts[0].split(b"\n", 1)[0] + b"\n"
-    body = b"".join(p.split(b"\n", 1)[1] for p in parts)
-    return header + body

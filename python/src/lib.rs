@@ -27,7 +27,7 @@ fn _gannet(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(drop::simulate, m)?)?;
     m.add_function(wrap_pyfunction!(drop::law, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
-    m.add_function(wrap_pyfunction!(sweep::sweep_plan, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::sweep_check, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_read, m)?)?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     Ok(())

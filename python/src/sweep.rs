@@ -16,7 +16,11 @@ use crate::scenario::table;
 
 /// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `shard`, `(K, N)`,
 /// only the K-th of N slices of its runs, as `gannet sweep --shard K/N`; with `engine`, its
-/// cases dropped there, as `--engine`); its results.csv.
+/// cases dropped there, as `--engine`): its results.csv as columns, `(text, names, values)`:
+/// the CSV of its text columns (the swept fields and the peak's kind), the metric columns'
+/// names, and their values (little-endian f64, one column after another), each the number
+/// results.csv's text reads back to. A frame of them is the one `pandas.read_csv` makes of
+/// results.csv, without the 10 digits of every number written and parsed.
 #[pyfunction]
 #[pyo3(signature = (path=None, spec_json=None, shard=None, engine=None))]
 pub fn sweep<'py>(
@@ -25,35 +29,39 @@ pub fn sweep<'py>(
     spec_json: Option<String>,
     shard: Option<(usize, usize)>,
     engine: Option<String>,
-) -> PyResult<Bound<'py, PyBytes>> {
-    let csv = py
+) -> PyResult<(Bound<'py, PyBytes>, Vec<String>, Bound<'py, PyBytes>)> {
+    let columns = py
         .detach(|| run(read(path, spec_json.as_deref(), engine)?, shard))
         .map_err(raise)?;
-    Ok(PyBytes::new(py, &csv))
+    let values: Vec<u8> = columns
+        .values
+        .iter()
+        .flat_map(|x| x.to_le_bytes())
+        .collect();
+    Ok((
+        PyBytes::new(py, &columns.text),
+        columns.names,
+        PyBytes::new(py, &values),
+    ))
 }
 
-/// The sweep read and checked once (every run expanded): how many runs it has, and the sweep
-/// as JSON text (a fit table its base names read in) that [`sweep`] takes back on any machine.
+/// Runs `start..end` (clipped to the sweep's) of the sweep `spec_json` (the JSON text of
+/// [`sweep_read`]) built and checked, without running them: how many there are, or the error
+/// of the first bad one, as `gannet sweep` names it. A cluster's client checks the runs
+/// slice by slice while its workers run them.
 #[pyfunction]
-#[pyo3(signature = (path=None, spec_json=None, engine=None))]
-pub fn sweep_plan(
-    py: Python<'_>,
-    path: Option<PathBuf>,
-    spec_json: Option<String>,
-    engine: Option<String>,
-) -> PyResult<(usize, String)> {
+pub fn sweep_check(py: Python<'_>, spec_json: String, start: usize, end: usize) -> PyResult<usize> {
     py.detach(|| {
-        let spec = read(path, spec_json.as_deref(), engine)?;
-        let runs = study::check_all(&spec)?;
-        Ok((runs, serde_json::to_string(&spec)?))
+        let spec = read(None, Some(&spec_json), None)?;
+        study::check_range(&spec, start..end)
     })
     .map_err(raise)
 }
 
 /// The sweep read, its engine's word and its grid's lists checked, its runs counted but not
-/// built: how many runs it has, and the sweep as JSON text for [`sweep`] and [`sweep_plan`].
-/// What a cluster's client needs to send out batches at once, [`sweep_plan`] checking every
-/// run meanwhile.
+/// built: how many runs it has, and the sweep as JSON text (a fit table its base names read
+/// in) for [`sweep`] and [`sweep_check`] on any machine. What a cluster's client needs to
+/// send out batches at once, [`sweep_check`] checking every run meanwhile.
 #[pyfunction]
 #[pyo3(signature = (path=None, spec_json=None, engine=None))]
 pub fn sweep_read(
@@ -98,9 +106,10 @@ fn read(
     }
 }
 
-/// The sweep's CSV (of one shard's runs, if asked), as `gannet sweep` writes it.
-fn run(spec: SweepSpec, shard: Option<(usize, usize)>) -> Result<Vec<u8>> {
-    // A batch builds only its own runs: the whole sweep was checked once, by `sweep_plan`.
+/// The sweep's results (of one shard's runs, if asked) as `gannet sweep` writes them, in
+/// columns.
+fn run(spec: SweepSpec, shard: Option<(usize, usize)>) -> Result<study::Columns> {
+    // A batch builds (and so checks) only its own runs.
     let runs = match shard {
         Some((index, count)) => {
             let shard: Shard = format!("{index}/{count}")
@@ -110,10 +119,7 @@ fn run(spec: SweepSpec, shard: Option<(usize, usize)>) -> Result<Vec<u8>> {
         }
         None => spec.expand()?,
     };
-    let results = study::run_all(runs)?;
-    let mut csv = vec![];
-    study::write_csv_to(&results, &spec.keys(), &mut csv, "the sweep's results")?;
-    Ok(csv)
+    study::columns(&study::run_all(runs)?, &spec.keys())
 }
 
 /// `gannet sweep FILE`'s arguments, without flags.

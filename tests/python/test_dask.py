@@ -2,11 +2,14 @@
 process's sweep (and so the CLI's results.csv: test_package.py), each run once, with a worker
 killed mid-sweep, and a sweep given a folder resumes without redoing its finished batches."""
 
+import json
 import os
 import signal
+import sys
 import threading
 import time
 
+import numpy as np
 import pandas.testing as pdt
 import pytest
 from distributed import Client, LocalCluster
@@ -53,9 +56,9 @@ def test_a_worker_killed_mid_sweep_still_gives_every_run_once(client, expected, 
 
     def kill_after_some_batches():
         # Wait until a few batches are in, then kill one worker process outright.
-        while len(list(out.glob("batch-*.csv"))) < 3:
+        while len(list(out.glob("batch-*.npz"))) < 3:
             time.sleep(0.005)
-        seen["before"] = len(list(out.glob("batch-*.csv")))
+        seen["before"] = len(list(out.glob("batch-*.npz")))
         os.kill(pids[0], signal.SIGKILL)
 
     killer = threading.Thread(target=kill_after_some_batches, daemon=True)
@@ -71,17 +74,18 @@ def test_a_sweep_with_a_folder_resumes_from_its_finished_batches(client, expecte
     out = tmp_path / "resume"
     first = gannet.dask.sweep(SPEC, client, out=out, batches=12)
     pdt.assert_frame_equal(first, expected, check_exact=True)
-    files = sorted(out.glob("batch-*.csv"))
+    files = sorted(out.glob("batch-*.npz"))
     assert len(files) == 12
     # Drop half the batches and mark one that stays: a resumed sweep reruns the dropped ones
     # and reads the marked one back as it is (a rerun would overwrite the mark).
     for f in files[::2]:
         f.unlink()
     kept = files[1]
-    lines = kept.read_text().splitlines()
-    cells = lines[1].split(",")
-    cells[-1] = "12345"
-    kept.write_text("\n".join([lines[0], ",".join(cells), *lines[2:]]) + "\n")
+    with np.load(kept) as z:
+        batch = {name: z[name] for name in z.files}
+    batch["values"][-1, 0] = 12345  # the last metric of the batch's first run
+    with open(kept, "wb") as f:
+        np.savez(f, **batch)
     again = gannet.dask.sweep(SPEC, client, out=out, batches=99)  # the folder's split wins
     assert len(again) == RUNS
     row = len(first) // 12  # the marked batch's first row: batch 2 of 12
@@ -106,7 +110,7 @@ def test_a_rapier_sweep_on_the_cluster_is_the_sweep_s(client):
 
 
 def test_a_bad_run_is_refused_with_the_cli_s_message(client, cli, tmp_path):
-    # The second run is bad: the client checks every run while the first batches run.
+    # The second run is bad: found by the client's check or by a worker, whichever is first.
     bad = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [3.1, -2]}}
     with pytest.raises(gannet.ScenarioError) as e:
         gannet.dask.sweep(bad, client, out=tmp_path / "bad", batches=4)
@@ -114,7 +118,67 @@ def test_a_bad_run_is_refused_with_the_cli_s_message(client, cli, tmp_path):
     f.write_text('[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n'
                  '"nose.beta_deg" = [45, 60]\n"entry.speed" = [3.1, -2]\n')
     assert str(e.value) == cli.error("sweep", f, "--out", tmp_path / "o", "--no-plots")
-    assert not list((tmp_path / "bad").glob("batch-*.csv")), "no batch of a bad sweep is kept"
+    assert not list((tmp_path / "bad").glob("batch-*.npz")), "no batch of a bad sweep is kept"
+
+
+# Runs in the grid's key order (entry.speed, then nose.beta_deg fastest), three batches of
+# three: the first all good (the sweep is read with its first run built), each of the others
+# all bad; the sweep's first bad run is run 3, (-2, 45).
+BAD = {**SPEC, "grid": {"nose.beta_deg": [45, 60, 80], "entry.speed": [3.1, -2, -3]}}
+BAD_TOML = ('[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n'
+            '"nose.beta_deg" = [45, 60, 80]\n"entry.speed" = [3.1, -2, -3]\n')
+
+
+def test_a_bad_run_a_worker_meets_is_refused_as_the_cli_refuses_it(
+    client, cli, tmp_path, monkeypatch
+):
+    # Without the client's check, the workers meet the bad runs; whichever batch fails first,
+    # the error is the sweep's first bad run's, and nothing of the sweep stays in its folder.
+    monkeypatch.setattr(gannet.dask._Check, "run", lambda self: None)
+    out = tmp_path / "bad"
+    with pytest.raises(gannet.ScenarioError) as e:
+        gannet.dask.sweep(BAD, client, out=out, batches=3)
+    f = tmp_path / "bad.toml"
+    f.write_text(BAD_TOML)
+    assert str(e.value) == cli.error("sweep", f, "--out", tmp_path / "o", "--no-plots")
+    assert "run [entry.speed=-2, nose.beta_deg=45]" in str(e.value)
+    assert sorted(p.name for p in out.iterdir()) == [], "a bad sweep's folder keeps nothing"
+
+
+def test_the_client_s_check_cancels_the_batches_when_it_finds_a_bad_run(client, cli, tmp_path):
+    from distributed import Event
+
+    release = Event("gannet-test-release", client=client)
+    # A batch that would run until released: only the check can end it in time.
+    waiting = client.submit(lambda: Event("gannet-test-release").wait(60), pure=False)
+    runs, spec_json = gannet._gannet.sweep_read(None, json.dumps(BAD), None)
+    check = gannet.dask._Check(client, spec_json, runs, [waiting])
+    check.start()
+    check.join(timeout=60)
+    release.set()
+    assert not check.is_alive()
+    assert isinstance(check.error, gannet.ScenarioError)
+    f = tmp_path / "bad.toml"
+    f.write_text(BAD_TOML)
+    assert str(check.error) == cli.error("sweep", f, "--out", tmp_path / "o", "--no-plots")
+    assert waiting.cancelled()
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="a thread's nice is Linux's")
+def test_the_client_s_check_runs_at_the_lowest_priority(client, monkeypatch):
+    seen = []
+
+    def record(spec_json, start, end):
+        seen.append(os.getpriority(os.PRIO_PROCESS, threading.get_native_id()))
+        return end - start
+
+    monkeypatch.setattr(gannet.dask._gannet, "sweep_check", record)
+    runs, spec_json = gannet._gannet.sweep_read(None, json.dumps(SPEC), None)
+    check = gannet.dask._Check(client, spec_json, runs, [])
+    check.start()
+    check.join(timeout=60)
+    assert check.error is None and seen and set(seen) == {19}
+    assert os.getpriority(os.PRIO_PROCESS, threading.get_native_id()) != 19, "only its thread"
 
 
 def test_without_a_client_a_local_cluster_runs_it(expected):

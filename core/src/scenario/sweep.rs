@@ -30,13 +30,17 @@ pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Resu
     // `at` is where the walk is, `done` the parts of the path it has walked.
     let mut at = table;
     for (i, p) in parents.iter().enumerate() {
-        // Escaped: a quoted key may hold a newline, and a message is one line.
-        let done = parts[..=i].join(".").escape_debug().to_string();
+        // The parts walked, for a message (escaped: a quoted key may hold a newline, and a
+        // message is one line); built only when one is needed, a sweep sets paths per run.
+        let done = || parts[..=i].join(".").escape_debug().to_string();
         if parts[i + 1].parse::<usize>().is_ok() && !at.contains_key(*p) {
             return Err(invalid(
                 "sweep key",
                 format!("{path:?}"),
-                format!("an index into a list the base gives: {done} = [..] in the base"),
+                format!(
+                    "an index into a list the base gives: {} = [..] in the base",
+                    done()
+                ),
             ));
         }
         let entry = at
@@ -44,7 +48,7 @@ pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Resu
             .or_insert_with(|| toml::Value::Table(toml::Table::new()));
         if let toml::Value::Array(list) = entry {
             // The next part indexes the list; it must be the last.
-            return set_element(list, &parts[i + 1..], &done, path, value);
+            return set_element(list, &parts[i + 1..], &done(), path, value);
         }
         at = match entry {
             toml::Value::Table(t) => t,
@@ -53,7 +57,8 @@ pub fn set_path(table: &mut toml::Table, path: &str, value: toml::Value) -> Resu
                     "sweep key",
                     format!("{path:?}"),
                     format!(
-                        "a path through tables or lists, but {done} is {other}: leave it out of the base or give it as a table"
+                        "a path through tables or lists, but {} is {other}: leave it out of the base or give it as a table",
+                        done()
                     ),
                 ));
             }
@@ -283,16 +288,6 @@ impl SweepSpec {
         for (k, v) in &settings {
             set_path(&mut t, k, v.clone())?;
         }
-        let label = settings
-            .iter()
-            .map(|(k, v)| match v {
-                toml::Value::Float(x) => {
-                    format!("{}={}", k.escape_debug(), crate::quantity::number(*x))
-                }
-                v => format!("{}={v}", k.escape_debug()),
-            })
-            .collect::<Vec<_>>()
-            .join(", ");
         let scenario = ScenarioSpec::from_table(t)
             .and_then(|s| s.build_for(engine))
             .map_err(|e| {
@@ -300,7 +295,7 @@ impl SweepSpec {
                     Error::Parse(m) | Error::Sweep(m) => m,
                     other => other.to_string(),
                 };
-                Error::Sweep(format!("run [{label}]: {why}"))
+                Error::Sweep(format!("run [{}]: {why}", label(&settings)))
             })?;
         Ok(SweepRun {
             settings,
@@ -308,4 +303,19 @@ impl SweepSpec {
             engine,
         })
     }
+}
+
+/// A run's settings as its error names them (`nose.beta_deg=45, entry.speed=-2`), keys escaped:
+/// a quoted key may hold a newline, and an error is one line.
+fn label(settings: &Settings) -> String {
+    settings
+        .iter()
+        .map(|(k, v)| match v {
+            toml::Value::Float(x) => {
+                format!("{}={}", k.escape_debug(), crate::quantity::number(*x))
+            }
+            v => format!("{}={v}", k.escape_debug()),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
 }
