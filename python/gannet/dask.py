@@ -1,7 +1,7 @@
-"""Sweeps on a dask.distributed cluster: :func:`sweep` splits a sweep's runs into batches (the
-slices of ``gannet sweep --shard K/N``), runs each batch as one task on the workers and joins
-their rows in order, so that the DataFrame equals the one :func:`gannet.sweep` and the CLI's
-results.csv give, each run once.
+"""Sweeps on a dask.distributed cluster: :func:`sweep` splits a sweep's runs into batches
+(consecutive slices, the last ones smaller: :func:`_split`), runs each batch as one task on the
+workers and joins their rows in order, so that the DataFrame equals the one :func:`gannet.sweep`
+and the CLI's results.csv give, each run once.
 
 A worker that dies mid-sweep loses only its batches in flight, which the scheduler runs again
 elsewhere; a batch's rows are kept once, by its index. With ``out``, each finished batch is
@@ -13,13 +13,14 @@ Needs ``dask[distributed]`` (``pip install "./python[dask]"``).
 
 from __future__ import annotations
 
+import itertools
 import json
 import os
 import sys
 import threading
 from concurrent.futures import CancelledError
 from pathlib import Path
-from typing import Any, Dict, Mapping, Optional, Union
+from typing import Any, Dict, List, Mapping, Optional, Tuple, Union
 
 import numpy as np
 import pandas as pd
@@ -37,11 +38,31 @@ BATCHES_PER_WORKER = 8
 MANIFEST = "manifest.json"
 
 
-def run_batch(spec_json: str, index: int, count: int) -> SweepColumns:
-    """One batch on a worker: the K-th (``index``, from 1) of ``count`` slices of the sweep's
-    runs, the rows ``gannet sweep --shard K/N`` writes, in columns (``_gannet.sweep``'s): its
-    numbers travel as float64, neither written as text on the worker nor parsed on the client."""
-    return _gannet.sweep(None, spec_json, (index, count))
+def run_batch(spec_json: str, start: int, end: int) -> SweepColumns:
+    """One batch on a worker: the sweep's runs ``start`` to ``end`` (excluded), their rows of
+    results.csv in columns (``_gannet.sweep``'s): the numbers travel as float64, neither
+    written as text on the worker nor parsed on the client."""
+    return _gannet.sweep(None, spec_json, (start, end))
+
+
+def _split(runs: int, count: int, workers: int) -> List[Tuple[int, int]]:
+    """``count`` consecutive slices ``(start, end)`` of ``runs`` runs, in order, never growing:
+    equal, but for the last ``2 workers``, which taper (the k-th from 0 holds
+    ``min(1, (count - k) / (2 workers))`` of a full one), so that the workers run out of work
+    together instead of one waiting for another's last full batch. A sweep of fewer than
+    ``2 workers`` runs a batch is split evenly. Each slice holds a run at least (``count``
+    at most ``runs``)."""
+    taper = 2 * workers
+    if runs >= taper * count:
+        # Each share at least one run: floors, the runs they leave one each to the first.
+        weights = [min(1.0, (count - k) / taper) for k in range(count)]
+        sizes = [int(runs * w / sum(weights)) for w in weights]
+    else:
+        sizes = [runs // count] * count
+    for k in range(runs - sum(sizes)):
+        sizes[k] += 1
+    ends = list(itertools.accumulate(sizes))
+    return list(zip([0] + ends[:-1], ends))
 
 
 def sweep(
@@ -70,18 +91,18 @@ def sweep(
         own = _local_cluster()
         client = own[1]
     try:
-        wanted = batches or BATCHES_PER_WORKER * max(1, _workers(client))
-        count = max(1, min(runs, wanted))
+        workers = max(1, _workers(client))
+        slices = _split(runs, max(1, min(runs, batches or BATCHES_PER_WORKER * workers)), workers)
         folder = None if out is None else Path(out)
         if folder is not None:
-            count = _manifest(folder, spec_json, runs, count)
-        done = _finished(folder, count)
-        done.update(_run(client, spec_json, count, done, folder, runs))
+            slices = _manifest(folder, spec_json, runs, slices)
+        done = _finished(folder, len(slices))
+        done.update(_run(client, spec_json, slices, done, folder, runs))
     finally:
         if own is not None:
             own[1].close()
             own[0].close()
-    return _sweep_frame([done[k] for k in range(1, count + 1)])
+    return _sweep_frame([done[k] for k in range(1, len(slices) + 1)])
 
 
 def local_cluster(n_workers: Optional[int] = None, **kwargs: Any):
@@ -117,7 +138,12 @@ def _workers(client: Any) -> int:
 
 
 def _run(
-    client: Any, spec_json: str, count: int, done: Dict[int, SweepColumns], folder, runs: int
+    client: Any,
+    spec_json: str,
+    slices: List[Tuple[int, int]],
+    done: Dict[int, SweepColumns],
+    folder: Optional[Path],
+    runs: int,
 ) -> Dict[int, SweepColumns]:
     """Submit every batch not done, check every run of the sweep on the client while they run
     (:class:`_Check`), then keep each batch's rows as it arrives (in ``folder`` too). A bad
@@ -125,9 +151,10 @@ def _run(
     the CLI's error: that of the sweep's first bad run."""
     from distributed import as_completed
 
+    count = len(slices)
     todo = [k for k in range(1, count + 1) if k not in done]
     futures = {
-        client.submit(run_batch, spec_json, k, count, pure=False): k for k in todo
+        client.submit(run_batch, spec_json, *slices[k - 1], pure=False): k for k in todo
     }
     check = _Check(client, spec_json, runs, list(futures))
     check.start()
@@ -244,6 +271,21 @@ def _forget(folder: Path, count: int) -> None:
     (folder / MANIFEST).unlink(missing_ok=True)
 
 
+def _slices(given: Any, runs: int) -> Optional[List[Tuple[int, int]]]:
+    """A manifest's batches, if they are consecutive slices of the ``runs`` runs, each of a run
+    at least; else None."""
+    try:
+        slices = [(int(a), int(b)) for a, b in given]
+    except (TypeError, ValueError):
+        return None
+    ends = [0] + [b for _, b in slices]
+    if not slices or ends[-1] != runs or any(
+        a != e or b <= a for (a, b), e in zip(slices, ends)
+    ):
+        return None
+    return slices
+
+
 def _finished(folder: Optional[Path], count: int) -> Dict[int, SweepColumns]:
     if folder is None:
         return {}
@@ -254,9 +296,11 @@ def _finished(folder: Optional[Path], count: int) -> Dict[int, SweepColumns]:
     }
 
 
-def _manifest(folder: Path, spec_json: str, runs: int, count: int) -> int:
-    """The folder's split of this sweep (written on first use); a folder of another sweep is
-    refused rather than mixed in."""
+def _manifest(
+    folder: Path, spec_json: str, runs: int, slices: List[Tuple[int, int]]
+) -> List[Tuple[int, int]]:
+    """The folder's split of this sweep, its batches' slices (written on first use); a folder
+    of another sweep is refused rather than mixed in."""
     folder.mkdir(exist_ok=True)
     path = folder / MANIFEST
     if path.is_file():
@@ -266,6 +310,12 @@ def _manifest(folder: Path, spec_json: str, runs: int, count: int) -> int:
                 f"out: {folder} holds the batches of another sweep (allowed: the folder of this "
                 "sweep, or a new one)"
             )
-        return int(m["batches"])
-    path.write_text(json.dumps({"sweep": json.loads(spec_json), "runs": runs, "batches": count}))
-    return count
+        slices = _slices(m.get("batches"), runs)
+        if slices is None:
+            raise ScenarioError(
+                f"out: {folder}/{MANIFEST} holds no split of this sweep's {runs} runs (allowed: "
+                "the folder of this sweep as gannet.dask.sweep wrote it, or a new one)"
+            )
+        return slices
+    path.write_text(json.dumps({"sweep": json.loads(spec_json), "runs": runs, "batches": slices}))
+    return slices

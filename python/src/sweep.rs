@@ -5,7 +5,6 @@ use std::path::PathBuf;
 
 use anyhow::{Result, anyhow};
 use gannet::cli::commands::sweep::{SweepArgs, spec};
-use gannet::study::shard::Shard;
 use gannet::study::sweep as study;
 use gannet_core::scenario::{Engine, SweepSpec};
 use pyo3::prelude::*;
@@ -14,24 +13,24 @@ use pyo3::types::PyBytes;
 use crate::error::raise;
 use crate::scenario::table;
 
-/// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `shard`, `(K, N)`,
-/// only the K-th of N slices of its runs, as `gannet sweep --shard K/N`; with `engine`, its
+/// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `runs`,
+/// `(start, end)`, only those of its runs, end excluded: a cluster's batch; with `engine`, its
 /// cases dropped there, as `--engine`): its results.csv as columns, `(text, names, values)`:
 /// the CSV of its text columns (the swept fields and the peak's kind), the metric columns'
 /// names, and their values (little-endian f64, one column after another), each the number
 /// results.csv's text reads back to. A frame of them is the one `pandas.read_csv` makes of
 /// results.csv, without the 10 digits of every number written and parsed.
 #[pyfunction]
-#[pyo3(signature = (path=None, spec_json=None, shard=None, engine=None))]
+#[pyo3(signature = (path=None, spec_json=None, runs=None, engine=None))]
 pub fn sweep<'py>(
     py: Python<'py>,
     path: Option<PathBuf>,
     spec_json: Option<String>,
-    shard: Option<(usize, usize)>,
+    runs: Option<(usize, usize)>,
     engine: Option<String>,
 ) -> PyResult<(Bound<'py, PyBytes>, Vec<String>, Bound<'py, PyBytes>)> {
     let columns = py
-        .detach(|| run(read(path, spec_json.as_deref(), engine)?, shard))
+        .detach(|| run(read(path, spec_json.as_deref(), engine)?, runs))
         .map_err(raise)?;
     let values: Vec<u8> = columns
         .values
@@ -106,17 +105,13 @@ fn read(
     }
 }
 
-/// The sweep's results (of one shard's runs, if asked) as `gannet sweep` writes them, in
-/// columns.
-fn run(spec: SweepSpec, shard: Option<(usize, usize)>) -> Result<study::Columns> {
+/// The sweep's results (of its runs `start..end` only, if asked) as `gannet sweep` writes
+/// them, in columns.
+fn run(spec: SweepSpec, runs: Option<(usize, usize)>) -> Result<study::Columns> {
     // A batch builds (and so checks) only its own runs.
-    let runs = match shard {
-        Some((index, count)) => {
-            let shard: Shard = format!("{index}/{count}")
-                .parse()
-                .map_err(|e| anyhow!("shard: {e}"))?;
-            spec.expand_range(shard.range(spec.run_count() as usize)?)?
-        }
+    let runs = match runs {
+        Some((start, end)) if start <= end => spec.expand_range(start..end)?,
+        Some((start, end)) => return Err(anyhow!("runs: ({start}, {end}): allowed start <= end")),
         None => spec.expand()?,
     };
     study::columns(&study::run_all(runs)?, &spec.keys())
