@@ -1,6 +1,5 @@
-"""Sweeps on a dask.distributed cluster: :func:`sweep` splits a sweep's runs into batches
-(consecutive slices, the last ones smaller: :func:`_split`), runs each batch as one task on the
-workers and joins their rows in order, so that the DataFrame equals the one :func:`gannet.sweep`
+"""Sweeps on a dask.distributed cluster: :func:`sweep` deals a sweep's runs into batches
+(:func:`_split`), runs each batch as one task on the workers and joins their rows in order, so that the DataFrame equals the one :func:`gannet.sweep`
 and the CLI's results.csv give, each run once.
 
 A worker that dies mid-sweep loses only its batches in flight, which the scheduler runs again
@@ -13,7 +12,6 @@ Needs ``dask[distributed]`` (``pip install "./python[dask]"``).
 
 from __future__ import annotations
 
-import itertools
 import json
 import os
 import sys
@@ -38,31 +36,21 @@ BATCHES_PER_WORKER = 8
 MANIFEST = "manifest.json"
 
 
-def run_batch(spec_json: str, start: int, end: int) -> SweepColumns:
-    """One batch on a worker: the sweep's runs ``start`` to ``end`` (excluded), their rows of
+def run_batch(spec_json: str, start: int, end: int, step: int) -> SweepColumns:
+    """One batch on a worker: the sweep's runs ``range(start, end, step)``, their rows of
     results.csv in columns (``_gannet.sweep``'s): the numbers travel as float64, neither
     written as text on the worker nor parsed on the client."""
-    return _gannet.sweep(None, spec_json, (start, end))
+    return _gannet.sweep(None, spec_json, (start, end, step))
 
 
-def _split(runs: int, count: int, workers: int) -> List[Tuple[int, int]]:
-    """``count`` consecutive slices ``(start, end)`` of ``runs`` runs, in order, never growing:
-    equal, but for the last ``2 workers``, which taper (the k-th from 0 holds
-    ``min(1, (count - k) / (2 workers))`` of a full one), so that the workers run out of work
-    together instead of one waiting for another's last full batch. A sweep of fewer than
-    ``2 workers`` runs a batch is split evenly. Each slice holds a run at least (``count``
-    at most ``runs``)."""
-    taper = 2 * workers
-    if runs >= taper * count:
-        # Each share at least one run: floors, the runs they leave one each to the first.
-        weights = [min(1.0, (count - k) / taper) for k in range(count)]
-        sizes = [int(runs * w / sum(weights)) for w in weights]
-    else:
-        sizes = [runs // count] * count
-    for k in range(runs - sum(sizes)):
-        sizes[k] += 1
-    ends = list(itertools.accumulate(sizes))
-    return list(zip([0] + ends[:-1], ends))
+def _split(runs: int, count: int) -> List[Tuple[int, int, int]]:
+    """The sweep's runs dealt into ``count`` batches like cards, ``(start, end, step)`` as
+    Python's ``range`` takes them: batch k holds runs k, k + count, k + 2 count, ... A batch
+    is then a sample of the whole sweep, whose runs' costs change along its order (a stiff
+    spring's drop takes more steps, a 3-D case more than a 1-D one), so that the batches cost
+    alike and the workers run out of work together; the first batches kept in ``out`` already
+    span the sweep."""
+    return [(k, runs, count) for k in range(count)]
 
 
 def sweep(
@@ -92,7 +80,7 @@ def sweep(
         client = own[1]
     try:
         workers = max(1, _workers(client))
-        slices = _split(runs, max(1, min(runs, batches or BATCHES_PER_WORKER * workers)), workers)
+        slices = _split(runs, max(1, min(runs, batches or BATCHES_PER_WORKER * workers)))
         folder = None if out is None else Path(out)
         if folder is not None:
             slices = _manifest(folder, spec_json, runs, slices)
@@ -102,7 +90,10 @@ def sweep(
         if own is not None:
             own[1].close()
             own[0].close()
-    return _sweep_frame([done[k] for k in range(1, len(slices) + 1)])
+    frame = _sweep_frame([done[k] for k in range(1, len(slices) + 1)])
+    # The rows in the batches' order, each run's row at its index: the sweep's order.
+    dealt = np.concatenate([np.arange(*s) for s in slices])
+    return frame.take(np.argsort(dealt, kind="stable")).reset_index(drop=True)
 
 
 def local_cluster(n_workers: Optional[int] = None, **kwargs: Any):
@@ -140,7 +131,7 @@ def _workers(client: Any) -> int:
 def _run(
     client: Any,
     spec_json: str,
-    slices: List[Tuple[int, int]],
+    slices: List[Tuple[int, int, int]],
     done: Dict[int, SweepColumns],
     folder: Optional[Path],
     runs: int,
@@ -271,17 +262,19 @@ def _forget(folder: Path, count: int) -> None:
     (folder / MANIFEST).unlink(missing_ok=True)
 
 
-def _slices(given: Any, runs: int) -> Optional[List[Tuple[int, int]]]:
-    """A manifest's batches, if they are consecutive slices of the ``runs`` runs, each of a run
-    at least; else None."""
+def _slices(given: Any, runs: int) -> Optional[List[Tuple[int, int, int]]]:
+    """A manifest's batches, ``(start, end, step)`` each, if together they hold each of the
+    ``runs`` runs once, and each a run at least; else None."""
     try:
-        slices = [(int(a), int(b)) for a, b in given]
+        slices = [(int(a), int(b), int(c)) for a, b, c in given]
     except (TypeError, ValueError):
         return None
-    ends = [0] + [b for _, b in slices]
-    if not slices or ends[-1] != runs or any(
-        a != e or b <= a for (a, b), e in zip(slices, ends)
-    ):
+    if not slices or any(a < 0 or c < 1 or len(range(a, b, c)) == 0 for a, b, c in slices):
+        return None
+    held = np.concatenate([np.arange(*s) for s in slices])
+    if len(held) != runs:
+        return None
+    if not np.array_equal(np.sort(held), np.arange(runs)):
         return None
     return slices
 
@@ -297,8 +290,8 @@ def _finished(folder: Optional[Path], count: int) -> Dict[int, SweepColumns]:
 
 
 def _manifest(
-    folder: Path, spec_json: str, runs: int, slices: List[Tuple[int, int]]
-) -> List[Tuple[int, int]]:
+    folder: Path, spec_json: str, runs: int, slices: List[Tuple[int, int, int]]
+) -> List[Tuple[int, int, int]]:
     """The folder's split of this sweep, its batches' slices (written on first use); a folder
     of another sweep is refused rather than mixed in."""
     folder.mkdir(exist_ok=True)

@@ -14,8 +14,8 @@ use crate::error::raise;
 use crate::scenario::table;
 
 /// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `runs`,
-/// `(start, end)`, only those of its runs, end excluded: a cluster's batch; with `engine`, its
-/// cases dropped there, as `--engine`): its results.csv as columns, `(text, names, values)`:
+/// `(start, end, step)`, only those of its runs, as Python's `range` gives them: a cluster's
+/// batch; with `engine`, its cases dropped there, as `--engine`): its results.csv as columns, `(text, names, values)`:
 /// the CSV of its text columns (the swept fields and the peak's kind), the metric columns'
 /// names, and their values (little-endian f64, one column after another), each the number
 /// results.csv's text reads back to. A frame of them is the one `pandas.read_csv` makes of
@@ -26,7 +26,7 @@ pub fn sweep<'py>(
     py: Python<'py>,
     path: Option<PathBuf>,
     spec_json: Option<String>,
-    runs: Option<(usize, usize)>,
+    runs: Option<(usize, usize, usize)>,
     engine: Option<String>,
 ) -> PyResult<(Bound<'py, PyBytes>, Vec<String>, Bound<'py, PyBytes>)> {
     let columns = py
@@ -105,13 +105,17 @@ fn read(
     }
 }
 
-/// The sweep's results (of its runs `start..end` only, if asked) as `gannet sweep` writes
-/// them, in columns.
-fn run(spec: SweepSpec, runs: Option<(usize, usize)>) -> Result<study::Columns> {
+/// The sweep's results (of its runs `(start..end).step_by(step)` only, if asked) as `gannet
+/// sweep` writes them, in columns.
+fn run(spec: SweepSpec, runs: Option<(usize, usize, usize)>) -> Result<study::Columns> {
     // A batch builds (and so checks) only its own runs.
     let runs = match runs {
-        Some((start, end)) if start <= end => spec.expand_range(start..end)?,
-        Some((start, end)) => return Err(anyhow!("runs: ({start}, {end}): allowed start <= end")),
+        Some((start, end, step)) if step > 0 => spec.expand_at((start..end).step_by(step))?,
+        Some((start, end, step)) => {
+            return Err(anyhow!(
+                "runs: ({start}, {end}, {step}): allowed a step of 1 or more"
+            ));
+        }
         None => spec.expand()?,
     };
     study::columns(&study::run_all(runs)?, &spec.keys())

@@ -96,33 +96,22 @@ def test_a_sweep_with_a_folder_resumes_from_its_finished_batches(client, expecte
         gannet.dask.sweep({**SPEC, "grid": {"nose.beta_deg": [45]}}, client, out=out)
     # A manifest whose batches are not a split of the sweep's runs is refused, not trusted.
     manifest = out / "manifest.json"
-    for batches in ([[0, 300], [301, 600]], [[0, 600], [600, 600]], 12, [[0, 599]]):
+    for batches in ([[0, 300], [301, 600]], 12, [[0, 600, 2]], [[0, 600, 1], [0, 600, 1]],
+                    [[0, 600, 0]], [[0, 300, 1], [300, 300, 1], [300, 600, 1]], []):
         m = json.loads(manifest.read_text())
         manifest.write_text(json.dumps({**m, "batches": batches}))
         with pytest.raises(gannet.ScenarioError, match="no split of this sweep's 600 runs"):
             gannet.dask.sweep(SPEC, client, out=out)
 
 
-@pytest.mark.parametrize("runs, count, workers", [
-    (600, 16, 2), (20000, 16, 2), (20000, 64, 8), (17, 16, 2), (16, 16, 2), (5, 1, 3),
-    (1000, 8, 1), (1000, 3, 8),
-])
-def test_a_sweep_is_split_into_consecutive_batches_whose_last_taper(runs, count, workers):
-    slices = gannet.dask._split(runs, count, workers)
-    assert len(slices) == count
-    assert slices[0][0] == 0 and slices[-1][1] == runs
-    assert all(b == c for (_, b), (c, _) in zip(slices, slices[1:])), "consecutive"
-    sizes = [b - a for a, b in slices]
-    assert min(sizes) >= 1
-    assert all(x >= y for x, y in zip(sizes, sizes[1:])), f"never growing: {sizes}"
-    taper = 2 * workers
-    weights = [min(1.0, (count - k) / taper) for k in range(count)]
-    if runs >= taper * count:
-        # Equal but the last 2 workers, which hold (count - k) / (2 workers) of a full one.
-        for k, size in enumerate(sizes):
-            assert abs(size - runs * weights[k] / sum(weights)) <= 1, (k, sizes)
-    else:
-        assert max(sizes) - min(sizes) <= 1, sizes
+@pytest.mark.parametrize("runs, count", [(600, 16), (20000, 16), (17, 16), (16, 16), (5, 1)])
+def test_a_sweep_s_runs_are_dealt_into_batches_each_run_once(runs, count):
+    batches = [list(range(*b)) for b in gannet.dask._split(runs, count)]
+    assert len(batches) == count
+    assert sorted(i for b in batches for i in b) == list(range(runs)), "each run once"
+    assert all(i % count == k for k, b in enumerate(batches) for i in b), "dealt like cards"
+    sizes = [len(b) for b in batches]
+    assert min(sizes) >= 1 and max(sizes) - min(sizes) <= 1, sizes
 
 
 def test_a_rapier_sweep_on_the_cluster_is_the_sweep_s(client):

@@ -200,16 +200,23 @@ impl SweepSpec {
 
     /// The runs of [`Self::expand`] whose indices are in `range` (clipped to the runs there
     /// are), in order, only those built and checked: one batch of a sweep split over workers.
-    /// Each run's settings are found from its index (`settings_at`), so that a batch
-    /// costs its own runs, not the whole sweep's.
     pub fn expand_range(&self, range: std::ops::Range<usize>) -> Result<Vec<SweepRun>> {
+        self.expand_at(range)
+    }
+
+    /// The runs of [`Self::expand`] at `indices` (those past its last run left out), in the
+    /// order given, only those built and checked. Each run's settings are found from its index
+    /// (`settings_at`), so that a batch costs its own runs, not the whole sweep's.
+    pub fn expand_at(&self, indices: impl IntoIterator<Item = usize>) -> Result<Vec<SweepRun>> {
         let n = self.run_count();
         if n > MAX_SWEEP_RUNS as f64 {
             return self.expand();
         }
         let engine = self.engine()?;
         self.check_grid()?;
-        (range.start..range.end.min(n as usize))
+        indices
+            .into_iter()
+            .filter(|&i| i < n as usize)
             .map(|i| self.run(self.settings_at(i), engine))
             .collect()
     }
