@@ -59,6 +59,10 @@ def sweep_read(
     JSON text for :func:`sweep` and :func:`sweep_check` on any machine; only its first run
     built: :func:`sweep_check` checks the others."""
 
+def output_folder(path: str) -> None:
+    """Make the folder ``path`` if missing, by the CLI's rule for ``--out`` (a new folder in an
+    existing one); else raise :class:`ScenarioError` with the CLI's message."""
+
 def sweep_check(spec_json: str, start: int, end: int) -> int:
     """Runs ``start`` to ``end`` (excluded; clipped to the sweep's) of the sweep ``spec_json``
     (:func:`sweep_read`'s JSON text) built and checked, not run: how many there are. The

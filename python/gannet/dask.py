@@ -67,13 +67,16 @@ def sweep(
     ``client`` is a ``distributed.Client`` of any scheduler; without one, a ``LocalCluster``
     of one single-threaded worker process per core runs the sweep and is closed after it.
     ``batches`` is the number of tasks (default: 8 per worker, at most one per run). With
-    ``out``, a folder (made if missing), the finished batches are kept there and a later call
-    resumes from them. ``engine`` replaces the sweep's own, as :func:`gannet.sweep`'s: with
+    ``out``, a folder (made if missing, in an existing one, as the CLI's ``--out``), the
+    finished batches are kept there and a later call resumes from them. ``engine`` replaces the sweep's own, as :func:`gannet.sweep`'s: with
     ``"rapier"`` each case is a 3-D drop of milliseconds, where a cluster pays off."""
     if batches is not None and (not isinstance(batches, int) or batches < 1):
         raise ValueError(f"batches = {batches!r}: allowed a whole number of at least 1")
     path, spec = _sweep_source(path_or_spec)
     runs, spec_json = _gannet.sweep_read(path, spec, engine)
+    folder = None if out is None else Path(out)
+    if folder is not None:
+        _gannet.output_folder(os.fspath(folder))
     own = None
     if client is None:
         own = _local_cluster()
@@ -81,7 +84,6 @@ def sweep(
     try:
         workers = max(1, _workers(client))
         slices = _split(runs, max(1, min(runs, batches or BATCHES_PER_WORKER * workers)))
-        folder = None if out is None else Path(out)
         if folder is not None:
             slices = _manifest(folder, spec_json, runs, slices)
         done = _finished(folder, len(slices))
@@ -294,7 +296,6 @@ def _manifest(
 ) -> List[Tuple[int, int, int]]:
     """The folder's split of this sweep, its batches' slices (written on first use); a folder
     of another sweep is refused rather than mixed in."""
-    folder.mkdir(exist_ok=True)
     path = folder / MANIFEST
     if path.is_file():
         m = json.loads(path.read_text())

@@ -29,6 +29,7 @@ fn _gannet(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_check, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::sweep_read, m)?)?;
+    m.add_function(wrap_pyfunction!(sweep::output_folder, m)?)?;
     m.add_function(wrap_pyfunction!(fit::fit, m)?)?;
     Ok(())
 }

@@ -57,6 +57,13 @@ pub fn sweep_check(py: Python<'_>, spec_json: String, start: usize, end: usize) 
     .map_err(raise)
 }
 
+/// The folder `path` for a cluster's finished batches (`out=`), made if missing, by the CLI's
+/// rule for `--out`: a new folder in an existing one, never its parents; else the CLI's error.
+#[pyfunction]
+pub fn output_folder(path: PathBuf) -> PyResult<()> {
+    gannet::output::paths::output_folder("out", &path).map_err(raise)
+}
+
 /// The sweep read, its engine's word and its grid's lists checked, its runs counted but not
 /// built: how many runs it has, and the sweep as JSON text (a fit table its base names read
 /// in) for [`sweep`] and [`sweep_check`] on any machine. What a cluster's client needs to

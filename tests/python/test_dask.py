@@ -199,6 +199,17 @@ def test_the_client_s_check_runs_at_the_lowest_priority(client, monkeypatch):
     assert os.getpriority(os.PRIO_PROCESS, threading.get_native_id()) != 19, "only its thread"
 
 
+def test_a_folder_in_a_missing_one_is_refused_as_the_cli_s_out(client, cli, tmp_path):
+    out = tmp_path / "missing" / "batches"
+    with pytest.raises(gannet.ScenarioError) as e:
+        gannet.dask.sweep(SPEC, client, out=out)
+    f = tmp_path / "good.toml"
+    f.write_text(BAD_TOML.replace("-2, -3", "2.2, 4.2"))
+    refused = cli.error("sweep", f, "--out", out, "--no-plots")
+    assert str(e.value) == refused.replace("--out", "out"), refused
+    assert not (tmp_path / "missing").exists()
+
+
 def test_without_a_client_a_local_cluster_runs_it(expected):
     small = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [2.2, 5.4]}}
     pdt.assert_frame_equal(gannet.dask.sweep(small), gannet.sweep(small), check_exact=True)
