@@ -83,15 +83,13 @@ cargo test --workspace --release --locked "${features[@]}"
 
 # --- Fuzzing (issue 18) ------------------------------------------------------------------------
 # The tests above replayed every fuzz target's seeds and regressions on stable
-# (fuzz/tests/replay.rs). Where the nightly toolchain and cargo-fuzz can be had, each target also
+# (fuzz/tests/replay.rs). Where the dated nightly and cargo-fuzz can be had, each target also
 # runs briefly under libFuzzer (10 s each), failing on a crash, a leak, a hang or memory past its
 # bound; docs/reliability.md has the long runs.
 fuzz_start=$SECONDS
 fuzz_log=target/fuzz-brief.log
 fuzz_install_log=target/fuzz-install.log
-if command -v rustup >/dev/null 2>&1 && rustup toolchain install nightly --profile minimal >"$fuzz_install_log" 2>&1 &&
-  { cargo +nightly fuzz --version 2>/dev/null | grep -qx 'cargo-fuzz 0.13.1' ||
-    cargo install cargo-fuzz --version 0.13.1 --locked >>"$fuzz_install_log" 2>&1; }; then
+if command -v rustup >/dev/null 2>&1 && bash scripts/fuzz.sh install >"$fuzz_install_log" 2>&1; then
   # A fixed seed: the same change fuzzes the same inputs, so a finding can be repeated.
   if ! FUZZ_BUILD=dev FUZZ_FLAGS=-seed=1 bash scripts/fuzz.sh all 10 >"$fuzz_log" 2>&1; then
     tail -n 40 "$fuzz_log" >&2

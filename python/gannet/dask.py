@@ -86,7 +86,7 @@ def sweep(
         slices = _split(runs, max(1, min(runs, batches or BATCHES_PER_WORKER * workers)))
         if folder is not None:
             slices = _manifest(folder, spec_json, runs, slices)
-        done = _finished(folder, len(slices))
+        done = _finished(folder, slices)
         done.update(_run(client, spec_json, slices, done, folder, runs))
     finally:
         if own is not None:
@@ -157,23 +157,23 @@ def _run(
             k = futures[future]
             try:
                 data = future.result()
-            except (ScenarioError, CancelledError) as e:
-                # A worker met a bad run (or the check found one and cancelled the batches).
+            except Exception:
+                # A batch failed, or the check found a bad run and cancelled the batches.
+                client.cancel(list(futures))
                 check.halt()
-                if check.error is None:
-                    # The sweep's first bad run, as the CLI names it; else the batch's error.
-                    _gannet.sweep_check(spec_json, 0, runs)
-                    raise e
-                raise check.error from None
+                bad = check.error or _first_bad_run(spec_json, runs)
+                if bad is None:
+                    raise  # not a bad run: the batch's own error, the folder kept to resume
+                if folder is not None:
+                    _forget(folder, count)
+                raise bad from None
             if k in rows:
                 continue
             rows[k] = data
             if folder is not None:
-                _keep(folder, k, count, data)
-    except BaseException as e:
+                _keep(folder, k, count, slices[k - 1], data)
+    except BaseException:
         client.cancel(list(futures))
-        if folder is not None and isinstance(e, ScenarioError):
-            _forget(folder, count)
         raise
     finally:
         check.halt()
@@ -183,7 +183,7 @@ def _run(
 
 #: The runs :class:`_Check` builds in one call: a few milliseconds of a 1-D sweep's, so that
 #: it stops soon when told.
-CHECK_SLICE = 1024
+CHECK_RUNS_PER_CALL = 1024
 
 
 class _Check(threading.Thread):
@@ -196,18 +196,18 @@ class _Check(threading.Thread):
 
     def __init__(self, client: Any, spec_json: str, runs: int, futures: list) -> None:
         super().__init__(name="gannet-sweep-check", daemon=True)
-        self.error: Optional[BaseException] = None
+        self.error: Optional[ScenarioError] = None
         self._client, self._spec_json, self._runs, self._futures = client, spec_json, runs, futures
         self._halted = threading.Event()
 
     def run(self) -> None:
         _lowest_priority()
         try:
-            for at in range(0, self._runs, CHECK_SLICE):
+            for at in range(0, self._runs, CHECK_RUNS_PER_CALL):
                 if self._halted.is_set():
                     return
-                _gannet.sweep_check(self._spec_json, at, at + CHECK_SLICE)
-        except BaseException as e:  # passed to the caller's thread, which raises it
+                _gannet.sweep_check(self._spec_json, at, at + CHECK_RUNS_PER_CALL)
+        except ScenarioError as e:  # a bad run: the caller's thread raises it
             self.error = e
             if not self._halted.is_set():
                 self._client.cancel(self._futures)
@@ -230,20 +230,32 @@ def _lowest_priority() -> None:
             pass
 
 
+def _first_bad_run(spec_json: str, runs: int) -> Optional[ScenarioError]:
+    """The error of the sweep's first bad run, as the CLI names it; None if every run is good."""
+    try:
+        _gannet.sweep_check(spec_json, 0, runs)
+    except ScenarioError as e:
+        return e
+    return None
+
+
 def _batch_file(folder: Path, k: int, count: int) -> Path:
     return folder / f"batch-{k:05d}-of-{count:05d}.npz"
 
 
-def _keep(folder: Path, k: int, count: int, data: SweepColumns) -> None:
-    """Write a batch's columns (a numpy .npz: ``text``, the CSV of its text columns as bytes;
-    ``names``; ``values``, its metric columns) whole or not at all: a crash leaves no half
-    file behind."""
+def _keep(
+    folder: Path, k: int, count: int, runs: Tuple[int, int, int], data: SweepColumns
+) -> None:
+    """Write a batch's columns (a numpy .npz: ``runs``, its ``(start, end, step)``; ``text``,
+    the CSV of its text columns as bytes; ``names``; ``values``, its metric columns) whole or
+    not at all: a crash leaves no half file behind."""
     text, names, values = data
     final = _batch_file(folder, k, count)
     part = final.with_suffix(".part")
     with open(part, "wb") as f:
         np.savez(
             f,
+            runs=np.array(runs, dtype=np.int64),
             text=np.frombuffer(text, dtype=np.uint8),
             names=np.array(names),
             values=np.frombuffer(values, dtype="<f8").reshape(len(names), -1),
@@ -251,10 +263,20 @@ def _keep(folder: Path, k: int, count: int, data: SweepColumns) -> None:
     os.replace(part, final)
 
 
-def _load(path: Path) -> SweepColumns:
-    """A batch :func:`_keep` wrote."""
-    with np.load(path, allow_pickle=False) as z:
-        return z["text"].tobytes(), [str(n) for n in z["names"]], z["values"].astype("<f8").tobytes()
+def _load(path: Path, runs: Tuple[int, int, int]) -> Optional[SweepColumns]:
+    """The batch of the sweep's ``runs`` that :func:`_keep` wrote at ``path``; None if the
+    file holds another batch, or is not one (the batch is then run again)."""
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            if tuple(int(x) for x in z["runs"]) != tuple(runs):
+                return None
+            names = [str(n) for n in z["names"]]
+            values = z["values"].astype("<f8")
+            if values.shape != (len(names), len(range(*runs))):
+                return None
+            return z["text"].tobytes(), names, values.tobytes()
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
 
 
 def _forget(folder: Path, count: int) -> None:
@@ -265,30 +287,42 @@ def _forget(folder: Path, count: int) -> None:
 
 
 def _slices(given: Any, runs: int) -> Optional[List[Tuple[int, int, int]]]:
-    """A manifest's batches, ``(start, end, step)`` each, if together they hold each of the
-    ``runs`` runs once, and each a run at least; else None."""
+    """A manifest's batches, ``(start, end, step)`` each, whole numbers, if together they hold
+    each of the ``runs`` runs once, and each a run at least; else None. The sizes are checked
+    before any list of runs is made, so that a corrupt manifest costs nothing."""
     try:
-        slices = [(int(a), int(b), int(c)) for a, b, c in given]
-    except (TypeError, ValueError):
+        slices = [tuple(s) for s in given]
+    except TypeError:
         return None
-    if not slices or any(a < 0 or c < 1 or len(range(a, b, c)) == 0 for a, b, c in slices):
+    if not slices or any(
+        len(s) != 3 or any(type(x) is not int for x in s) or s[0] < 0 or s[2] < 1
+        for s in slices
+    ):
+        return None
+    sizes = [len(range(*s)) for s in slices]
+    if min(sizes) == 0 or sum(sizes) != runs:
         return None
     held = np.concatenate([np.arange(*s) for s in slices])
-    if len(held) != runs:
-        return None
     if not np.array_equal(np.sort(held), np.arange(runs)):
         return None
     return slices
 
 
-def _finished(folder: Optional[Path], count: int) -> Dict[int, SweepColumns]:
+def _finished(
+    folder: Optional[Path], slices: List[Tuple[int, int, int]]
+) -> Dict[int, SweepColumns]:
+    """The batches the folder holds, by index (from 1), each checked to be the one of its
+    slice of the runs."""
     if folder is None:
         return {}
-    return {
-        k: _load(_batch_file(folder, k, count))
-        for k in range(1, count + 1)
-        if _batch_file(folder, k, count).is_file()
-    }
+    count = len(slices)
+    found = {}
+    for k in range(1, count + 1):
+        path = _batch_file(folder, k, count)
+        batch = _load(path, slices[k - 1]) if path.is_file() else None
+        if batch is not None:
+            found[k] = batch
+    return found
 
 
 def _manifest(

@@ -15,11 +15,12 @@ use crate::scenario::table;
 
 /// Run the sweep of the file at `path` or of the JSON table `spec_json` (with `runs`,
 /// `(start, end, step)`, only those of its runs, as Python's `range` gives them: a cluster's
-/// batch; with `engine`, its cases dropped there, as `--engine`): its results.csv as columns, `(text, names, values)`:
-/// the CSV of its text columns (the swept fields and the peak's kind), the metric columns'
-/// names, and their values (little-endian f64, one column after another), each the number
-/// results.csv's text reads back to. A frame of them is the one `pandas.read_csv` makes of
-/// results.csv, without the 10 digits of every number written and parsed.
+/// batch; with `engine`, its cases dropped there, as `--engine`): its results.csv as columns,
+/// `(text, names, values)`: the CSV of its text columns (the swept fields and the peak's
+/// kind), the metric columns' names, and their values (little-endian f64, one column after
+/// another), each the number results.csv's text reads back to. A frame of them is the one
+/// `pandas.read_csv(..., low_memory=False)` makes of results.csv, without the 10 digits of
+/// every number written and parsed.
 #[pyfunction]
 #[pyo3(signature = (path=None, spec_json=None, runs=None, engine=None))]
 pub fn sweep<'py>(
@@ -117,7 +118,11 @@ fn read(
 fn run(spec: SweepSpec, runs: Option<(usize, usize, usize)>) -> Result<study::Columns> {
     // A batch builds (and so checks) only its own runs.
     let runs = match runs {
-        Some((start, end, step)) if step > 0 => spec.expand_at((start..end).step_by(step))?,
+        Some((start, end, step)) if step > 0 => {
+            // Clipped to the runs before the walk: an end far past them costs nothing.
+            let end = end.min(spec.run_count().min(usize::MAX as f64) as usize);
+            spec.expand_at((start..end).step_by(step))?
+        }
         Some((start, end, step)) => {
             return Err(anyhow!(
                 "runs: ({start}, {end}, {step}): allowed a step of 1 or more"

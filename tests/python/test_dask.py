@@ -191,12 +191,51 @@ def test_the_client_s_check_runs_at_the_lowest_priority(client, monkeypatch):
         return end - start
 
     monkeypatch.setattr(gannet.dask._gannet, "sweep_check", record)
+    before = os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
     runs, spec_json = gannet._gannet.sweep_read(None, json.dumps(SPEC), None)
     check = gannet.dask._Check(client, spec_json, runs, [])
     check.start()
     check.join(timeout=60)
     assert check.error is None and seen and set(seen) == {19}
-    assert os.getpriority(os.PRIO_PROCESS, threading.get_native_id()) != 19, "only its thread"
+    assert os.getpriority(os.PRIO_PROCESS, threading.get_native_id()) == before, "only its thread"
+
+
+def test_an_error_that_is_no_bad_run_keeps_the_folder_to_resume(
+    client, expected, tmp_path, monkeypatch
+):
+    out = tmp_path / "keep"
+    gannet.dask.sweep(SPEC, client, out=out, batches=6)
+    for f in sorted(out.glob("batch-*.npz"))[::2]:
+        f.unlink()
+
+    def broken(spec_json, start, end, step):  # a worker's trouble that no run of the sweep causes
+        import gannet
+
+        raise gannet.ScenarioError("a worker's own trouble")
+
+    with monkeypatch.context() as m:
+        m.setattr(gannet.dask, "run_batch", broken)
+        with pytest.raises(gannet.ScenarioError, match="a worker's own trouble"):
+            gannet.dask.sweep(SPEC, client, out=out, batches=6)
+    assert len(list(out.glob("batch-*.npz"))) == 3 and (out / "manifest.json").is_file()
+    pdt.assert_frame_equal(gannet.dask.sweep(SPEC, client, out=out), expected, check_exact=True)
+
+
+# Batches of runs dealt from 8 (batches=2): one batch holds every run of the first case, which
+# leaves nose.h_body empty, the other every run of the second, which leaves entry.speed empty.
+MIX_TOML = ('[base]\nnose = { beta_deg = 60 }\nentry = { speed = 3.1 }\n[grid]\n'
+            '"nose.beta_deg" = [45, 60]\n"projectile.spring" = ["rigid", "2000"]\n'
+            '[[cases]]\n"entry.speed" = 2.2\n[[cases]]\n"nose.h_body" = 0.3\n')
+
+
+def test_batches_whose_text_columns_differ_make_the_cli_s_frame(client, cli, tmp_path):
+    f = tmp_path / "mix.toml"
+    f.write_text(MIX_TOML)
+    cli.ok("sweep", f, "--out", tmp_path / "o", "--no-plots")
+    expected = gannet._read_csv((tmp_path / "o" / "results.csv").read_bytes())
+    got = gannet.dask.sweep(f, client, batches=2)
+    pdt.assert_frame_equal(got, expected, check_exact=True)
+    assert got["nose.h_body"].isna().sum() == 4 and got["entry.speed"].isna().sum() == 4
 
 
 def test_a_folder_in_a_missing_one_is_refused_as_the_cli_s_out(client, cli, tmp_path):

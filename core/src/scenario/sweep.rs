@@ -201,11 +201,14 @@ impl SweepSpec {
     /// The runs of [`Self::expand`] whose indices are in `range` (clipped to the runs there
     /// are), in order, only those built and checked: one batch of a sweep split over workers.
     pub fn expand_range(&self, range: std::ops::Range<usize>) -> Result<Vec<SweepRun>> {
-        self.expand_at(range)
+        // Clipped before the walk: a range far past the runs costs nothing.
+        let n = self.run_count().min(MAX_SWEEP_RUNS as f64 + 1.0) as usize;
+        self.expand_at(range.start..range.end.min(n))
     }
 
-    /// The runs of [`Self::expand`] at `indices` (those past its last run left out), in the
-    /// order given, only those built and checked. Each run's settings are found from its index
+    /// The runs of [`Self::expand`] at `indices` (those past its last run left out, though
+    /// walked: clip a long range first, as [`Self::expand_range`] does), in the order given, only
+    /// those built and checked. Each run's settings are found from its index
     /// (`settings_at`), so that a batch costs its own runs, not the whole sweep's.
     pub fn expand_at(&self, indices: impl IntoIterator<Item = usize>) -> Result<Vec<SweepRun>> {
         let n = self.run_count();
@@ -312,9 +315,13 @@ impl SweepSpec {
     }
 }
 
-/// A run's settings as its error names them (`nose.beta_deg=45, entry.speed=-2`), keys escaped:
-/// a quoted key may hold a newline, and an error is one line.
+/// A run's settings as its error names them (`nose.beta_deg=45, entry.speed=-2`; `base` for the
+/// base alone, a sweep without grid or cases), keys escaped: a quoted key may hold a newline,
+/// and an error is one line.
 fn label(settings: &Settings) -> String {
+    if settings.is_empty() {
+        return "base".into();
+    }
     settings
         .iter()
         .map(|(k, v)| match v {

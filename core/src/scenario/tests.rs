@@ -361,6 +361,21 @@ fn a_sweep_expands_its_grid_and_cases() {
         e.contains("nose.beta_deg=120") && e.contains("[5, 85]"),
         "{e}"
     );
+    // A batch's runs, by index in any order; those past the last left out, a range far past
+    // them clipped before it is walked (it would take hours otherwise).
+    let all = s.expand().unwrap();
+    let some = s.expand_at([5, 0, 99, 3]).unwrap();
+    let want: Vec<_> = [5, 0, 3].iter().map(|&i| all[i].settings.clone()).collect();
+    assert_eq!(
+        some.iter().map(|r| r.settings.clone()).collect::<Vec<_>>(),
+        want
+    );
+    assert_eq!(s.expand_range(10..usize::MAX).unwrap().len(), 2);
+    assert!(s.expand_range(20..30).unwrap().is_empty());
+    // Without grid or cases the one run is the base, and its error says so.
+    let base = SweepSpec::from_toml("[base]\nnose = { beta_deg = 95 }\n").unwrap();
+    let e = base.expand().unwrap_err().to_string();
+    assert!(e.contains("run [base]: invalid nose.beta_deg: 95"), "{e}");
     let mut huge = SweepSpec::default();
     for k in ["nose.beta_deg", "entry.speed", "nose.h_body"] {
         huge.grid
