@@ -97,7 +97,8 @@ def test_a_sweep_with_a_folder_resumes_from_its_finished_batches(client, expecte
     # A manifest whose batches are not a split of the sweep's runs is refused, not trusted.
     manifest = out / "manifest.json"
     for batches in ([[0, 300], [301, 600]], 12, [[0, 600, 2]], [[0, 600, 1], [0, 600, 1]],
-                    [[0, 600, 0]], [[0, 300, 1], [300, 300, 1], [300, 600, 1]], []):
+                    [[0, 600, 0]], [[0, 300, 1], [300, 300, 1], [300, 600, 1]], [],
+                    [[0, 10**12, 1]], [[0.5, 600, 1]], [["0", "600", True]]):
         m = json.loads(manifest.read_text())
         manifest.write_text(json.dumps({**m, "batches": batches}))
         with pytest.raises(gannet.ScenarioError, match="no split of this sweep's 600 runs"):
