@@ -108,6 +108,19 @@ struct Search {
     seconds: f64,
 }
 
+/// What the comparison and the summary share: the nose, the speeds and the stroke limit.
+struct Study<'a> {
+    beta: f64,
+    /// The speeds every design is run at (m/s).
+    speeds: &'a [f64],
+    /// The speed of the table's first columns, the plot and the rapier drop (m/s).
+    speed: f64,
+    /// The fastest of `speeds`, where the stroke is plotted (m/s).
+    fastest: f64,
+    /// The stroke limit on max_neck_compression (m).
+    limit: f64,
+}
+
 fn main() {
     if let Err(e) = run(Args::parse()) {
         eprintln!("error: {e:#}");
@@ -122,26 +135,10 @@ pub fn run(mut a: Args) -> Result<()> {
         a.rapier_duration = a.rapier_duration.min(0.015);
     }
     let out = out_dir(a.out.as_deref())?;
-    let text = std::fs::read_to_string(&a.base)
-        .with_context(|| format!("reading {}", a.base.display()))?;
-    let base_spec =
-        ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.base.display()))?;
-    if base_spec.projectile.neck.is_none() {
-        bail!(
-            "{}: the study needs a [projectile.neck] design",
-            a.base.display()
-        );
-    }
-    let base: toml::Table = toml::from_str(&text)?;
+    let (base, base_spec) = read_base(&a.base)?;
     let beta = base_spec.beta_deg()?;
-    let speed = match (a.speed, base_spec.entry.speed) {
-        (Some(u), _) | (None, Some(u)) => u,
-        (None, None) => bail!("give --speed or entry.speed in {}", a.base.display()),
-    };
-    if a.speeds.is_empty() || a.speeds.iter().any(|u| !(u.is_finite() && *u > 0.0)) {
-        bail!("--speeds {:?}: positive speeds in m/s", a.speeds);
-    }
-    let fastest = a.speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let speed = drop_speed(&a, &base_spec)?;
+    let fastest = fastest(&a.speeds)?;
     let progress = |step: &str| println!("[{:5.1} s] {step}", clock.elapsed().as_secs_f64());
 
     // 1. The paper's N = 2 projectiles and the uniform neck, at every speed.
@@ -149,6 +146,93 @@ pub fn run(mut a: Args) -> Result<()> {
         "{beta} deg nose, speeds {:?} m/s: the paper's prototypes and the uniform neck",
         a.speeds
     ));
+    let mut designs = starting_designs(&base_spec, beta, speed, &a.speeds)?;
+    let limit = stroke_limit(a.limit, &designs[1], &a.speeds, fastest)?;
+
+    // 2. The searches.
+    let two_body = two_body(&base, &base_spec, beta)?;
+    let searches = searches(&a, &base, &two_body, limit, &progress)?;
+    designs.extend(searched_designs(&searches, &a.speeds)?);
+    let optimised = designs[6].spec.clone();
+    let best_file = out.join("optimised8.toml");
+    std::fs::write(&best_file, toml::to_string(&optimised)?)
+        .with_context(|| format!("writing {}", best_file.display()))?;
+
+    // 3. The table and the plot.
+    progress("the comparison");
+    let png = out.join("neck_study.png");
+    let study = Study {
+        beta,
+        speeds: &a.speeds,
+        speed,
+        fastest,
+        limit,
+    };
+    compare(&study, &designs, &optimised, &png)?;
+
+    // 4. rapier.
+    progress(&format!(
+        "rapier: the optimised design dropped vertically, then {} deg from vertical with bending joints",
+        a.tilt
+    ));
+    let rapier = rapier_drops(&a, &optimised, speed, &out)?;
+
+    let summary = summary(&study, &designs, &searches, &best_file, rapier);
+    let summary_file = out.join("summary.json");
+    std::fs::write(&summary_file, serde_json::to_string_pretty(&summary)?)
+        .with_context(|| format!("writing {}", summary_file.display()))?;
+    progress(&format!(
+        "wrote {}, {}, {} and {}",
+        best_file.display(),
+        png.display(),
+        summary_file.display(),
+        out.join("rapier_*.csv").display()
+    ));
+    Ok(())
+}
+
+/// The uniform neck the study starts from, as a table (for the searches to vary) and as a
+/// scenario; an error unless it has a [projectile.neck].
+fn read_base(path: &Path) -> Result<(toml::Table, ScenarioSpec)> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let spec = ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", path.display()))?;
+    if spec.projectile.neck.is_none() {
+        bail!(
+            "{}: the study needs a [projectile.neck] design",
+            path.display()
+        );
+    }
+    let table: toml::Table = toml::from_str(&text)?;
+    Ok((table, spec))
+}
+
+/// The speed of the table's first columns, the plot and the rapier drop: `--speed`, else the
+/// base scenario's.
+fn drop_speed(a: &Args, base_spec: &ScenarioSpec) -> Result<f64> {
+    Ok(match (a.speed, base_spec.entry.speed) {
+        (Some(u), _) | (None, Some(u)) => u,
+        (None, None) => bail!("give --speed or entry.speed in {}", a.base.display()),
+    })
+}
+
+/// The fastest of the study's speeds, where the stroke limit is taken; an error unless every
+/// speed is positive.
+fn fastest(speeds: &[f64]) -> Result<f64> {
+    if speeds.is_empty() || speeds.iter().any(|u| !(u.is_finite() && *u > 0.0)) {
+        bail!("--speeds {:?}: positive speeds in m/s", speeds);
+    }
+    Ok(speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+}
+
+/// The paper's rigid, firm and soft N = 2 projectiles at `speed` and the uniform neck, each run
+/// at every speed.
+fn starting_designs(
+    base_spec: &ScenarioSpec,
+    beta: f64,
+    speed: f64,
+    speeds: &[f64],
+) -> Result<Vec<Design>> {
     let mut designs = vec![];
     for (label, spring, colour) in [
         // The project's colours for the paper's springs: rigid blue, firm orange, soft green.
@@ -159,7 +243,7 @@ pub fn run(mut a: Args) -> Result<()> {
         let spec = ScenarioSpec::prototype(beta, spring, speed);
         designs.push(Design {
             label,
-            metrics: at_speeds(&spec, &a.speeds)?,
+            metrics: at_speeds(&spec, speeds)?,
             spec,
             colour,
             drawn: true,
@@ -167,37 +251,36 @@ pub fn run(mut a: Args) -> Result<()> {
     }
     designs.push(Design {
         label: "uniform N=8",
-        metrics: at_speeds(&base_spec, &a.speeds)?,
+        metrics: at_speeds(base_spec, speeds)?,
         spec: base_spec.clone(),
         colour: Colour::Palette(3),
         drawn: true,
     });
-    let firm_stroke = stroke_at(&designs[1], &a.speeds, fastest);
-    let limit = a.limit.unwrap_or(firm_stroke);
+    Ok(designs)
+}
+
+/// The stroke limit: `--limit`, else the firm N = 2 spring's largest shortening at the fastest
+/// speed; printed with where it came from.
+fn stroke_limit(given: Option<f64>, firm: &Design, speeds: &[f64], fastest: f64) -> Result<f64> {
+    let firm_stroke = stroke_at(firm, speeds, fastest);
+    let limit = given.unwrap_or(firm_stroke);
     if !(limit.is_finite() && limit > 0.0) {
         bail!("--limit {limit}: a stroke in m > 0");
     }
     println!(
         "  stroke limit max_neck_compression <= {:.3} mm ({})",
         limit * 1e3,
-        if a.limit.is_some() {
+        if given.is_some() {
             "--limit".to_string()
         } else {
             format!("the firm N = 2 spring's at {fastest} m/s")
         }
     );
+    Ok(limit)
+}
 
-    // 2. The searches.
-    let k = ("projectile.neck.stiffness", 500.0, 20000.0);
-    let c = ("projectile.neck.damping", 0.0, 40.0);
-    let rk = ("projectile.neck.stiffness_profile.geometric", 0.1, 10.0);
-    let rc = ("projectile.neck.damping_profile.geometric", 0.1, 10.0);
-    let plans: [(&'static str, Vec<Bounds>); 3] = [
-        ("uniform, stiffness", vec![k]),
-        ("uniform, stiffness + damping", vec![k, c]),
-        ("profiled (optimised)", vec![k, c, rk, rc]),
-    ];
-    // The limit a profile can reach: the neck's mass on the head, one link at the body.
+/// The limit a profile can reach: the neck's mass on the head, one link at the body.
+fn two_body(base: &toml::Table, base_spec: &ScenarioSpec, beta: f64) -> Result<toml::Table> {
     let mut two_body = base.clone();
     let proto = gannet_core::presets::prototype(beta, Spring::Firm, 10.0)?;
     let neck = base_spec.projectile.neck.as_ref().expect("checked above");
@@ -209,6 +292,27 @@ pub fn run(mut a: Args) -> Result<()> {
     ] {
         gannet_core::scenario::set_path(&mut two_body, field, v)?;
     }
+    Ok(two_body)
+}
+
+/// The four searches, each reported in a line: the uniform neck's stiffness, its stiffness and
+/// damping, those and their profiles, then the two-body limit of a profile.
+fn searches(
+    a: &Args,
+    base: &toml::Table,
+    two_body: &toml::Table,
+    limit: f64,
+    progress: &dyn Fn(&str),
+) -> Result<Vec<Search>> {
+    let k = ("projectile.neck.stiffness", 500.0, 20000.0);
+    let c = ("projectile.neck.damping", 0.0, 40.0);
+    let rk = ("projectile.neck.stiffness_profile.geometric", 0.1, 10.0);
+    let rc = ("projectile.neck.damping_profile.geometric", 0.1, 10.0);
+    let plans: [(&'static str, Vec<Bounds>); 3] = [
+        ("uniform, stiffness", vec![k]),
+        ("uniform, stiffness + damping", vec![k, c]),
+        ("profiled (optimised)", vec![k, c, rk, rc]),
+    ];
     let mut searches = vec![];
     for (label, vars) in plans {
         progress(&format!(
@@ -217,14 +321,14 @@ pub fn run(mut a: Args) -> Result<()> {
             a.max_evaluations,
             a.speeds.len()
         ));
-        let s = search(label, &base, &vars, limit, &a.speeds, a.max_evaluations)?;
+        let s = search(label, base, &vars, limit, &a.speeds, a.max_evaluations)?;
         report(&s);
         searches.push(s);
     }
     progress("search \"two bodies, neck mass on the head\": the limit of a profile");
     let s = search(
         "two bodies, neck mass on the head, stiffness + damping",
-        &two_body,
+        two_body,
         &[k, c],
         limit,
         &a.speeds,
@@ -232,6 +336,13 @@ pub fn run(mut a: Args) -> Result<()> {
     )?;
     report(&s);
     searches.push(s);
+    Ok(searches)
+}
+
+/// The best design of each search, run at every speed: the optimised one (the third) and the
+/// uniform k+c drawn, the other two in the table only.
+fn searched_designs(searches: &[Search], speeds: &[f64]) -> Result<Vec<Design>> {
+    let mut designs = vec![];
     for (s, label, colour, drawn) in [
         (
             &searches[0],
@@ -251,46 +362,53 @@ pub fn run(mut a: Args) -> Result<()> {
         let spec = s.problem.scenario(&s.best.values, None)?;
         designs.push(Design {
             label,
-            metrics: at_speeds(&spec, &a.speeds)?,
+            metrics: at_speeds(&spec, speeds)?,
             spec,
             colour,
             drawn,
         });
     }
-    let optimised = designs[6].spec.clone();
-    let best_file = out.join("optimised8.toml");
-    std::fs::write(&best_file, toml::to_string(&optimised)?)
-        .with_context(|| format!("writing {}", best_file.display()))?;
+    Ok(designs)
+}
 
-    // 3. The table and the plot.
-    progress("the comparison");
-    let i_speed = a
-        .speeds
+/// The table, the optimised chain's links and the figure at `png`.
+fn compare(study: &Study, designs: &[Design], optimised: &ScenarioSpec, png: &Path) -> Result<()> {
+    let &Study {
+        beta,
+        speeds,
+        speed,
+        fastest,
+        limit,
+    } = study;
+    let i_speed = speeds
         .iter()
         .position(|&u| (u - speed).abs() < 1e-12)
         .context("--speed must be one of --speeds")?;
-    print_table(&designs, &a.speeds, i_speed, fastest, limit)?;
+    print_table(designs, speeds, i_speed, fastest, limit)?;
     let chain = optimised.build()?.projectile.chain().clone();
     println!(
         "  optimised chain: k_j = [{}] N/m, c_j = [{}] N s/m",
         list(&chain.stiffness, 0),
         list(&chain.damping, 2)
     );
-    let png = out.join("neck_study.png");
     let drawn: Vec<&Design> = designs.iter().filter(|d| d.drawn).collect();
-    plot(&png, &drawn, beta, speed, fastest, limit)?;
+    plot(png, &drawn, beta, speed, fastest, limit)
+}
 
-    // 4. rapier.
-    progress(&format!(
-        "rapier: the optimised design dropped vertically, then {} deg from vertical with bending joints",
-        a.tilt
-    ));
-    let rapier = rapier_drops(&a, &optimised, speed, &out)?;
-
-    let summary = json!({
-        "beta_deg": beta,
-        "speeds": a.speeds,
-        "speed": speed,
+/// `summary.json`: the study's settings, every design at every speed, every search's best design
+/// and the rapier drops.
+fn summary(
+    study: &Study,
+    designs: &[Design],
+    searches: &[Search],
+    best_file: &Path,
+    rapier: serde_json::Value,
+) -> serde_json::Value {
+    let limit = study.limit;
+    json!({
+        "beta_deg": study.beta,
+        "speeds": study.speeds,
+        "speed": study.speed,
         "objective": OBJECTIVE,
         "constraint": format!("{STROKE} <= {limit}"),
         "limit": limit,
@@ -314,18 +432,7 @@ pub fn run(mut a: Args) -> Result<()> {
         })).collect::<Vec<_>>(),
         "optimised_scenario": best_file,
         "rapier": rapier,
-    });
-    let summary_file = out.join("summary.json");
-    std::fs::write(&summary_file, serde_json::to_string_pretty(&summary)?)
-        .with_context(|| format!("writing {}", summary_file.display()))?;
-    progress(&format!(
-        "wrote {}, {}, {} and {}",
-        best_file.display(),
-        png.display(),
-        summary_file.display(),
-        out.join("rapier_*.csv").display()
-    ));
-    Ok(())
+    })
 }
 
 /// The output folder: created if missing, its parent never.
