@@ -131,8 +131,7 @@ fn main() {
 pub fn run(mut a: Args) -> Result<()> {
     let clock = Instant::now();
     if a.quick {
-        a.max_evaluations = a.max_evaluations.min(60);
-        a.rapier_duration = a.rapier_duration.min(0.015);
+        reduce(&mut a);
     }
     let out = out_dir(a.out.as_deref())?;
     let (base, base_spec) = read_base(&a.base)?;
@@ -155,8 +154,7 @@ pub fn run(mut a: Args) -> Result<()> {
     designs.extend(searched_designs(&searches, &a.speeds)?);
     let optimised = designs[6].spec.clone();
     let best_file = out.join("optimised8.toml");
-    std::fs::write(&best_file, toml::to_string(&optimised)?)
-        .with_context(|| format!("writing {}", best_file.display()))?;
+    write(&best_file, toml::to_string(&optimised)?)?;
 
     // 3. The table and the plot.
     progress("the comparison");
@@ -179,8 +177,7 @@ pub fn run(mut a: Args) -> Result<()> {
 
     let summary = summary(&study, &designs, &searches, &best_file, rapier);
     let summary_file = out.join("summary.json");
-    std::fs::write(&summary_file, serde_json::to_string_pretty(&summary)?)
-        .with_context(|| format!("writing {}", summary_file.display()))?;
+    write(&summary_file, serde_json::to_string_pretty(&summary)?)?;
     progress(&format!(
         "wrote {}, {}, {} and {}",
         best_file.display(),
@@ -189,6 +186,17 @@ pub fn run(mut a: Args) -> Result<()> {
         out.join("rapier_*.csv").display()
     ));
     Ok(())
+}
+
+/// `--quick`: 60 designs per search, 15 ms in rapier.
+fn reduce(a: &mut Args) {
+    a.max_evaluations = a.max_evaluations.min(60);
+    a.rapier_duration = a.rapier_duration.min(0.015);
+}
+
+/// `contents` into `path`, an error naming the file.
+fn write(path: &Path, contents: String) -> Result<()> {
+    std::fs::write(path, contents).with_context(|| format!("writing {}", path.display()))
 }
 
 /// The uniform neck the study starts from, as a table (for the searches to vary) and as a
@@ -578,6 +586,7 @@ fn search(
     })
 }
 
+/// Both tables: every design at `speeds[i]`, then its worst over the speeds against the limit.
 fn print_table(
     designs: &[Design],
     speeds: &[f64],
@@ -585,22 +594,20 @@ fn print_table(
     fastest: f64,
     limit: f64,
 ) -> Result<()> {
-    let u = speeds[i];
+    print_at_speed(designs, speeds[i], i)?;
+    print_over_speeds(designs, speeds, fastest, limit);
+    Ok(())
+}
+
+/// Each design's links, body peaks and strokes at `u`, the `i`-th of the speeds.
+fn print_at_speed(designs: &[Design], u: f64, i: usize) -> Result<()> {
     println!(
         "\n  at {u} m/s          | k_s (N/m) | c_s (N s/m) | zeta | C_max body | t*_max | C_global | F_body (N) | stroke (mm) | worst link (mm)"
     );
-    let uniform = worst(&designs[3].metrics, OBJECTIVE);
     for d in designs {
         let m = &d.metrics[i];
         let p = d.spec.build()?.projectile;
         let (ks, cs, zeta) = series_link(p.chain());
-        let or_dash = |x: f64, digits: usize| {
-            if x.is_finite() {
-                format!("{x:.digits$}")
-            } else {
-                "-".into()
-            }
-        };
         println!(
             "  {:<20} | {:>9} | {:>11} | {:>4} | {:>10.4} | {:>6.3} | {:>8.4} | {:>10.2} | {:>11.3} | {:>15.3}",
             d.label,
@@ -615,15 +622,28 @@ fn print_table(
             m.max_compression * 1e3,
         );
     }
+    Ok(())
+}
+
+/// `x` with `digits` decimals, `-` where it is not finite (the links of a rigid projectile).
+fn or_dash(x: f64, digits: usize) -> String {
+    if x.is_finite() {
+        format!("{x:.digits$}")
+    } else {
+        "-".into()
+    }
+}
+
+/// Each design's worst objective over the speeds against the uniform neck's, and its stroke at
+/// `fastest` against the limit.
+fn print_over_speeds(designs: &[Design], speeds: &[f64], fastest: f64, limit: f64) {
     println!(
         "\n  over {speeds:?} m/s  | worst C_global (at m/s) | vs uniform N=8 | stroke at {fastest} m/s (mm) | limit {:.3} mm",
         limit * 1e3
     );
+    let uniform = worst(&designs[3].metrics, OBJECTIVE);
     for d in designs {
-        let (w, at) = d.metrics.iter().map(|m| (value(m, OBJECTIVE), m.u0)).fold(
-            (f64::NEG_INFINITY, f64::NAN),
-            |a, b| if b.0 > a.0 { b } else { a },
-        );
+        let (w, at) = worst_at(d);
         let stroke = stroke_at(d, speeds, fastest);
         println!(
             "  {:<20} | {:>14.4} ({:>3}) | {:>+12.1} % | {:>24.3} | {}",
@@ -640,7 +660,14 @@ fn print_table(
         );
     }
     println!();
-    Ok(())
+}
+
+/// A design's worst objective over the speeds, and the speed it is at.
+fn worst_at(d: &Design) -> (f64, f64) {
+    d.metrics.iter().map(|m| (value(m, OBJECTIVE), m.u0)).fold(
+        (f64::NEG_INFINITY, f64::NAN),
+        |a, b| if b.0 > a.0 { b } else { a },
+    )
 }
 
 /// The links in series (`k_s`, `c_s`) and the damping ratio of the two-body equivalent (the
@@ -666,19 +693,8 @@ fn plot(
     fastest: f64,
     limit: f64,
 ) -> Result<()> {
-    // t* up to 2.5 times the latest peak at `speed` (6 for the 60 deg nose), twice that for
-    // the stroke.
-    let i = designs[0]
-        .metrics
-        .iter()
-        .position(|m| m.u0 == speed)
-        .unwrap_or(0);
-    let t_end = (2.5
-        * designs
-            .iter()
-            .filter_map(|d| d.metrics[i].t_star_global_max_body)
-            .fold(1.0, f64::max))
-    .ceil();
+    // Twice the load's t* for the stroke.
+    let t_end = t_star_end(designs, speed);
     let mut load = Panel {
         title: format!("Body load, {beta} deg nose at {speed} m/s"),
         x_label: "t* = t U0 / h (-)".into(),
@@ -719,6 +735,21 @@ fn plot(
     load.legend = legend.clone();
     stroke.legend = legend;
     plot::draw(path, &[load, stroke], 1, 2)
+}
+
+/// The end of the load's t* axis: 2.5 times the latest peak at `speed` (6 for the 60 deg nose),
+/// rounded up.
+fn t_star_end(designs: &[&Design], speed: f64) -> f64 {
+    let i = designs[0]
+        .metrics
+        .iter()
+        .position(|m| m.u0 == speed)
+        .unwrap_or(0);
+    (2.5 * designs
+        .iter()
+        .filter_map(|d| d.metrics[i].t_star_global_max_body)
+        .fold(1.0, f64::max))
+    .ceil()
 }
 
 /// `(t*, value)` of a design at `u` up to `t_star_end`, sampled 200 times per h / U0.
