@@ -89,6 +89,9 @@ type Bounds<'a> = (&'a str, f64, f64);
 const OBJECTIVE: &str = "c_global_max_body";
 const STROKE: &str = "max_neck_compression";
 
+/// rapier's time step (s).
+const RAPIER_DT: f64 = 1e-5;
+
 /// One design of the comparison, at every speed.
 struct Design {
     label: &'static str,
@@ -779,7 +782,7 @@ fn rapier_drops(
     speed: f64,
     out: &Path,
 ) -> Result<serde_json::Value> {
-    let dt = 1e-5;
+    let dt = RAPIER_DT;
     let sc = at_speed(spec, speed).build()?;
     let chain = sc.projectile.chain().clone();
     let core = core_over(spec, a.rapier_duration);
@@ -844,13 +847,61 @@ fn oblique(
     csv: &Path,
     core: &dyn Fn(f64) -> Result<Metrics>,
 ) -> Result<serde_json::Value> {
-    let dt = 1e-5;
-    let duration = a.rapier_duration;
-    let chain = sc.projectile.chain();
-    let n = chain.len();
-    let h = sc.projectile.law().cone_height();
+    let mut drop = launch(a, sc, speed, sideways)?;
+    let peaks = fly(a, sc, &mut drop, csv)?;
+    let (u_axial, u_depth) = (drop.u_axial, drop.u_depth);
+    println!(
+        "  {} deg from vertical, {speed} m/s along the axis + {sideways} m/s sideways ({u_axial:.3} m/s axial, penetration at {u_depth:.3} m/s), bending {} N m/rad:",
+        a.tilt, a.bending
+    );
+    let m = core(u_axial)?;
+    let c1 = m.c_global_max_body.unwrap_or(f64::NAN);
+    print_oblique(&peaks, &m, u_axial);
+    for warning in drop.water.warnings() {
+        println!("    rapier: {warning}");
+    }
+    Ok(json!({
+        "tilt_deg": a.tilt,
+        "sideways": sideways,
+        "axial_speed": u_axial,
+        "penetration_speed": u_depth,
+        "bending_stiffness": a.bending,
+        "bending_damping": a.bending_damping,
+        "c_global_max_body_axial": peaks.c_max,
+        "t_star": peaks.c_t,
+        "c_max_body_transverse": peaks.c_tr,
+        "neck_shortening": peaks.short_max,
+        "bend_rear_to_nose_deg": peaks.bend_max,
+        "largest_link_bend_deg": peaks.link_max,
+        "core_c_global_max_body": c1,
+        "core_t_star_global_max_body": m.t_star_global_max_body,
+        "core_max_neck_compression": m.max_neck_compression,
+        "csv": csv,
+    }))
+}
+
+/// An oblique drop in rapier before its first step: the world, the water, the projectile, and
+/// the speeds its nose moves at.
+struct ObliqueDrop {
+    world: PhysicsWorld,
+    water: WaterEntryHook,
+    p: SegmentedProjectile,
+    /// The speed along the axis (m/s), the one the law is given.
+    u_axial: f64,
+    /// The speed the hook's penetration grows at (m/s).
+    u_depth: f64,
+}
+
+/// The projectile of `sc` with bending joints, its tip just above the water, tilted `a.tilt`
+/// from vertical and moving at `speed` along its axis plus `sideways` horizontally.
+fn launch(
+    a: &Args,
+    sc: &gannet_core::scenario::Scenario,
+    speed: f64,
+    sideways: f64,
+) -> Result<ObliqueDrop> {
     let mut world = PhysicsWorld::default();
-    world.integration_parameters.dt = dt;
+    world.integration_parameters.dt = RAPIER_DT;
     let g = sc.projectile.law().water().g;
     world.gravity = Vector::new(0.0, -g, 0.0);
     let mut water = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
@@ -866,16 +917,89 @@ fn oblique(
         .velocity(vel)
         .cross_flow_drag(1.0)
         .build(&mut world, &mut water)?;
+    Ok(ObliqueDrop {
+        world,
+        water,
+        p,
+        u_axial,
+        u_depth,
+    })
+}
+
+/// The largest values over an oblique drop after impact.
+#[derive(Default)]
+struct ObliquePeaks {
+    /// The axial body load's peak and its t*.
+    c_max: f64,
+    c_t: f64,
+    /// The transverse body load's peak.
+    c_tr: f64,
+    /// The neck's largest shortening (m).
+    short_max: f64,
+    /// The largest bend from the rear body to the nose, and of one link (deg).
+    bend_max: f64,
+    link_max: f64,
+}
+
+/// The drop stepped until `a.rapier_duration` after impact (or that and 10 ms without one),
+/// each step after impact a row of `csv`; the peaks.
+fn fly(
+    a: &Args,
+    sc: &gannet_core::scenario::Scenario,
+    drop: &mut ObliqueDrop,
+    csv: &Path,
+) -> Result<ObliquePeaks> {
+    let (dt, duration) = (RAPIER_DT, a.rapier_duration);
+    let (u_axial, u_depth) = (drop.u_axial, drop.u_depth);
+    let ObliqueDrop {
+        world, water, p, ..
+    } = drop;
+    let chain = sc.projectile.chain();
+    let n = chain.len();
+    let h = sc.projectile.law().cone_height();
     let q = sc.projectile.force_scale(u_axial);
     let m1 = chain.masses[0];
-    let centre = |w: &PhysicsWorld, i: usize| w.bodies[p.segments[i]].translation();
-    let axis = |w: &PhysicsWorld, i: usize| {
-        w.bodies[p.segments[i]]
-            .position()
-            .transform_vector(Vector::Y)
-    };
-    let length0 = (centre(&world, n - 1) - centre(&world, 0)).length();
+    let length0 = (centre(world, p, n - 1) - centre(world, p, 0)).length();
     let mut v_prev = world.bodies[p.rear].linvel();
+    let mut w = oblique_csv(csv)?;
+    let (mut t_impact, mut t) = (None::<f64>, 0.0);
+    let mut peaks = ObliquePeaks::default();
+    while t_impact.is_none_or(|t0| t - t0 < duration) && t < duration + 0.01 {
+        water.apply(world)?;
+        world.step();
+        t += dt;
+        let v_now = world.bodies[p.rear].linvel();
+        // What an accelerometer on the rear body reads, a - g: along its axis, against the entry.
+        let s = (v_now - v_prev) / dt - world.gravity;
+        v_prev = v_now;
+        let d = water.diagnostics(p.nose).unwrap_or_default();
+        if t_impact.is_none() && d.depth > 0.0 {
+            t_impact = Some(t - d.depth / u_depth);
+        }
+        let Some(t0) = t_impact else { continue };
+        let r = read_chain(world, p, n, s, length0);
+        let c = m1 * r.axial / q;
+        peaks.add(&r, c, (t - t0) * u_axial / h, m1 * r.transverse / q);
+        w.write_record(
+            [
+                t - t0,
+                (t - t0) * u_axial / h,
+                d.depth,
+                c,
+                m1 * r.transverse / q,
+                r.shortening,
+                r.bend,
+                r.link,
+            ]
+            .map(|x| format!("{x:.9e}")),
+        )?;
+    }
+    w.flush()?;
+    Ok(peaks)
+}
+
+/// The CSV of an oblique drop, its header written.
+fn oblique_csv(csv: &Path) -> Result<csv::Writer<std::fs::File>> {
     let mut w =
         csv::Writer::from_path(csv).with_context(|| format!("writing {}", csv.display()))?;
     w.write_record([
@@ -888,59 +1012,83 @@ fn oblique(
         "bend_rear_to_nose [deg]",
         "largest_link_bend [deg]",
     ])?;
-    let (mut t_impact, mut t) = (None::<f64>, 0.0);
-    let (mut c_max, mut c_t, mut c_tr, mut short_max, mut bend_max, mut link_max) =
-        (0.0f64, 0.0, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    let angle = |x: Vector, y: Vector| x.dot(y).clamp(-1.0, 1.0).acos().to_degrees();
-    while t_impact.is_none_or(|t0| t - t0 < duration) && t < duration + 0.01 {
-        water.apply(&mut world)?;
-        world.step();
-        t += dt;
-        let v_now = world.bodies[p.rear].linvel();
-        // What an accelerometer on the rear body reads, a - g: along its axis, against the entry.
-        let s = (v_now - v_prev) / dt - world.gravity;
-        v_prev = v_now;
-        let d = water.diagnostics(p.nose).unwrap_or_default();
-        if t_impact.is_none() && d.depth > 0.0 {
-            t_impact = Some(t - d.depth / u_depth);
-        }
-        let Some(t0) = t_impact else { continue };
-        let ax = axis(&world, 0);
-        let axial = -s.dot(ax);
-        let transverse = (s + ax * axial).length();
-        let shortening = length0 - (centre(&world, n - 1) - centre(&world, 0)).length();
-        let bend = angle(ax, axis(&world, n - 1));
-        let link = (0..n - 1)
-            .map(|i| angle(axis(&world, i), axis(&world, i + 1)))
-            .fold(0.0, f64::max);
-        let c = m1 * axial / q;
-        if c > c_max {
-            (c_max, c_t) = (c, (t - t0) * u_axial / h);
-        }
-        c_tr = c_tr.max(m1 * transverse / q);
-        short_max = short_max.max(shortening);
-        bend_max = bend_max.max(bend);
-        link_max = link_max.max(link);
-        w.write_record(
-            [
-                t - t0,
-                (t - t0) * u_axial / h,
-                d.depth,
-                c,
-                m1 * transverse / q,
-                shortening,
-                bend,
-                link,
-            ]
-            .map(|x| format!("{x:.9e}")),
-        )?;
+    Ok(w)
+}
+
+/// What the rear body's accelerometer and the chain's shape read at one step.
+struct ChainReading {
+    /// The rear body's acceleration along its axis, against the entry, and across it (m/s^2).
+    axial: f64,
+    transverse: f64,
+    /// The neck's shortening from `length0`, rear centre to nose centre (m).
+    shortening: f64,
+    /// The bend from the rear body to the nose, and the largest of one link (deg).
+    bend: f64,
+    link: f64,
+}
+
+/// The reading of `s`, the rear body's accelerometer, and of the shape of the chain of `n`
+/// segments.
+fn read_chain(
+    world: &PhysicsWorld,
+    p: &SegmentedProjectile,
+    n: usize,
+    s: Vector,
+    length0: f64,
+) -> ChainReading {
+    let ax = axis(world, p, 0);
+    let axial = -s.dot(ax);
+    ChainReading {
+        axial,
+        transverse: (s + ax * axial).length(),
+        shortening: length0 - (centre(world, p, n - 1) - centre(world, p, 0)).length(),
+        bend: angle(ax, axis(world, p, n - 1)),
+        link: (0..n - 1)
+            .map(|i| angle(axis(world, p, i), axis(world, p, i + 1)))
+            .fold(0.0, f64::max),
     }
-    w.flush()?;
-    println!(
-        "  {} deg from vertical, {speed} m/s along the axis + {sideways} m/s sideways ({u_axial:.3} m/s axial, penetration at {u_depth:.3} m/s), bending {} N m/rad:",
-        a.tilt, a.bending
-    );
-    let m = core(u_axial)?;
+}
+
+impl ObliquePeaks {
+    /// One step's reading, its axial load `c` at `t_star` and its transverse load `c_tr`.
+    fn add(&mut self, r: &ChainReading, c: f64, t_star: f64, c_tr: f64) {
+        if c > self.c_max {
+            (self.c_max, self.c_t) = (c, t_star);
+        }
+        self.c_tr = self.c_tr.max(c_tr);
+        self.short_max = self.short_max.max(r.shortening);
+        self.bend_max = self.bend_max.max(r.bend);
+        self.link_max = self.link_max.max(r.link);
+    }
+}
+
+/// Segment `i`'s centre.
+fn centre(w: &PhysicsWorld, p: &SegmentedProjectile, i: usize) -> Vector {
+    w.bodies[p.segments[i]].translation()
+}
+
+/// Segment `i`'s axis (its own y) in the world.
+fn axis(w: &PhysicsWorld, p: &SegmentedProjectile, i: usize) -> Vector {
+    w.bodies[p.segments[i]]
+        .position()
+        .transform_vector(Vector::Y)
+}
+
+/// The angle between two unit vectors (deg).
+fn angle(x: Vector, y: Vector) -> f64 {
+    x.dot(y).clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+/// The drop's peaks beside the 1-D model's `m` at `u_axial`.
+fn print_oblique(peaks: &ObliquePeaks, m: &Metrics, u_axial: f64) {
+    let &ObliquePeaks {
+        c_max,
+        c_t,
+        c_tr,
+        short_max,
+        bend_max,
+        link_max,
+    } = peaks;
     let c1 = m.c_global_max_body.unwrap_or(f64::NAN);
     println!(
         "    C_global body (axial) rapier {c_max:.4} at t* = {c_t:.3} / 1-D at {u_axial:.3} m/s {c1:.4} at t* = {:.3} ({:+.2} %); neck shortening {:.3} / {:.3} mm",
@@ -952,25 +1100,4 @@ fn oblique(
     println!(
         "    transverse body load C {c_tr:.4}; bending: rear body to nose up to {bend_max:.3} deg, one link up to {link_max:.3} deg"
     );
-    for warning in water.warnings() {
-        println!("    rapier: {warning}");
-    }
-    Ok(json!({
-        "tilt_deg": a.tilt,
-        "sideways": sideways,
-        "axial_speed": u_axial,
-        "penetration_speed": u_depth,
-        "bending_stiffness": a.bending,
-        "bending_damping": a.bending_damping,
-        "c_global_max_body_axial": c_max,
-        "t_star": c_t,
-        "c_max_body_transverse": c_tr,
-        "neck_shortening": short_max,
-        "bend_rear_to_nose_deg": bend_max,
-        "largest_link_bend_deg": link_max,
-        "core_c_global_max_body": c1,
-        "core_t_star_global_max_body": m.t_star_global_max_body,
-        "core_max_neck_compression": m.max_neck_compression,
-        "csv": csv,
-    }))
 }
