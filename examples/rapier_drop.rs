@@ -78,69 +78,86 @@ fn run(a: Args) -> anyhow::Result<()> {
     let buoyancy = Buoyancy::parse("--buoyancy", &a.buoyancy)?;
     let c = compare::paper_prototype(a.cone, spring, a.speed, a.dt, a.duration, buoyancy)
         .map_err(flagged)?;
-    let r = &c.scene;
     if a.json {
-        let v = serde_json::json!({
-            "c_max_body": c.c_max_body,
-            "t_star_max_body": c.t_star_max_body,
-            "peak_kind_body": c.core.peak_kind_body,
-            "c_max_nose": r.c_max_nose,
-            "t_star_max_nose": r.t_star_max_nose,
-            "u0": a.speed,
-            "beta_deg": a.cone,
-            "spring": spring.label(),
-            "dt": a.dt,
-            "buoyancy": buoyancy.label(),
-            "core": {
-                "c_max_body": c.core.c_max_body,
-                "t_star_max_body": c.core.t_star_max_body,
-            },
-            "relative_difference": {
-                "c_max_body": c.c_max_body_difference(),
-                "t_star_max_body": c.t_star_max_body_difference(),
-            },
-            "warnings": r.warnings,
-        });
-        println!("{v}");
+        println!("{}", drop_json(&a, spring, buoyancy, &c));
     } else {
-        let f = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:.5}"));
-        let pct = |x: Option<f64>| x.map_or("-".into(), |v| format!("{:+.2} %", 100.0 * v));
-        println!(
-            "rapier drop: beta = {} deg, {}, U0 = {} m/s, dt = {} s",
-            a.cone,
-            spring.label(),
-            a.speed,
-            a.dt
-        );
-        println!(
-            "  buoyancy {}: {}",
-            buoyancy.label(),
-            buoyancy.description()
-        );
-        println!(
-            "  C_max body {} at t* = {}",
-            f(c.c_max_body),
-            f(c.t_star_max_body)
-        );
-        println!(
-            "  C_max nose {} at t* = {}",
-            f(r.c_max_nose),
-            f(r.t_star_max_nose)
-        );
-        println!(
-            "core (the 1-D model, its buoyancy on the nose): C_max body {} at t* = {}",
-            f(c.core.c_max_body),
-            f(c.core.t_star_max_body)
-        );
-        println!(
-            "rapier ({} buoyancy) - core, relative: C_max body {}, t* {}",
-            buoyancy.label(),
-            pct(c.c_max_body_difference()),
-            pct(c.t_star_max_body_difference())
-        );
-        for w in &r.warnings {
-            println!("warning: {w}");
-        }
+        print_drop(&a, spring, buoyancy, &c);
     }
     Ok(())
+}
+
+/// `--json`: the keys of `gannet simulate --json` the drop measures, the core's body peak and
+/// the relative differences.
+fn drop_json(
+    a: &Args,
+    spring: Spring,
+    buoyancy: Buoyancy,
+    c: &compare::Comparison,
+) -> serde_json::Value {
+    let r = &c.scene;
+    serde_json::json!({
+        "c_max_body": c.c_max_body,
+        "t_star_max_body": c.t_star_max_body,
+        "peak_kind_body": c.core.peak_kind_body,
+        "c_max_nose": r.c_max_nose,
+        "t_star_max_nose": r.t_star_max_nose,
+        "u0": a.speed,
+        "beta_deg": a.cone,
+        "spring": spring.label(),
+        "dt": a.dt,
+        "buoyancy": buoyancy.label(),
+        "core": {
+            "c_max_body": c.core.c_max_body,
+            "t_star_max_body": c.core.t_star_max_body,
+        },
+        "relative_difference": {
+            "c_max_body": c.c_max_body_difference(),
+            "t_star_max_body": c.t_star_max_body_difference(),
+        },
+        "warnings": r.warnings,
+    })
+}
+
+/// The drop in lines: rapier's body and nose peaks, the core's body peak, their difference and
+/// the hook's warnings.
+fn print_drop(a: &Args, spring: Spring, buoyancy: Buoyancy, c: &compare::Comparison) {
+    let r = &c.scene;
+    let f = |x: Option<f64>| x.map_or("-".into(), |v| format!("{v:.5}"));
+    let pct = |x: Option<f64>| x.map_or("-".into(), |v| format!("{:+.2} %", 100.0 * v));
+    println!(
+        "rapier drop: beta = {} deg, {}, U0 = {} m/s, dt = {} s",
+        a.cone,
+        spring.label(),
+        a.speed,
+        a.dt
+    );
+    println!(
+        "  buoyancy {}: {}",
+        buoyancy.label(),
+        buoyancy.description()
+    );
+    println!(
+        "  C_max body {} at t* = {}",
+        f(c.c_max_body),
+        f(c.t_star_max_body)
+    );
+    println!(
+        "  C_max nose {} at t* = {}",
+        f(r.c_max_nose),
+        f(r.t_star_max_nose)
+    );
+    println!(
+        "core (the 1-D model, its buoyancy on the nose): C_max body {} at t* = {}",
+        f(c.core.c_max_body),
+        f(c.core.t_star_max_body)
+    );
+    println!(
+        "rapier ({} buoyancy) - core, relative: C_max body {}, t* {}",
+        buoyancy.label(),
+        pct(c.c_max_body_difference()),
+        pct(c.t_star_max_body_difference())
+    );
+    for w in &r.warnings {
+        println!("warning: {w}");
+    }
 }
