@@ -696,7 +696,7 @@ fn plot(
     fastest: f64,
     limit: f64,
 ) -> Result<()> {
-    // Twice the load's t* for the stroke.
+    // The load's t* axis; the stroke's is twice as long.
     let t_end = t_star_end(designs, speed);
     let mut load = Panel {
         title: format!("Body load, {beta} deg nose at {speed} m/s"),
