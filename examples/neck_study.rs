@@ -89,6 +89,9 @@ type Bounds<'a> = (&'a str, f64, f64);
 const OBJECTIVE: &str = "c_global_max_body";
 const STROKE: &str = "max_neck_compression";
 
+/// rapier's time step (s).
+const RAPIER_DT: f64 = 1e-5;
+
 /// One design of the comparison, at every speed.
 struct Design {
     label: &'static str,
@@ -108,6 +111,19 @@ struct Search {
     seconds: f64,
 }
 
+/// What the comparison and the summary share: the nose, the speeds and the stroke limit.
+struct Study<'a> {
+    beta: f64,
+    /// The speeds every design is run at (m/s).
+    speeds: &'a [f64],
+    /// The speed of the table's first columns, the plot and the rapier drop (m/s).
+    speed: f64,
+    /// The fastest of `speeds`, where the stroke is plotted (m/s).
+    fastest: f64,
+    /// The stroke limit on max_neck_compression (m).
+    limit: f64,
+}
+
 fn main() {
     if let Err(e) = run(Args::parse()) {
         eprintln!("error: {e:#}");
@@ -118,30 +134,13 @@ fn main() {
 pub fn run(mut a: Args) -> Result<()> {
     let clock = Instant::now();
     if a.quick {
-        a.max_evaluations = a.max_evaluations.min(60);
-        a.rapier_duration = a.rapier_duration.min(0.015);
+        reduce(&mut a);
     }
     let out = out_dir(a.out.as_deref())?;
-    let text = std::fs::read_to_string(&a.base)
-        .with_context(|| format!("reading {}", a.base.display()))?;
-    let base_spec =
-        ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", a.base.display()))?;
-    if base_spec.projectile.neck.is_none() {
-        bail!(
-            "{}: the study needs a [projectile.neck] design",
-            a.base.display()
-        );
-    }
-    let base: toml::Table = toml::from_str(&text)?;
+    let (base, base_spec) = read_base(&a.base)?;
     let beta = base_spec.beta_deg()?;
-    let speed = match (a.speed, base_spec.entry.speed) {
-        (Some(u), _) | (None, Some(u)) => u,
-        (None, None) => bail!("give --speed or entry.speed in {}", a.base.display()),
-    };
-    if a.speeds.is_empty() || a.speeds.iter().any(|u| !(u.is_finite() && *u > 0.0)) {
-        bail!("--speeds {:?}: positive speeds in m/s", a.speeds);
-    }
-    let fastest = a.speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let speed = drop_speed(&a, &base_spec)?;
+    let fastest = fastest(&a.speeds)?;
     let progress = |step: &str| println!("[{:5.1} s] {step}", clock.elapsed().as_secs_f64());
 
     // 1. The paper's N = 2 projectiles and the uniform neck, at every speed.
@@ -149,6 +148,102 @@ pub fn run(mut a: Args) -> Result<()> {
         "{beta} deg nose, speeds {:?} m/s: the paper's prototypes and the uniform neck",
         a.speeds
     ));
+    let mut designs = starting_designs(&base_spec, beta, speed, &a.speeds)?;
+    let limit = stroke_limit(a.limit, &designs[1], &a.speeds, fastest)?;
+
+    // 2. The searches.
+    let two_body = two_body(&base, &base_spec, beta)?;
+    let searches = searches(&a, &base, &two_body, limit, &progress)?;
+    designs.extend(searched_designs(&searches, &a.speeds)?);
+    let optimised = designs[6].spec.clone();
+    let best_file = out.join("optimised8.toml");
+    write(&best_file, toml::to_string(&optimised)?)?;
+
+    // 3. The table and the plot.
+    progress("the comparison");
+    let png = out.join("neck_study.png");
+    let study = Study {
+        beta,
+        speeds: &a.speeds,
+        speed,
+        fastest,
+        limit,
+    };
+    compare(&study, &designs, &optimised, &png)?;
+
+    // 4. rapier.
+    progress(&format!(
+        "rapier: the optimised design dropped vertically, then {} deg from vertical with bending joints",
+        a.tilt
+    ));
+    let rapier = rapier_drops(&a, &optimised, speed, &out)?;
+
+    let summary = summary(&study, &designs, &searches, &best_file, rapier);
+    let summary_file = out.join("summary.json");
+    write(&summary_file, serde_json::to_string_pretty(&summary)?)?;
+    progress(&format!(
+        "wrote {}, {}, {} and {}",
+        best_file.display(),
+        png.display(),
+        summary_file.display(),
+        out.join("rapier_*.csv").display()
+    ));
+    Ok(())
+}
+
+/// `--quick`: 60 designs per search, 15 ms in rapier.
+fn reduce(a: &mut Args) {
+    a.max_evaluations = a.max_evaluations.min(60);
+    a.rapier_duration = a.rapier_duration.min(0.015);
+}
+
+/// `contents` into `path`, an error naming the file.
+fn write(path: &Path, contents: String) -> Result<()> {
+    std::fs::write(path, contents).with_context(|| format!("writing {}", path.display()))
+}
+
+/// The uniform neck the study starts from, as a table (for the searches to vary) and as a
+/// scenario; an error unless it has a [projectile.neck].
+fn read_base(path: &Path) -> Result<(toml::Table, ScenarioSpec)> {
+    let text =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let spec = ScenarioSpec::from_toml(&text).with_context(|| format!("in {}", path.display()))?;
+    if spec.projectile.neck.is_none() {
+        bail!(
+            "{}: the study needs a [projectile.neck] design",
+            path.display()
+        );
+    }
+    let table: toml::Table = toml::from_str(&text)?;
+    Ok((table, spec))
+}
+
+/// The speed of the table's first columns, the plot and the rapier drop: `--speed`, else the
+/// base scenario's.
+fn drop_speed(a: &Args, base_spec: &ScenarioSpec) -> Result<f64> {
+    Ok(match (a.speed, base_spec.entry.speed) {
+        (Some(u), _) | (None, Some(u)) => u,
+        (None, None) => bail!("give --speed or entry.speed in {}", a.base.display()),
+    })
+}
+
+/// The fastest of the study's speeds, where the stroke limit is taken; an error unless every
+/// speed is positive.
+fn fastest(speeds: &[f64]) -> Result<f64> {
+    if speeds.is_empty() || speeds.iter().any(|u| !(u.is_finite() && *u > 0.0)) {
+        bail!("--speeds {:?}: positive speeds in m/s", speeds);
+    }
+    Ok(speeds.iter().copied().fold(f64::NEG_INFINITY, f64::max))
+}
+
+/// The paper's rigid, firm and soft N = 2 projectiles at `speed` and the uniform neck, each run
+/// at every speed.
+fn starting_designs(
+    base_spec: &ScenarioSpec,
+    beta: f64,
+    speed: f64,
+    speeds: &[f64],
+) -> Result<Vec<Design>> {
     let mut designs = vec![];
     for (label, spring, colour) in [
         // The project's colours for the paper's springs: rigid blue, firm orange, soft green.
@@ -159,7 +254,7 @@ pub fn run(mut a: Args) -> Result<()> {
         let spec = ScenarioSpec::prototype(beta, spring, speed);
         designs.push(Design {
             label,
-            metrics: at_speeds(&spec, &a.speeds)?,
+            metrics: at_speeds(&spec, speeds)?,
             spec,
             colour,
             drawn: true,
@@ -167,37 +262,36 @@ pub fn run(mut a: Args) -> Result<()> {
     }
     designs.push(Design {
         label: "uniform N=8",
-        metrics: at_speeds(&base_spec, &a.speeds)?,
+        metrics: at_speeds(base_spec, speeds)?,
         spec: base_spec.clone(),
         colour: Colour::Palette(3),
         drawn: true,
     });
-    let firm_stroke = stroke_at(&designs[1], &a.speeds, fastest);
-    let limit = a.limit.unwrap_or(firm_stroke);
+    Ok(designs)
+}
+
+/// The stroke limit: `--limit`, else the firm N = 2 spring's largest shortening at the fastest
+/// speed; printed with where it came from.
+fn stroke_limit(given: Option<f64>, firm: &Design, speeds: &[f64], fastest: f64) -> Result<f64> {
+    let firm_stroke = stroke_at(firm, speeds, fastest);
+    let limit = given.unwrap_or(firm_stroke);
     if !(limit.is_finite() && limit > 0.0) {
         bail!("--limit {limit}: a stroke in m > 0");
     }
     println!(
         "  stroke limit max_neck_compression <= {:.3} mm ({})",
         limit * 1e3,
-        if a.limit.is_some() {
+        if given.is_some() {
             "--limit".to_string()
         } else {
             format!("the firm N = 2 spring's at {fastest} m/s")
         }
     );
+    Ok(limit)
+}
 
-    // 2. The searches.
-    let k = ("projectile.neck.stiffness", 500.0, 20000.0);
-    let c = ("projectile.neck.damping", 0.0, 40.0);
-    let rk = ("projectile.neck.stiffness_profile.geometric", 0.1, 10.0);
-    let rc = ("projectile.neck.damping_profile.geometric", 0.1, 10.0);
-    let plans: [(&'static str, Vec<Bounds>); 3] = [
-        ("uniform, stiffness", vec![k]),
-        ("uniform, stiffness + damping", vec![k, c]),
-        ("profiled (optimised)", vec![k, c, rk, rc]),
-    ];
-    // The limit a profile can reach: the neck's mass on the head, one link at the body.
+/// The limit a profile can reach: the neck's mass on the head, one link at the body.
+fn two_body(base: &toml::Table, base_spec: &ScenarioSpec, beta: f64) -> Result<toml::Table> {
     let mut two_body = base.clone();
     let proto = gannet_core::presets::prototype(beta, Spring::Firm, 10.0)?;
     let neck = base_spec.projectile.neck.as_ref().expect("checked above");
@@ -209,6 +303,27 @@ pub fn run(mut a: Args) -> Result<()> {
     ] {
         gannet_core::scenario::set_path(&mut two_body, field, v)?;
     }
+    Ok(two_body)
+}
+
+/// The four searches, each reported in a line: the uniform neck's stiffness, its stiffness and
+/// damping, those and their profiles, then the two-body limit of a profile.
+fn searches(
+    a: &Args,
+    base: &toml::Table,
+    two_body: &toml::Table,
+    limit: f64,
+    progress: &dyn Fn(&str),
+) -> Result<Vec<Search>> {
+    let k = ("projectile.neck.stiffness", 500.0, 20000.0);
+    let c = ("projectile.neck.damping", 0.0, 40.0);
+    let rk = ("projectile.neck.stiffness_profile.geometric", 0.1, 10.0);
+    let rc = ("projectile.neck.damping_profile.geometric", 0.1, 10.0);
+    let plans: [(&'static str, Vec<Bounds>); 3] = [
+        ("uniform, stiffness", vec![k]),
+        ("uniform, stiffness + damping", vec![k, c]),
+        ("profiled (optimised)", vec![k, c, rk, rc]),
+    ];
     let mut searches = vec![];
     for (label, vars) in plans {
         progress(&format!(
@@ -217,14 +332,14 @@ pub fn run(mut a: Args) -> Result<()> {
             a.max_evaluations,
             a.speeds.len()
         ));
-        let s = search(label, &base, &vars, limit, &a.speeds, a.max_evaluations)?;
+        let s = search(label, base, &vars, limit, &a.speeds, a.max_evaluations)?;
         report(&s);
         searches.push(s);
     }
     progress("search \"two bodies, neck mass on the head\": the limit of a profile");
     let s = search(
         "two bodies, neck mass on the head, stiffness + damping",
-        &two_body,
+        two_body,
         &[k, c],
         limit,
         &a.speeds,
@@ -232,6 +347,13 @@ pub fn run(mut a: Args) -> Result<()> {
     )?;
     report(&s);
     searches.push(s);
+    Ok(searches)
+}
+
+/// The best design of each search, run at every speed: the optimised one (the third) and the
+/// uniform k+c drawn, the other two in the table only.
+fn searched_designs(searches: &[Search], speeds: &[f64]) -> Result<Vec<Design>> {
+    let mut designs = vec![];
     for (s, label, colour, drawn) in [
         (
             &searches[0],
@@ -251,46 +373,53 @@ pub fn run(mut a: Args) -> Result<()> {
         let spec = s.problem.scenario(&s.best.values, None)?;
         designs.push(Design {
             label,
-            metrics: at_speeds(&spec, &a.speeds)?,
+            metrics: at_speeds(&spec, speeds)?,
             spec,
             colour,
             drawn,
         });
     }
-    let optimised = designs[6].spec.clone();
-    let best_file = out.join("optimised8.toml");
-    std::fs::write(&best_file, toml::to_string(&optimised)?)
-        .with_context(|| format!("writing {}", best_file.display()))?;
+    Ok(designs)
+}
 
-    // 3. The table and the plot.
-    progress("the comparison");
-    let i_speed = a
-        .speeds
+/// The table, the optimised chain's links and the figure at `png`.
+fn compare(study: &Study, designs: &[Design], optimised: &ScenarioSpec, png: &Path) -> Result<()> {
+    let &Study {
+        beta,
+        speeds,
+        speed,
+        fastest,
+        limit,
+    } = study;
+    let i_speed = speeds
         .iter()
         .position(|&u| (u - speed).abs() < 1e-12)
         .context("--speed must be one of --speeds")?;
-    print_table(&designs, &a.speeds, i_speed, fastest, limit)?;
+    print_table(designs, speeds, i_speed, fastest, limit)?;
     let chain = optimised.build()?.projectile.chain().clone();
     println!(
         "  optimised chain: k_j = [{}] N/m, c_j = [{}] N s/m",
         list(&chain.stiffness, 0),
         list(&chain.damping, 2)
     );
-    let png = out.join("neck_study.png");
     let drawn: Vec<&Design> = designs.iter().filter(|d| d.drawn).collect();
-    plot(&png, &drawn, beta, speed, fastest, limit)?;
+    plot(png, &drawn, beta, speed, fastest, limit)
+}
 
-    // 4. rapier.
-    progress(&format!(
-        "rapier: the optimised design dropped vertically, then {} deg from vertical with bending joints",
-        a.tilt
-    ));
-    let rapier = rapier_drops(&a, &optimised, speed, &out)?;
-
-    let summary = json!({
-        "beta_deg": beta,
-        "speeds": a.speeds,
-        "speed": speed,
+/// `summary.json`: the study's settings, every design at every speed, every search's best design
+/// and the rapier drops.
+fn summary(
+    study: &Study,
+    designs: &[Design],
+    searches: &[Search],
+    best_file: &Path,
+    rapier: serde_json::Value,
+) -> serde_json::Value {
+    let limit = study.limit;
+    json!({
+        "beta_deg": study.beta,
+        "speeds": study.speeds,
+        "speed": study.speed,
         "objective": OBJECTIVE,
         "constraint": format!("{STROKE} <= {limit}"),
         "limit": limit,
@@ -314,18 +443,7 @@ pub fn run(mut a: Args) -> Result<()> {
         })).collect::<Vec<_>>(),
         "optimised_scenario": best_file,
         "rapier": rapier,
-    });
-    let summary_file = out.join("summary.json");
-    std::fs::write(&summary_file, serde_json::to_string_pretty(&summary)?)
-        .with_context(|| format!("writing {}", summary_file.display()))?;
-    progress(&format!(
-        "wrote {}, {}, {} and {}",
-        best_file.display(),
-        png.display(),
-        summary_file.display(),
-        out.join("rapier_*.csv").display()
-    ));
-    Ok(())
+    })
 }
 
 /// The output folder: created if missing, its parent never.
@@ -471,6 +589,7 @@ fn search(
     })
 }
 
+/// Both tables: every design at `speeds[i]`, then its worst over the speeds against the limit.
 fn print_table(
     designs: &[Design],
     speeds: &[f64],
@@ -478,22 +597,20 @@ fn print_table(
     fastest: f64,
     limit: f64,
 ) -> Result<()> {
-    let u = speeds[i];
+    print_at_speed(designs, speeds[i], i)?;
+    print_over_speeds(designs, speeds, fastest, limit);
+    Ok(())
+}
+
+/// Each design's links, body peaks and strokes at `u`, the `i`-th of the speeds.
+fn print_at_speed(designs: &[Design], u: f64, i: usize) -> Result<()> {
     println!(
         "\n  at {u} m/s          | k_s (N/m) | c_s (N s/m) | zeta | C_max body | t*_max | C_global | F_body (N) | stroke (mm) | worst link (mm)"
     );
-    let uniform = worst(&designs[3].metrics, OBJECTIVE);
     for d in designs {
         let m = &d.metrics[i];
         let p = d.spec.build()?.projectile;
         let (ks, cs, zeta) = series_link(p.chain());
-        let or_dash = |x: f64, digits: usize| {
-            if x.is_finite() {
-                format!("{x:.digits$}")
-            } else {
-                "-".into()
-            }
-        };
         println!(
             "  {:<20} | {:>9} | {:>11} | {:>4} | {:>10.4} | {:>6.3} | {:>8.4} | {:>10.2} | {:>11.3} | {:>15.3}",
             d.label,
@@ -508,15 +625,28 @@ fn print_table(
             m.max_compression * 1e3,
         );
     }
+    Ok(())
+}
+
+/// `x` with `digits` decimals, `-` where it is not finite (the links of a rigid projectile).
+fn or_dash(x: f64, digits: usize) -> String {
+    if x.is_finite() {
+        format!("{x:.digits$}")
+    } else {
+        "-".into()
+    }
+}
+
+/// Each design's worst objective over the speeds against the uniform neck's, and its stroke at
+/// `fastest` against the limit.
+fn print_over_speeds(designs: &[Design], speeds: &[f64], fastest: f64, limit: f64) {
     println!(
         "\n  over {speeds:?} m/s  | worst C_global (at m/s) | vs uniform N=8 | stroke at {fastest} m/s (mm) | limit {:.3} mm",
         limit * 1e3
     );
+    let uniform = worst(&designs[3].metrics, OBJECTIVE);
     for d in designs {
-        let (w, at) = d.metrics.iter().map(|m| (value(m, OBJECTIVE), m.u0)).fold(
-            (f64::NEG_INFINITY, f64::NAN),
-            |a, b| if b.0 > a.0 { b } else { a },
-        );
+        let (w, at) = worst_at(d);
         let stroke = stroke_at(d, speeds, fastest);
         println!(
             "  {:<20} | {:>14.4} ({:>3}) | {:>+12.1} % | {:>24.3} | {}",
@@ -533,7 +663,14 @@ fn print_table(
         );
     }
     println!();
-    Ok(())
+}
+
+/// A design's worst objective over the speeds, and the speed it is at.
+fn worst_at(d: &Design) -> (f64, f64) {
+    d.metrics.iter().map(|m| (value(m, OBJECTIVE), m.u0)).fold(
+        (f64::NEG_INFINITY, f64::NAN),
+        |a, b| if b.0 > a.0 { b } else { a },
+    )
 }
 
 /// The links in series (`k_s`, `c_s`) and the damping ratio of the two-body equivalent (the
@@ -559,19 +696,8 @@ fn plot(
     fastest: f64,
     limit: f64,
 ) -> Result<()> {
-    // t* up to 2.5 times the latest peak at `speed` (6 for the 60 deg nose), twice that for
-    // the stroke.
-    let i = designs[0]
-        .metrics
-        .iter()
-        .position(|m| m.u0 == speed)
-        .unwrap_or(0);
-    let t_end = (2.5
-        * designs
-            .iter()
-            .filter_map(|d| d.metrics[i].t_star_global_max_body)
-            .fold(1.0, f64::max))
-    .ceil();
+    // The load's t* axis; the stroke's is twice as long.
+    let t_end = t_star_end(designs, speed);
     let mut load = Panel {
         title: format!("Body load, {beta} deg nose at {speed} m/s"),
         x_label: "t* = t U0 / h (-)".into(),
@@ -614,6 +740,21 @@ fn plot(
     plot::draw(path, &[load, stroke], 1, 2)
 }
 
+/// The end of the load's t* axis: 2.5 times the latest peak at `speed` (6 for the 60 deg nose),
+/// rounded up.
+fn t_star_end(designs: &[&Design], speed: f64) -> f64 {
+    let i = designs[0]
+        .metrics
+        .iter()
+        .position(|m| m.u0 == speed)
+        .unwrap_or(0);
+    (2.5 * designs
+        .iter()
+        .filter_map(|d| d.metrics[i].t_star_global_max_body)
+        .fold(1.0, f64::max))
+    .ceil()
+}
+
 /// `(t*, value)` of a design at `u` up to `t_star_end`, sampled 200 times per h / U0.
 fn series(
     spec: &ScenarioSpec,
@@ -641,7 +782,7 @@ fn rapier_drops(
     speed: f64,
     out: &Path,
 ) -> Result<serde_json::Value> {
-    let dt = 1e-5;
+    let dt = RAPIER_DT;
     let sc = at_speed(spec, speed).build()?;
     let chain = sc.projectile.chain().clone();
     let core = core_over(spec, a.rapier_duration);
@@ -706,13 +847,61 @@ fn oblique(
     csv: &Path,
     core: &dyn Fn(f64) -> Result<Metrics>,
 ) -> Result<serde_json::Value> {
-    let dt = 1e-5;
-    let duration = a.rapier_duration;
-    let chain = sc.projectile.chain();
-    let n = chain.len();
-    let h = sc.projectile.law().cone_height();
+    let mut drop = launch(a, sc, speed, sideways)?;
+    let peaks = fly(a, sc, &mut drop, csv)?;
+    let (u_axial, u_depth) = (drop.u_axial, drop.u_depth);
+    println!(
+        "  {} deg from vertical, {speed} m/s along the axis + {sideways} m/s sideways ({u_axial:.3} m/s axial, penetration at {u_depth:.3} m/s), bending {} N m/rad:",
+        a.tilt, a.bending
+    );
+    let m = core(u_axial)?;
+    let c1 = m.c_global_max_body.unwrap_or(f64::NAN);
+    print_oblique(&peaks, &m, u_axial);
+    for warning in drop.water.warnings() {
+        println!("    rapier: {warning}");
+    }
+    Ok(json!({
+        "tilt_deg": a.tilt,
+        "sideways": sideways,
+        "axial_speed": u_axial,
+        "penetration_speed": u_depth,
+        "bending_stiffness": a.bending,
+        "bending_damping": a.bending_damping,
+        "c_global_max_body_axial": peaks.c_max,
+        "t_star": peaks.c_t,
+        "c_max_body_transverse": peaks.c_tr,
+        "neck_shortening": peaks.short_max,
+        "bend_rear_to_nose_deg": peaks.bend_max,
+        "largest_link_bend_deg": peaks.link_max,
+        "core_c_global_max_body": c1,
+        "core_t_star_global_max_body": m.t_star_global_max_body,
+        "core_max_neck_compression": m.max_neck_compression,
+        "csv": csv,
+    }))
+}
+
+/// An oblique drop in rapier before its first step: the world, the water, the projectile, and
+/// the speeds its nose moves at.
+struct ObliqueDrop {
+    world: PhysicsWorld,
+    water: WaterEntryHook,
+    p: SegmentedProjectile,
+    /// The speed along the axis (m/s), the one the law is given.
+    u_axial: f64,
+    /// The speed the hook's penetration grows at (m/s).
+    u_depth: f64,
+}
+
+/// The projectile of `sc` with bending joints, its tip just above the water, tilted `a.tilt`
+/// from vertical and moving at `speed` along its axis plus `sideways` horizontally.
+fn launch(
+    a: &Args,
+    sc: &gannet_core::scenario::Scenario,
+    speed: f64,
+    sideways: f64,
+) -> Result<ObliqueDrop> {
     let mut world = PhysicsWorld::default();
-    world.integration_parameters.dt = dt;
+    world.integration_parameters.dt = RAPIER_DT;
     let g = sc.projectile.law().water().g;
     world.gravity = Vector::new(0.0, -g, 0.0);
     let mut water = WaterEntryHook::new(Water::surface(Vector::ZERO, Vector::Y));
@@ -728,16 +917,89 @@ fn oblique(
         .velocity(vel)
         .cross_flow_drag(1.0)
         .build(&mut world, &mut water)?;
+    Ok(ObliqueDrop {
+        world,
+        water,
+        p,
+        u_axial,
+        u_depth,
+    })
+}
+
+/// The largest values over an oblique drop after impact.
+#[derive(Default)]
+struct ObliquePeaks {
+    /// The axial body load's peak and its t*.
+    c_max: f64,
+    c_t: f64,
+    /// The transverse body load's peak.
+    c_tr: f64,
+    /// The neck's largest shortening (m).
+    short_max: f64,
+    /// The largest bend from the rear body to the nose, and of one link (deg).
+    bend_max: f64,
+    link_max: f64,
+}
+
+/// The drop stepped until `a.rapier_duration` after impact (or that and 10 ms without one),
+/// each step after impact a row of `csv`; the peaks.
+fn fly(
+    a: &Args,
+    sc: &gannet_core::scenario::Scenario,
+    drop: &mut ObliqueDrop,
+    csv: &Path,
+) -> Result<ObliquePeaks> {
+    let (dt, duration) = (RAPIER_DT, a.rapier_duration);
+    let (u_axial, u_depth) = (drop.u_axial, drop.u_depth);
+    let ObliqueDrop {
+        world, water, p, ..
+    } = drop;
+    let chain = sc.projectile.chain();
+    let n = chain.len();
+    let h = sc.projectile.law().cone_height();
     let q = sc.projectile.force_scale(u_axial);
     let m1 = chain.masses[0];
-    let centre = |w: &PhysicsWorld, i: usize| w.bodies[p.segments[i]].translation();
-    let axis = |w: &PhysicsWorld, i: usize| {
-        w.bodies[p.segments[i]]
-            .position()
-            .transform_vector(Vector::Y)
-    };
-    let length0 = (centre(&world, n - 1) - centre(&world, 0)).length();
+    let length0 = (centre(world, p, n - 1) - centre(world, p, 0)).length();
     let mut v_prev = world.bodies[p.rear].linvel();
+    let mut w = oblique_csv(csv)?;
+    let (mut t_impact, mut t) = (None::<f64>, 0.0);
+    let mut peaks = ObliquePeaks::default();
+    while t_impact.is_none_or(|t0| t - t0 < duration) && t < duration + 0.01 {
+        water.apply(world)?;
+        world.step();
+        t += dt;
+        let v_now = world.bodies[p.rear].linvel();
+        // What an accelerometer on the rear body reads, a - g: along its axis, against the entry.
+        let s = (v_now - v_prev) / dt - world.gravity;
+        v_prev = v_now;
+        let d = water.diagnostics(p.nose).unwrap_or_default();
+        if t_impact.is_none() && d.depth > 0.0 {
+            t_impact = Some(t - d.depth / u_depth);
+        }
+        let Some(t0) = t_impact else { continue };
+        let r = read_chain(world, p, n, s, length0);
+        let c = m1 * r.axial / q;
+        peaks.add(&r, c, (t - t0) * u_axial / h, m1 * r.transverse / q);
+        w.write_record(
+            [
+                t - t0,
+                (t - t0) * u_axial / h,
+                d.depth,
+                c,
+                m1 * r.transverse / q,
+                r.shortening,
+                r.bend,
+                r.link,
+            ]
+            .map(|x| format!("{x:.9e}")),
+        )?;
+    }
+    w.flush()?;
+    Ok(peaks)
+}
+
+/// The CSV of an oblique drop, its header written.
+fn oblique_csv(csv: &Path) -> Result<csv::Writer<std::fs::File>> {
     let mut w =
         csv::Writer::from_path(csv).with_context(|| format!("writing {}", csv.display()))?;
     w.write_record([
@@ -750,59 +1012,83 @@ fn oblique(
         "bend_rear_to_nose [deg]",
         "largest_link_bend [deg]",
     ])?;
-    let (mut t_impact, mut t) = (None::<f64>, 0.0);
-    let (mut c_max, mut c_t, mut c_tr, mut short_max, mut bend_max, mut link_max) =
-        (0.0f64, 0.0, 0.0f64, 0.0f64, 0.0f64, 0.0f64);
-    let angle = |x: Vector, y: Vector| x.dot(y).clamp(-1.0, 1.0).acos().to_degrees();
-    while t_impact.is_none_or(|t0| t - t0 < duration) && t < duration + 0.01 {
-        water.apply(&mut world)?;
-        world.step();
-        t += dt;
-        let v_now = world.bodies[p.rear].linvel();
-        // What an accelerometer on the rear body reads, a - g: along its axis, against the entry.
-        let s = (v_now - v_prev) / dt - world.gravity;
-        v_prev = v_now;
-        let d = water.diagnostics(p.nose).unwrap_or_default();
-        if t_impact.is_none() && d.depth > 0.0 {
-            t_impact = Some(t - d.depth / u_depth);
-        }
-        let Some(t0) = t_impact else { continue };
-        let ax = axis(&world, 0);
-        let axial = -s.dot(ax);
-        let transverse = (s + ax * axial).length();
-        let shortening = length0 - (centre(&world, n - 1) - centre(&world, 0)).length();
-        let bend = angle(ax, axis(&world, n - 1));
-        let link = (0..n - 1)
-            .map(|i| angle(axis(&world, i), axis(&world, i + 1)))
-            .fold(0.0, f64::max);
-        let c = m1 * axial / q;
-        if c > c_max {
-            (c_max, c_t) = (c, (t - t0) * u_axial / h);
-        }
-        c_tr = c_tr.max(m1 * transverse / q);
-        short_max = short_max.max(shortening);
-        bend_max = bend_max.max(bend);
-        link_max = link_max.max(link);
-        w.write_record(
-            [
-                t - t0,
-                (t - t0) * u_axial / h,
-                d.depth,
-                c,
-                m1 * transverse / q,
-                shortening,
-                bend,
-                link,
-            ]
-            .map(|x| format!("{x:.9e}")),
-        )?;
+    Ok(w)
+}
+
+/// What the rear body's accelerometer and the chain's shape read at one step.
+struct ChainReading {
+    /// The rear body's acceleration along its axis, against the entry, and across it (m/s^2).
+    axial: f64,
+    transverse: f64,
+    /// The neck's shortening from `length0`, rear centre to nose centre (m).
+    shortening: f64,
+    /// The bend from the rear body to the nose, and the largest of one link (deg).
+    bend: f64,
+    link: f64,
+}
+
+/// The reading of `s`, the rear body's accelerometer, and of the shape of the chain of `n`
+/// segments.
+fn read_chain(
+    world: &PhysicsWorld,
+    p: &SegmentedProjectile,
+    n: usize,
+    s: Vector,
+    length0: f64,
+) -> ChainReading {
+    let ax = axis(world, p, 0);
+    let axial = -s.dot(ax);
+    ChainReading {
+        axial,
+        transverse: (s + ax * axial).length(),
+        shortening: length0 - (centre(world, p, n - 1) - centre(world, p, 0)).length(),
+        bend: angle(ax, axis(world, p, n - 1)),
+        link: (0..n - 1)
+            .map(|i| angle(axis(world, p, i), axis(world, p, i + 1)))
+            .fold(0.0, f64::max),
     }
-    w.flush()?;
-    println!(
-        "  {} deg from vertical, {speed} m/s along the axis + {sideways} m/s sideways ({u_axial:.3} m/s axial, penetration at {u_depth:.3} m/s), bending {} N m/rad:",
-        a.tilt, a.bending
-    );
-    let m = core(u_axial)?;
+}
+
+impl ObliquePeaks {
+    /// One step's reading, its axial load `c` at `t_star` and its transverse load `c_tr`.
+    fn add(&mut self, r: &ChainReading, c: f64, t_star: f64, c_tr: f64) {
+        if c > self.c_max {
+            (self.c_max, self.c_t) = (c, t_star);
+        }
+        self.c_tr = self.c_tr.max(c_tr);
+        self.short_max = self.short_max.max(r.shortening);
+        self.bend_max = self.bend_max.max(r.bend);
+        self.link_max = self.link_max.max(r.link);
+    }
+}
+
+/// Segment `i`'s centre.
+fn centre(w: &PhysicsWorld, p: &SegmentedProjectile, i: usize) -> Vector {
+    w.bodies[p.segments[i]].translation()
+}
+
+/// Segment `i`'s axis (its own y) in the world.
+fn axis(w: &PhysicsWorld, p: &SegmentedProjectile, i: usize) -> Vector {
+    w.bodies[p.segments[i]]
+        .position()
+        .transform_vector(Vector::Y)
+}
+
+/// The angle between two unit vectors (deg).
+fn angle(x: Vector, y: Vector) -> f64 {
+    x.dot(y).clamp(-1.0, 1.0).acos().to_degrees()
+}
+
+/// The drop's peaks beside the 1-D model's `m` at `u_axial`.
+fn print_oblique(peaks: &ObliquePeaks, m: &Metrics, u_axial: f64) {
+    let &ObliquePeaks {
+        c_max,
+        c_t,
+        c_tr,
+        short_max,
+        bend_max,
+        link_max,
+    } = peaks;
     let c1 = m.c_global_max_body.unwrap_or(f64::NAN);
     println!(
         "    C_global body (axial) rapier {c_max:.4} at t* = {c_t:.3} / 1-D at {u_axial:.3} m/s {c1:.4} at t* = {:.3} ({:+.2} %); neck shortening {:.3} / {:.3} mm",
@@ -814,25 +1100,4 @@ fn oblique(
     println!(
         "    transverse body load C {c_tr:.4}; bending: rear body to nose up to {bend_max:.3} deg, one link up to {link_max:.3} deg"
     );
-    for warning in water.warnings() {
-        println!("    rapier: {warning}");
-    }
-    Ok(json!({
-        "tilt_deg": a.tilt,
-        "sideways": sideways,
-        "axial_speed": u_axial,
-        "penetration_speed": u_depth,
-        "bending_stiffness": a.bending,
-        "bending_damping": a.bending_damping,
-        "c_global_max_body_axial": c_max,
-        "t_star": c_t,
-        "c_max_body_transverse": c_tr,
-        "neck_shortening": short_max,
-        "bend_rear_to_nose_deg": bend_max,
-        "largest_link_bend_deg": link_max,
-        "core_c_global_max_body": c1,
-        "core_t_star_global_max_body": m.t_star_global_max_body,
-        "core_max_neck_compression": m.max_neck_compression,
-        "csv": csv,
-    }))
 }
