@@ -181,9 +181,12 @@ def _run(
     return rows
 
 
-#: The runs :class:`_Check` builds in one call: a few milliseconds of a 1-D sweep's, so that
-#: it stops soon when told.
+#: The runs :class:`_Check` builds in one call at least: a few milliseconds of a 1-D sweep's,
+#: so that it stops soon when told; and at most this many calls, each of which reads the sweep
+#: again (a grid of one long list is as long as the sweep: the calls then cost in all a few
+#: times reading it, not runs / 1024 times).
 CHECK_RUNS_PER_CALL = 1024
+CHECK_CALLS = 64
 
 
 class _Check(threading.Thread):
@@ -203,10 +206,11 @@ class _Check(threading.Thread):
     def run(self) -> None:
         _lowest_priority()
         try:
-            for at in range(0, self._runs, CHECK_RUNS_PER_CALL):
+            step = max(CHECK_RUNS_PER_CALL, -(-self._runs // CHECK_CALLS))
+            for at in range(0, self._runs, step):
                 if self._halted.is_set():
                     return
-                _gannet.sweep_check(self._spec_json, at, at + CHECK_RUNS_PER_CALL)
+                _gannet.sweep_check(self._spec_json, at, at + step)
         except ScenarioError as e:  # a bad run: the caller's thread raises it
             self.error = e
             if not self._halted.is_set():

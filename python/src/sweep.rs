@@ -97,12 +97,15 @@ fn read(
     spec_json: Option<&str>,
     engine: Option<String>,
 ) -> Result<SweepSpec> {
+    // Named as the Python argument (`engine=`), not the CLI's flag.
+    if let Some(e) = &engine {
+        Engine::parse(e).map_err(|err| anyhow!("engine: {err}"))?;
+    }
     match spec_json {
         Some(text) => {
             let mut spec = SweepSpec::from_toml(&toml::to_string(&table(text)?)?)?;
-            if let Some(e) = engine {
-                Engine::parse(&e).map_err(|err| anyhow!("engine: {err}"))?;
-                spec.engine = Some(e);
+            if engine.is_some() {
+                spec.engine = engine;
             }
             Ok(spec)
         }

@@ -250,6 +250,20 @@ def test_a_folder_in_a_missing_one_is_refused_as_the_cli_s_out(client, cli, tmp_
     assert not (tmp_path / "missing").exists()
 
 
+@pytest.mark.parametrize("runs", [600, 100_000])
+def test_the_client_s_check_covers_every_run_in_few_calls(client, monkeypatch, runs):
+    calls = []
+    monkeypatch.setattr(
+        gannet.dask._gannet, "sweep_check", lambda s, a, b: calls.append((a, b)) or b - a
+    )
+    check = gannet.dask._Check(client, "{}", runs, [])
+    check.start()
+    check.join(timeout=60)
+    assert calls[0][0] == 0 and calls[-1][1] >= runs
+    assert all(b == c for (_, b), (c, _) in zip(calls, calls[1:])), "in order, each run once"
+    assert len(calls) <= gannet.dask.CHECK_CALLS, "the sweep read a bounded number of times"
+
+
 def test_without_a_client_a_local_cluster_runs_it(expected):
     small = {**SPEC, "grid": {"nose.beta_deg": [45, 60], "entry.speed": [2.2, 5.4]}}
     pdt.assert_frame_equal(gannet.dask.sweep(small), gannet.sweep(small), check_exact=True)

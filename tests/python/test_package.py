@@ -293,3 +293,7 @@ def test_engine_replaces_the_sweep_s_own_and_the_1d_engine_refuses_3d_fields(cli
         gannet.sweep(RAPIER, engine="1d")
     with pytest.raises(gannet.ScenarioError, match="one of 1d, rapier"):
         gannet.sweep(RAPIER, engine="3d")
+    # A file's sweep too, its error naming the argument, not the CLI's flag.
+    with pytest.raises(gannet.ScenarioError) as e:
+        gannet.sweep(EXAMPLES / "sweep.toml", engine="3d")
+    assert str(e.value).startswith('engine: invalid engine: "3d"'), e.value
