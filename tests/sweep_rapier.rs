@@ -327,3 +327,29 @@ fn agree(rapier: &Results, one_d: &Results, i: usize, tolerance: &[(&str, f64)])
         );
     }
 }
+
+#[test]
+fn a_sweep_of_3d_cases_draws_its_peaks_against_each_3d_field_it_varies() {
+    let dir = scratch("sweep_rapier_figures");
+    let example = concat!(env!("CARGO_MANIFEST_DIR"), "/examples/sweep_rapier.toml");
+    let out = dir.join("out");
+    let o = gannet(&["sweep", example, "--out", out.to_str().unwrap()]);
+    let said = String::from_utf8(o.stdout).unwrap();
+    assert!(o.status.success(), "{said}");
+    // The example varies the tilt and the bending stiffness; its sideways speed is one value.
+    for (f, drawn) in [
+        ("peaks_vs_tilt_deg.png", true),
+        ("peaks_vs_k_bending.png", true),
+        ("peaks_vs_v_side.png", false),
+    ] {
+        let png = std::fs::read(out.join(f)).ok();
+        assert_eq!(png.is_some(), drawn, "{f}: {said}");
+        if let Some(png) = png {
+            assert!(
+                png.starts_with(b"\x89PNG\r\n\x1a\n") && png.len() > 10_000,
+                "{f}"
+            );
+            assert!(said.contains(f), "{said}");
+        }
+    }
+}

@@ -47,10 +47,10 @@ def sweep(
 ) -> Tuple[bytes, List[str], bytes]:
     """The sweep's results.csv (with ``runs`` ``(start, end, step)``, of the runs
     ``range(start, end, step)`` only, in that order; with ``engine``, ``"1d"`` or
-    ``"rapier"``, its cases dropped there, as ``--engine``) in columns: the CSV text of its text columns (the swept
-    fields and ``peak_kind_body``), the names of its metric columns, and their values as
-    little-endian float64 bytes, one column after another, each the number results.csv's text
-    reads back to (NaN where it is empty)."""
+    ``"rapier"``, its cases dropped there, as ``--engine``) in columns: the CSV text of its
+    text columns (the swept fields and ``peak_kind_body``), the names of its metric columns,
+    and their values as little-endian float64 bytes, one column after another, each the
+    number results.csv's text reads back to (NaN where it is empty)."""
 
 def sweep_read(
     path: Optional[str] = None, spec_json: Optional[str] = None, engine: Optional[str] = None

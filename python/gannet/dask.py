@@ -1,6 +1,7 @@
 """Sweeps on a dask.distributed cluster: :func:`sweep` deals a sweep's runs into batches
-(:func:`_split`), runs each batch as one task on the workers and joins their rows in order, so that the DataFrame equals the one :func:`gannet.sweep`
-and the CLI's results.csv give, each run once.
+(:func:`_split`), runs each batch as one task on the workers and puts their rows back in the
+sweep's order, so that the DataFrame equals the one :func:`gannet.sweep` and the CLI's
+results.csv give, each run once.
 
 A worker that dies mid-sweep loses only its batches in flight, which the scheduler runs again
 elsewhere; a batch's rows are kept once, by its index. With ``out``, each finished batch is
@@ -29,7 +30,8 @@ __all__ = ["sweep", "local_cluster"]
 
 #: Batches per worker when the caller names no count: enough for the scheduler to balance
 #: uneven runs and to lose little to a dead worker, few enough that a task's overhead (about
-#: a millisecond) stays small beside a batch of 30-microsecond drops.
+#: two milliseconds of a worker's: on 2 workers and the 20,000-drop benchmark, 32 and 64
+#: batches took 6 and 18 % longer than 16, and 8 took 3 % longer) stays small beside a batch.
 BATCHES_PER_WORKER = 8
 
 #: What a resumable folder keeps beside the batches: the sweep and how it was split.
@@ -68,8 +70,9 @@ def sweep(
     of one single-threaded worker process per core runs the sweep and is closed after it.
     ``batches`` is the number of tasks (default: 8 per worker, at most one per run). With
     ``out``, a folder (made if missing, in an existing one, as the CLI's ``--out``), the
-    finished batches are kept there and a later call resumes from them. ``engine`` replaces the sweep's own, as :func:`gannet.sweep`'s: with
-    ``"rapier"`` each case is a 3-D drop of milliseconds, where a cluster pays off."""
+    finished batches are kept there and a later call resumes from them. ``engine`` replaces
+    the sweep's own, as :func:`gannet.sweep`'s: with ``"rapier"`` each case is a 3-D drop of
+    milliseconds, where a cluster pays off."""
     if batches is not None and (not isinstance(batches, int) or batches < 1):
         raise ValueError(f"batches = {batches!r}: allowed a whole number of at least 1")
     path, spec = _sweep_source(path_or_spec)

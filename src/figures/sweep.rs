@@ -1,13 +1,15 @@
 //! The paper's Figs. 7 to 10 over the runs of a sweep (or the paper's study): the peaks against
 //! `omega0 h / U0`, the energy against the depth, the impulse and the jerk against `U0`; each
-//! design drawn in the look [`super::style::Styler`] gives it.
+//! design drawn in the look [`super::style::Styler`] gives it. For a sweep of 3-D cases, the
+//! peaks against each 3-D field it varies ([`peaks_vs`]).
 
 use std::path::Path;
 
 use anyhow::Result;
+use gannet_core::declare::quantity::Quantity;
 use gannet_core::metrics::Metrics;
 
-use super::plot::{self, Colour, LegendEntry, Look, Panel, Rule, Series};
+use super::plot::{self, COLOURS, Colour, Dash, LegendEntry, Look, Marker, Panel, Rule, Series};
 use super::style::Styler;
 use crate::study::energy::EnergyTrace;
 use crate::study::sweep::RunResult;
@@ -191,6 +193,96 @@ pub fn fig10(runs: &[&RunResult], path: &Path) -> Result<()> {
     ];
     shared_x(&mut panels);
     plot::draw(path, &panels, 1, 2)
+}
+
+/// The peaks against the 3-D field `q` (one of [`gannet_core::scenario::THREE_D`]: a tilt, a
+/// sideways speed, a bending stiffness, ...), for a sweep that varies it, where Figs. 7, 9 and
+/// 10 put every value of it at one x: C_max of the body (a) and the nose (b), the body's J* (c,
+/// log axis) and its impulse (d), one curve per run of the sweep's other settings. Not one of
+/// the paper's figures: the paper has no 3-D entries.
+pub fn peaks_vs(runs: &[&RunResult], q: &Quantity, path: &Path) -> Result<()> {
+    type Get = fn(&Metrics) -> Option<f64>;
+    let quantities: [(&str, &str, Get, bool); 4] = [
+        ("a) body peak", "C_max body (-)", |m| m.c_max_body, false),
+        ("b) nose peak", "C_max nose (-)", |m| m.c_max_nose, false),
+        ("c) body jerk", "J* body (s/m)", |m| m.jerk_star_body, true),
+        (
+            "d) body impulse",
+            "I = int m1 f1 dt (N s)",
+            |m| m.impulse_body,
+            false,
+        ),
+    ];
+    let others = |r: &RunResult| format!("{} {}", r.spring(), r.label(|k| k != q.key));
+    let mut keys: Vec<String> = vec![];
+    for r in runs {
+        if !keys.contains(&others(r)) {
+            keys.push(others(r));
+        }
+    }
+    let look = |i: usize| Look {
+        colour: Colour::Palette(i % COLOURS),
+        line: Some(Dash::ALL[(i / COLOURS) % Dash::ALL.len()]),
+        marker: Some(Marker::nth(0)),
+    };
+    let legend: Vec<LegendEntry> = keys
+        .iter()
+        .enumerate()
+        .map(|(i, k)| LegendEntry::new(k.clone(), look(i)))
+        .collect();
+    let mut panels: Vec<Panel> = quantities
+        .iter()
+        .map(|&(name, y, get, log_y)| Panel {
+            title: format!("{name} vs {}", q.key),
+            x_label: format!("{} ({})", q.key, q.unit),
+            y_label: y.into(),
+            series: keys
+                .iter()
+                .enumerate()
+                .map(|(i, k)| {
+                    let mine: Vec<&RunResult> =
+                        runs.iter().copied().filter(|r| others(r) == *k).collect();
+                    Series::new(k.clone(), points_over(&mine, q, get), look(i))
+                })
+                .collect(),
+            log_y,
+            legend: legend.clone(),
+            ..Default::default()
+        })
+        .collect();
+    shared_x(&mut panels);
+    plot::draw(path, &panels, 2, 2)
+}
+
+/// `get` of each of `runs` against its value of the 3-D field `q`, in order of `q`.
+fn points_over(
+    runs: &[&RunResult],
+    q: &Quantity,
+    get: fn(&Metrics) -> Option<f64>,
+) -> Vec<(f64, f64)> {
+    let mut pts: Vec<(f64, f64)> = runs
+        .iter()
+        .filter_map(|r| Some((r.scenario.three_d.value(q)?, get(&r.metrics)?)))
+        .collect();
+    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
+    pts
+}
+
+/// The 3-D fields the runs take two values of at least: what [`peaks_vs`] has a figure of.
+pub fn varied_three_d(runs: &[&RunResult]) -> Vec<&'static Quantity> {
+    gannet_core::scenario::THREE_D
+        .iter()
+        .copied()
+        .filter(|q| {
+            let mut v: Vec<f64> = runs
+                .iter()
+                .filter_map(|r| r.scenario.three_d.value(q))
+                .collect();
+            v.sort_by(f64::total_cmp);
+            v.dedup();
+            v.len() > 1
+        })
+        .collect()
 }
 
 /// Fig. 8: the energy against the nose depth up to `depth_max`, over `E0`: a) kinetic + spring,

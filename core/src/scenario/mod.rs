@@ -27,7 +27,7 @@ pub use fit_table::FIT_TABLE_KEY;
 pub use per_link::PerLink;
 pub use spec::{EntrySpec, NoseSpec, ProjectileSpec, RunSpec, SPRING_KEY, ScenarioSpec, WaterSpec};
 pub use sweep::{MAX_SWEEP_RUNS, SweepRun, SweepSpec, set_path};
-pub use three_d::{Engine, ThreeD};
+pub use three_d::{Engine, THREE_D, ThreeD};
 
 #[cfg(test)]
 mod tests;

@@ -37,6 +37,17 @@ impl Engine {
     }
 }
 
+/// The fields only the rapier scene takes, each by its quantity, in the order [`ThreeD`]
+/// holds them: what a sweep of 3-D cases varies, and what its figures put on their x axis.
+pub static THREE_D: [&Quantity; 6] = [
+    &TILT,
+    &SIDEWAYS_SPEED,
+    &BENDING_STIFFNESS,
+    &BENDING_DAMPING,
+    &CROSS_FLOW_DRAG,
+    &RAPIER_TIME_STEP,
+];
+
 /// A scenario's fields that only the rapier scene takes, checked.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ThreeD {
@@ -67,6 +78,24 @@ impl Default for ThreeD {
 }
 
 impl ThreeD {
+    /// The value of the 3-D field `q` (one of [`THREE_D`]) this entry takes; none for the
+    /// bending of links locked in bending, or for a quantity that is not a 3-D field.
+    pub fn value(&self, q: &Quantity) -> Option<f64> {
+        let bending = self.bending;
+        [
+            Some(self.tilt_deg),
+            Some(self.sideways_speed),
+            bending.map(|(k, _)| k),
+            bending.map(|(_, c)| c),
+            Some(self.cross_flow_drag),
+            Some(self.dt),
+        ]
+        .into_iter()
+        .zip(THREE_D)
+        .find(|(_, t)| t.key == q.key)
+        .and_then(|(v, _)| v)
+    }
+
     /// Bending links only on a projectile that has links (`segments` > 1): a rigid one has
     /// none to bend, and a bending stiffness it ignored would be a request dropped unsaid.
     pub fn check_links(&self, segments: usize) -> Result<()> {
@@ -82,16 +111,17 @@ impl ThreeD {
 }
 
 impl ScenarioSpec {
-    /// The 3-D fields given, each by its quantity.
+    /// The 3-D fields given, each by its quantity ([`THREE_D`]'s order).
     fn three_d_fields(&self) -> [(&'static Quantity, Option<f64>); 6] {
-        [
-            (&TILT, self.entry.tilt_deg),
-            (&SIDEWAYS_SPEED, self.entry.sideways_speed),
-            (&BENDING_STIFFNESS, self.projectile.bending_stiffness),
-            (&BENDING_DAMPING, self.projectile.bending_damping),
-            (&CROSS_FLOW_DRAG, self.nose.cross_flow_drag),
-            (&RAPIER_TIME_STEP, self.run.rapier_dt),
-        ]
+        let given = [
+            self.entry.tilt_deg,
+            self.entry.sideways_speed,
+            self.projectile.bending_stiffness,
+            self.projectile.bending_damping,
+            self.nose.cross_flow_drag,
+            self.run.rapier_dt,
+        ];
+        std::array::from_fn(|i| (THREE_D[i], given[i]))
     }
 
     /// The 3-D fields checked for `engine` and a cone of `beta_deg`: each in its range; with
@@ -270,6 +300,28 @@ mod tests {
                 .to_string()
                 .contains("one of 1d, rapier")
         );
+    }
+
+    #[test]
+    fn a_scenario_gives_the_value_of_each_3d_field_it_was_built_with() {
+        let sc = spec(|s| {
+            s.entry.tilt_deg = Some(12.0);
+            s.entry.sideways_speed = Some(0.5);
+            s.projectile.bending_stiffness = Some(20.0);
+            s.nose.cross_flow_drag = Some(1.0);
+            s.run.rapier_dt = Some(2e-5);
+        })
+        .build_for(Engine::Rapier)
+        .unwrap();
+        let got: Vec<Option<f64>> = THREE_D.iter().map(|q| sc.three_d.value(q)).collect();
+        let damping = BENDING_DAMPING.default_value();
+        let want = [12.0, 0.5, 20.0, damping, 1.0, 2e-5].map(Some);
+        assert_eq!(got, want);
+        // Links locked in bending have no bending values; a 1-D field is no 3-D field.
+        let locked = spec(|_| {}).build_for(Engine::Rapier).unwrap().three_d;
+        assert_eq!(locked.value(&BENDING_STIFFNESS), None);
+        assert_eq!(locked.value(&TILT), Some(0.0));
+        assert_eq!(locked.value(&DURATION), None);
     }
 }
 

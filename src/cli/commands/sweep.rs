@@ -152,8 +152,9 @@ pub fn run(a: &SweepArgs) -> Result<()> {
     Ok(())
 }
 
-/// The sweep's figures into `dir`: Figs. 7 (a-d), 9 and 10 (a, b) over every run, and Fig. 8
-/// over the runs at the highest impact speed, down to the deepest body end.
+/// The sweep's figures into `dir`: Figs. 7 (a-d), 9 and 10 (a, b) over every run, the peaks
+/// against each 3-D field the sweep varies, and Fig. 8 over the runs at the highest impact
+/// speed, down to the deepest body end.
 fn figures(results: &[RunResult], dir: &Path) -> Result<Vec<PathBuf>> {
     let all: Vec<&RunResult> = results.iter().collect();
     let mut written = vec![];
@@ -166,6 +167,11 @@ fn figures(results: &[RunResult], dir: &Path) -> Result<Vec<PathBuf>> {
     let f = dir.join("fig10_jerk_vs_speed.png");
     figures::sweep::fig10(&all, &f)?;
     written.push(f);
+    for q in figures::sweep::varied_three_d(&all) {
+        let f = dir.join(format!("peaks_vs_{}.png", q.name));
+        figures::sweep::peaks_vs(&all, q, &f)?;
+        written.push(f);
+    }
     if results.iter().any(|r| r.engine != Engine::OneD) {
         // Fig. 8 reruns each design in the 1-D model for its energy: not the scene's drop.
         crate::out!(
