@@ -138,7 +138,10 @@ fn chains(c: &mut Criterion) {
     let mut g = c.benchmark_group("lowest 5 eigenfrequencies (tridiagonal bisection)");
     g.sample_size(10);
     for n in [1000usize, 10_000, 100_000] {
-        let chain = presets::neck(60.0, Spring::Firm, 10.0, n, 0.040).unwrap();
+        // 40 g of neck, or 4 mg a segment where that is below a segment's least mass (1e-6 kg):
+        // the bisection's cost does not depend on the masses.
+        let neck_mass = 0.040_f64.max(4e-6 * n as f64);
+        let chain = presets::neck(60.0, Spring::Firm, 10.0, n, neck_mass).unwrap();
         g.bench_with_input(BenchmarkId::from_parameter(n), &chain, |b, c| {
             b.iter(|| black_box(c.lowest_eigenfrequencies(5)))
         });

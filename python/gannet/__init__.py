@@ -94,6 +94,12 @@ def _sweep_frame(parts: Sequence[SweepColumns]) -> pd.DataFrame:
     return pd.concat([text, metrics], axis=1)
 
 
+def _without_none(d: Dict[str, Any]) -> Dict[str, Any]:
+    """``d`` without its ``None`` values, table by table: TOML has no null, a scenario file
+    leaves such a field out."""
+    return {k: _without_none(v) if isinstance(v, dict) else v for k, v in d.items() if v is not None}
+
+
 class Scenario:
     """A checked scenario: what to drop, into what, how, and for how long.
 
@@ -139,8 +145,9 @@ class Scenario:
         return s
 
     def to_dict(self) -> Dict[str, Any]:
-        """The scenario's tables as written (the flags set, defaults filled in)."""
-        return json.loads(self._inner.to_json())
+        """The scenario's tables as written (the flags set, defaults filled in; a field the
+        scenario leaves unset is left out, as in a file), which :meth:`from_dict` takes back."""
+        return _without_none(json.loads(self._inner.to_json()))
 
     @property
     def segments(self) -> int:

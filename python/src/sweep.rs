@@ -103,7 +103,11 @@ fn read(
     }
     match spec_json {
         Some(text) => {
-            let mut spec = SweepSpec::from_toml(&toml::to_string(&table(text)?)?)?;
+            let mut spec = SweepSpec::from_table(table(text)?).map_err(|e| match e {
+                // Named as what the user gave: a dict, not a file.
+                gannet_core::Error::Parse(m) => anyhow!("sweep dict: {m}"),
+                other => other.into(),
+            })?;
             if engine.is_some() {
                 spec.engine = engine;
             }

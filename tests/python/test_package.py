@@ -126,6 +126,20 @@ def test_sweep_equals_results_csv(cli, tmp_path):
     assert len(got) == 27
 
 
+def test_a_scenario_s_dict_is_a_scenario_again():
+    for sc in (gannet.Scenario.from_file(EXAMPLES / "neck.toml"), gannet.Scenario(cone=45)):
+        again = gannet.Scenario.from_dict(sc.to_dict())
+        assert again.to_dict() == sc.to_dict()
+        assert gannet.simulate(again, series=False).metrics == gannet.simulate(sc, series=False).metrics
+
+
+def test_a_sweep_dict_s_bad_key_is_named_without_a_line_of_text_never_written():
+    with pytest.raises(gannet.ScenarioError) as e:
+        gannet.sweep({"base": {"nose": {"beta_deg": 60}}, "gird": {"entry.speed": [2.2]}})
+    assert str(e.value).startswith("sweep dict: unknown field `gird`"), e.value
+    assert "line" not in str(e.value)
+
+
 def test_sweep_from_a_dict_equals_the_file(tmp_path):
     spec = {
         "base": {"nose": {"beta_deg": 60}, "entry": {"speed": 3.1}},

@@ -154,6 +154,28 @@ impl SweepSpec {
         Ok(spec)
     }
 
+    /// A sweep given as a table, not as text (a Python dict): an error names the field, with
+    /// no line and column of a text its user did not write; its base's `nose.fit_table`, if
+    /// any, must be an absolute path.
+    pub fn from_table(t: toml::Table) -> Result<Self> {
+        let mut spec = Self::deserialize(toml::Value::Table(t)).map_err(|e| {
+            let lines: Vec<String> = e
+                .to_string()
+                .lines()
+                .map(|l| l.trim().to_string())
+                .collect();
+            Error::Parse(
+                lines
+                    .into_iter()
+                    .filter(|l| !l.is_empty())
+                    .collect::<Vec<_>>()
+                    .join("; "),
+            )
+        })?;
+        inline_fit_table(&mut spec.base, None)?;
+        Ok(spec)
+    }
+
     /// Where the sweep's cases are dropped: its `engine` (checked), the 1-D model if none.
     pub fn engine(&self) -> Result<Engine> {
         self.engine
