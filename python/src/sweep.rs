@@ -59,7 +59,7 @@ pub fn sweep_check(py: Python<'_>, spec_json: String, start: usize, end: usize) 
 }
 
 /// The folder `path` for a cluster's finished batches (`out=`), made if missing, by the CLI's
-/// rule for `--out`: a new folder in an existing one, never its parents; else the CLI's error.
+/// rule for `--out`: a folder in an existing one, never its parents made; else the CLI's error.
 #[pyfunction]
 pub fn output_folder(path: PathBuf) -> PyResult<()> {
     gannet::output::paths::output_folder("out", &path).map_err(raise)

@@ -94,11 +94,17 @@ pub fn fig7(runs: &[&RunResult], path: &Path) -> Result<()> {
             st.look(r, false),
         ));
     }
+    // Only a sweep with rigid runs has their lines to name.
+    let lines = if rigid.is_empty() {
+        ""
+    } else {
+        ", rigid as lines"
+    };
     let mut panels: Vec<Panel> = quantities
         .iter()
         .map(|&(name, y, get)| {
             let mut p = Panel {
-                title: format!("{name} vs omega0 h / U0, rigid as lines (Fig. 7)"),
+                title: format!("{name} vs omega0 h / U0{lines} (Fig. 7)"),
                 x_label: "omega0 h / U0 (-)".into(),
                 y_label: y.into(),
                 series: curves(&sprung, &st, &|r| {

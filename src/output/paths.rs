@@ -73,7 +73,7 @@ pub fn check_output_folder(flag: &str, path: &Path) -> Result<()> {
     let dir = parent(path);
     if !dir.is_dir() {
         bail!(
-            "invalid {flag}: {shown} (allowed: a new folder in an existing one; {} does not exist: create it first)",
+            "invalid {flag}: {shown} (allowed: a folder, made if it is new, in an existing one; {} does not exist: create it first)",
             dir.display()
         );
     }
