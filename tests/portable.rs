@@ -13,8 +13,22 @@ use common::elf::Fake;
 use common::scratch;
 use object::elf;
 
+/// Run `exe` (a copy of gannet the test just wrote, some of the time). Linux refuses to run a
+/// file that a process holds open for writing: a child another test thread forks while the
+/// copy's descriptor is open holds it until it execs, so the run is tried again a few times.
 fn run(exe: &Path, args: &[&str]) -> Output {
-    Command::new(exe).args(args).output().expect("gannet runs")
+    for _ in 0..50 {
+        match Command::new(exe).args(args).output() {
+            Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy => {
+                std::thread::sleep(Duration::from_millis(20));
+            }
+            o => return o.expect("gannet runs"),
+        }
+    }
+    panic!(
+        "{} stayed busy (open for writing) for a second",
+        exe.display()
+    )
 }
 
 fn gannet(args: &[&str]) -> Output {
