@@ -239,6 +239,23 @@ pub fn parse_toml<T: serde::de::DeserializeOwned>(text: &str) -> Result<T> {
     })
 }
 
+/// The error of a table deserialised (not text parsed), on one line: its text names the field
+/// (`in projectile.neck...`), and a table has no line and column to give.
+pub(crate) fn table_error(e: toml::de::Error) -> Error {
+    let lines: Vec<String> = e
+        .to_string()
+        .lines()
+        .map(|l| l.trim().to_string())
+        .collect();
+    Error::Parse(
+        lines
+            .into_iter()
+            .filter(|l| !l.is_empty())
+            .collect::<Vec<_>>()
+            .join("; "),
+    )
+}
+
 /// A TOML error in one line: where it is in `text`, the field it is about, what is wrong.
 pub(super) fn toml_error(text: &str, e: toml::de::Error, field: Option<&str>) -> Error {
     let message = e.message().trim().replace('\n', "; ");
@@ -268,20 +285,7 @@ impl ScenarioSpec {
     /// Parse a TOML table (after a sweep set some of its fields).
     pub fn from_table(t: toml::Table) -> Result<Self> {
         // The error's text names the field (`in projectile.neck...`): kept, on one line.
-        let mut spec = Self::deserialize(toml::Value::Table(t)).map_err(|e| {
-            let lines: Vec<String> = e
-                .to_string()
-                .lines()
-                .map(|l| l.trim().to_string())
-                .collect();
-            Error::Parse(
-                lines
-                    .into_iter()
-                    .filter(|l| !l.is_empty())
-                    .collect::<Vec<_>>()
-                    .join("; "),
-            )
-        })?;
+        let mut spec = Self::deserialize(toml::Value::Table(t)).map_err(table_error)?;
         spec.read_fit_table(None)?;
         Ok(spec)
     }

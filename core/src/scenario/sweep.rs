@@ -9,7 +9,7 @@ use serde::{Deserialize, Serialize};
 use crate::declare::error::{Error, Result, invalid};
 use crate::scenario::build::Scenario;
 use crate::scenario::fit_table::inline_fit_table;
-use crate::scenario::spec::{ScenarioSpec, parse_toml};
+use crate::scenario::spec::{ScenarioSpec, parse_toml, table_error};
 use crate::scenario::three_d::Engine;
 
 /// Set `path` (dotted, e.g. `nose.beta_deg`) in a TOML table, creating the tables on the way.
@@ -158,20 +158,7 @@ impl SweepSpec {
     /// no line and column of a text its user did not write; its base's `nose.fit_table`, if
     /// any, must be an absolute path.
     pub fn from_table(t: toml::Table) -> Result<Self> {
-        let mut spec = Self::deserialize(toml::Value::Table(t)).map_err(|e| {
-            let lines: Vec<String> = e
-                .to_string()
-                .lines()
-                .map(|l| l.trim().to_string())
-                .collect();
-            Error::Parse(
-                lines
-                    .into_iter()
-                    .filter(|l| !l.is_empty())
-                    .collect::<Vec<_>>()
-                    .join("; "),
-            )
-        })?;
+        let mut spec = Self::deserialize(toml::Value::Table(t)).map_err(table_error)?;
         inline_fit_table(&mut spec.base, None)?;
         Ok(spec)
     }
